@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package listed in scripts/debian-packages.txt that is not
+# installed yet. Idempotent: when everything is present it only runs dpkg-query
+# and returns in well under a second. Needs root (or sudo) only when something
+# is missing.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+list="${here}/debian-packages.txt"
+
+mapfile -t wanted < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' "${list}" | grep -v '^$')
+
+missing=()
+for pkg in "${wanted[@]}"; do
+  status="$(dpkg-query -W -f='${db:Status-Status}' "${pkg}" 2>/dev/null || true)"
+  [[ "${status}" == "installed" ]] || missing+=("${pkg}")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "[install_deps] all ${#wanted[@]} Debian packages present"
+  exit 0
+fi
+
+echo "[install_deps] installing ${#missing[@]} missing package(s): ${missing[*]}"
+sudo_cmd=()
+if [[ "$(id -u)" -ne 0 ]]; then
+  command -v sudo >/dev/null || { echo "[install_deps] error: not root and no sudo" >&2; exit 1; }
+  sudo_cmd=(sudo)
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "[install_deps] done"
