@@ -20,6 +20,10 @@ export PATH="/usr/bin:/bin:${PATH}"
 mkdir -p "${build_dir}"
 # catkin searches the source tree for package.xml files; keep it out of the build folder.
 touch "${build_dir}/CATKIN_IGNORE"
+# catkin caches the test environment at configure time and only puts folders that exist
+# then on PYTHONPATH: make the devel space's Python folder first, so that Python tests
+# of a first build find the generated message modules.
+mkdir -p "${build_dir}/devel/lib/python3/dist-packages"
 
 read -r -a extra_args <<< "${NAV_CMAKE_ARGS:-}"
 cmake -S "${repo}" -B "${build_dir}" \
