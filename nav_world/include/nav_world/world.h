@@ -1,0 +1,134 @@
+// The world file of the nav stack (../shared/SPEC.md, "World files"): one loader for the
+// planner, the localizer and the simulator. ROS-free; YAML through yaml-cpp.
+//
+// Units: metres, radians, seconds; every position is in the map frame.
+//
+// A tool asks for the sections it needs. Sections it does not ask for are not checked
+// (other tools own them); inside a section it reads, a missing or unknown key is an
+// error that names the file, the section and the key.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace nav_world {
+
+/// Thrown for a world file that cannot be used: unreadable, bad YAML, a missing or
+/// unknown key, a value of the wrong type or out of range. what() names the key.
+class WorldError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Room {
+  double x_min_m = 0.0;
+  double y_min_m = 0.0;
+  double x_max_m = 0.0;
+  double y_max_m = 0.0;
+  /// True when p lies inside the room shrunk by margin_m on every side.
+  bool contains(const Eigen::Vector2d& p, double margin_m = 0.0) const;
+};
+
+struct Robot {
+  double radius_m = 0.0;             ///< safety radius r_R of the paper
+  double wheel_base_m = 0.0;         ///< distance between the wheel contact points
+  double wheel_radius_m = 0.0;
+  int encoder_ticks_per_rev = 0;
+  double max_wheel_speed_mps = 0.0;  ///< at the rim
+  double max_wheel_accel_mps2 = 0.0;
+};
+
+struct Pose2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;  ///< REP 103: counter-clockwise from the map x axis
+  Eigen::Vector2d position() const { return {x_m, y_m}; }
+};
+
+struct Obstacle {
+  Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
+  double radius_m = 0.0;  ///< r_B, not inflated
+  bool known = false;     ///< in the map from the start (else found by the sensors)
+};
+
+struct Reflector {
+  int id = 0;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+};
+
+/// sensors.nav200: the laser navigator's mounting on base_link and its noise.
+struct Nav200Config {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+  double rate_hz = 8.0;
+  double max_range_m = 28.0;
+  double range_noise_pct = 0.0;  ///< uniform +-pct of the range
+  double bearing_noise_deg = 0.0;
+};
+
+struct Disturbance {
+  enum class Kind { kMeasurementOffset, kPoseJump };
+  double t_s = 0.0;
+  Kind kind = Kind::kMeasurementOffset;
+  // kMeasurementOffset: NAV200 data offset by offset_m (along map x) for duration_s.
+  double duration_s = 0.0;
+  double offset_m = 0.0;
+  // kPoseJump: the true pose jumps against odometry (wheel slip).
+  double dx_m = 0.0;
+  double dy_m = 0.0;
+  double dyaw_rad = 0.0;
+};
+
+/// Sections a tool reads. Combine with |.
+enum Section : unsigned {
+  kRoom = 1u << 0,
+  kRobot = 1u << 1,
+  kStart = 1u << 2,
+  kGoal = 1u << 3,  ///< `goal` or `route` (exactly one of them)
+  kObstacles = 1u << 4,
+  kReflectors = 1u << 5,
+  kSensors = 1u << 6,
+  kDisturbances = 1u << 7,
+};
+
+struct World {
+  std::string source;  ///< file it came from (for messages)
+  Room room;
+  Robot robot;
+  Pose2 start;
+  /// Points to visit in order; the last is the goal. `goal: {x, y}` gives one point.
+  std::vector<Eigen::Vector2d> route;
+  std::vector<Obstacle> obstacles;
+  std::vector<Reflector> reflectors;
+  std::optional<Nav200Config> nav200;  ///< sensors.nav200, when present
+  /// The other sensors.* subsections (sonar, lms291, encoders: the simulator's own
+  /// keys), as numbers by key; their reader checks them with checkKeys().
+  std::map<std::string, std::map<std::string, double>> sensor_sections;
+  std::vector<Disturbance> disturbances;
+  unsigned sections_read = 0;
+
+  Eigen::Vector2d goal() const { return route.back(); }
+};
+
+/// Throws WorldError when `values` (section `name` of `source`) has a key outside
+/// `allowed` or lacks one of `required`.
+void checkKeys(const std::map<std::string, double>& values, const std::vector<std::string>& allowed,
+               const std::vector<std::string>& required, const std::string& name,
+               const std::string& source);
+
+/// Loads `path`, reading `sections` (required unless listed in `optional_sections`).
+/// Throws WorldError naming the file, section and key on any problem.
+World loadWorld(const std::string& path, unsigned sections, unsigned optional_sections = 0);
+
+/// Same, from YAML text (tests, and worlds that arrive as a parameter).
+World parseWorld(const std::string& yaml_text, unsigned sections, unsigned optional_sections = 0,
+                 const std::string& source = "<string>");
+
+}  // namespace nav_world

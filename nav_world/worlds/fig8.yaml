@@ -1,0 +1,20 @@
+# The paper's Fig. 8 (and Fig. 11): no obstacle, route 1 -> 2 -> 3.
+# Paper units were 0.5 m "doses": 1 = (3.6, 7.2), 2 = (4.7, 2.3), 3 = (5.4, 8.5).
+room: {x_min: 0.0, y_min: 0.0, x_max: 5.0, y_max: 5.5}
+robot: {radius: 0.30, wheel_base: 0.40, wheel_radius: 0.075,
+        encoder_ticks_per_rev: 2048, max_wheel_speed: 0.5, max_wheel_accel: 1.0}
+start: {x: 1.80, y: 3.60, yaw: -1.35}
+route: [{x: 2.35, y: 1.15}, {x: 2.70, y: 4.25}]
+obstacles: []
+reflectors:
+  - {id: 1, x: 0.0, y: 1.0}
+  - {id: 2, x: 0.0, y: 3.0}
+  - {id: 3, x: 0.0, y: 5.0}
+  - {id: 4, x: 2.5, y: 5.5}
+  - {id: 5, x: 5.0, y: 4.5}
+  - {id: 6, x: 5.0, y: 2.5}
+  - {id: 7, x: 5.0, y: 0.5}
+  - {id: 8, x: 2.0, y: 0.0}
+sensors:
+  nav200: {x: 0.0, y: 0.0, yaw: 0.0, rate_hz: 8, max_range: 28.0,
+           range_noise_pct: 3.0, bearing_noise_deg: 0.1}

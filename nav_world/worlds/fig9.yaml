@@ -1,0 +1,25 @@
+# The paper's Fig. 9 (and Fig. 12): two obstacles between start and goal, both within
+# 0.5 m of the straight line, unknown until sensed; the near one is found first.
+# Paper units were 0.5 m "doses": start (5.1, 1.9), goal (4.6, 8.8), obstacles
+# (4.2, 6.9) and (5.6, 4.5).
+room: {x_min: 0.0, y_min: 0.0, x_max: 5.0, y_max: 5.5}
+robot: {radius: 0.30, wheel_base: 0.40, wheel_radius: 0.075,
+        encoder_ticks_per_rev: 2048, max_wheel_speed: 0.5, max_wheel_accel: 1.0}
+start: {x: 2.55, y: 0.95, yaw: 1.64}
+goal: {x: 2.30, y: 4.40}
+obstacles:
+  - {x: 2.10, y: 3.45, radius: 0.20, known: false}
+  - {x: 2.80, y: 2.25, radius: 0.20, known: false}
+# Eight reflectors on the walls, at most 2.5 m apart, none hidden from the whole room.
+reflectors:
+  - {id: 1, x: 0.0, y: 1.0}
+  - {id: 2, x: 0.0, y: 3.0}
+  - {id: 3, x: 0.0, y: 5.0}
+  - {id: 4, x: 2.5, y: 5.5}
+  - {id: 5, x: 5.0, y: 4.5}
+  - {id: 6, x: 5.0, y: 2.5}
+  - {id: 7, x: 5.0, y: 0.5}
+  - {id: 8, x: 2.0, y: 0.0}
+sensors:
+  nav200: {x: 0.0, y: 0.0, yaw: 0.0, rate_hz: 8, max_range: 28.0,
+           range_noise_pct: 3.0, bearing_noise_deg: 0.1}
