@@ -251,7 +251,10 @@ World parseRoot(const YAML::Node& root, unsigned sections, unsigned optional_sec
   world.source = source;
   const auto wanted = [&](Section s, const char* key) {
     if (!(sections & s)) return false;
-    if (root[key]) return true;
+    if (root[key]) {
+      world.sections_read |= s;
+      return true;
+    }
     if (optional_sections & s) return false;
     throw WorldError(source + ": missing section '" + key + "'");
   };
@@ -261,6 +264,7 @@ World parseRoot(const YAML::Node& root, unsigned sections, unsigned optional_sec
   if (sections & kGoal) {
     if (root["goal"] || root["route"] || !(optional_sections & kGoal)) {
       world.route = readGoalOrRoute(root, source);
+      world.sections_read |= kGoal;
     }
   }
   if (wanted(kObstacles, "obstacles")) {
@@ -273,7 +277,6 @@ World parseRoot(const YAML::Node& root, unsigned sections, unsigned optional_sec
   if (wanted(kDisturbances, "disturbances")) {
     world.disturbances = readDisturbances(root["disturbances"], source + ": disturbances");
   }
-  world.sections_read = sections;
   return world;
 }
 

@@ -112,7 +112,8 @@ struct World {
   /// keys), as numbers by key; their reader checks them with checkKeys().
   std::map<std::string, std::map<std::string, double>> sensor_sections;
   std::vector<Disturbance> disturbances;
-  unsigned sections_read = 0;
+  unsigned sections_read = 0;  ///< the sections found and read (Section bits)
+  bool has(Section s) const { return (sections_read & s) != 0; }
 
   Eigen::Vector2d goal() const { return route.back(); }
 };

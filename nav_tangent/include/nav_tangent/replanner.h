@@ -1,0 +1,52 @@
+// Incremental replanning (paper section III.A, last paragraph): the robot follows a plan;
+// when a newly sensed obstacle blocks what is left of it, plan again from where the
+// robot is now; an obstacle that does not block it leaves the plan as it is.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "nav_tangent/planner.h"
+
+namespace nav_tangent {
+
+class Replanner {
+ public:
+  explicit Replanner(const PlannerOptions& options) : planner_(options) {}
+
+  /// A new goal (route; the last point is the goal) from the robot's position.
+  const PlanResult& setRoute(const Eigen::Vector2d& robot, const std::vector<Eigen::Vector2d>& route);
+
+  /// The robot moved: progress along the plan is tracked (monotonically).
+  void updateRobot(const Eigen::Vector2d& robot);
+
+  /// The obstacle set changed (raw circles). Replans from the robot's position when the
+  /// rest of the current plan now enters a collision circle; returns true if it did.
+  bool setObstacles(const std::vector<Circle>& obstacles);
+
+  bool hasPlan() const { return has_route_ && result_.ok(); }
+  const PlanResult& result() const { return result_; }
+  /// Arc length reached along the current plan.
+  double progress_m() const { return progress_m_; }
+  /// Route points not yet reached (the last is the goal).
+  std::vector<Eigen::Vector2d> remainingRoute() const;
+  const std::vector<Circle>& obstacles() const { return obstacles_; }
+  const Planner& planner() const { return planner_; }
+  int replans() const { return replans_; }
+
+ private:
+  void replan();
+
+  Planner planner_;
+  std::vector<Circle> obstacles_;
+  std::vector<Eigen::Vector2d> route_;
+  size_t next_waypoint_ = 0;
+  Eigen::Vector2d robot_ = Eigen::Vector2d::Zero();
+  PlanResult result_;
+  bool has_route_ = false;
+  double progress_m_ = 0.0;
+  int replans_ = 0;
+};
+
+}  // namespace nav_tangent
