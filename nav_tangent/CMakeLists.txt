@@ -44,3 +44,10 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()
 endif()
+
+# Google Benchmark: built with the default target, never run by CI.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(${PROJECT_NAME}_benchmark benchmark/planner_benchmark.cpp)
+  target_link_libraries(${PROJECT_NAME}_benchmark ${PROJECT_NAME} benchmark::benchmark)
+endif()

@@ -14,11 +14,17 @@
 // the parent, is checked (against the parts of circle i inside overlapping circles) before
 // the edge is pushed. With the Euclidean heuristic (consistent) the first goal pop is the
 // shortest path.
+//
+// Successors are generated lazily too. Expanding a node on circle i does not compute its
+// 4n tangents at once: it pushes one generator entry that walks the other circles j in
+// increasing order of a lower bound of any edge's f through j,
+//   g + max(0, |c_i c_j| - r_i - r_j) + max(0, |c_j G| - r_j)   (gap, then heuristic),
+// computing the tangents to j only when the generator is popped at that bound. Circles far
+// from the shortest path are never touched.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <queue>
 #include <sstream>
 
 #include "nav_tangent/planner.h"
@@ -48,10 +54,51 @@ struct Node {
 struct Entry {
   double f;
   double g;
-  int node;
-  int parent;
+  int node;    ///< node to close, or -1 for a successor generator of `parent`
+  int parent;  ///< node expanded (-1: the start)
+  int next;    ///< generators: position in the parent circle's candidate order
   bool operator>(const Entry& o) const { return f > o.f; }
 };
+
+/// A circle to try from some circle, with the distance part of the f lower bound.
+struct Candidate {
+  double bound;
+  int circle;
+  bool operator<(const Candidate& o) const { return bound < o.bound; }
+};
+
+/// The search's containers. One per thread, reused from plan to plan: the buffers keep
+/// their capacity, so a replanning robot does not allocate (and page-fault) per plan.
+struct Workspace {
+  std::vector<Node> nodes;
+  std::vector<std::vector<int>> node_of_key;  ///< see TangentGraphSearch::slotOf()
+  std::vector<std::vector<AngularInterval>> blocked;
+  std::vector<char> blocked_ready;
+  std::vector<std::vector<Candidate>> order;  ///< per circle, the start at index n
+  std::vector<double> to_goal;                ///< max(0, |c_j G| - r_j)
+  std::vector<Entry> open;                    ///< binary min-heap on f
+
+  void reset(size_t n) {
+    nodes.clear();
+    resetRows(node_of_key, 2 * (n + 1));
+    resetRows(blocked, n);
+    blocked_ready.assign(n, 0);
+    resetRows(order, n + 1);
+    to_goal.clear();
+    open.clear();
+  }
+
+  template <typename T>
+  static void resetRows(std::vector<std::vector<T>>& rows, size_t n) {
+    if (rows.size() < n) rows.resize(n);
+    for (size_t i = 0; i < n; ++i) rows[i].clear();
+  }
+};
+
+Workspace& threadWorkspace() {
+  thread_local Workspace workspace;
+  return workspace;
+}
 
 class TangentGraphSearch {
  public:
@@ -62,18 +109,29 @@ class TangentGraphSearch {
         circles_(circles),
         n_(static_cast<int>(circles.size())),
         tol_(tolerance_m),
-        node_of_key_(static_cast<size_t>(n_ + 1) * static_cast<size_t>(n_ + 1) * 4, -1),
-        blocked_(circles.size()),
-        blocked_ready_(circles.size(), false) {
-    nodes_.reserve(64);
+        ws_(threadWorkspace()),
+        nodes_(ws_.nodes),
+        node_of_key_(ws_.node_of_key),
+        blocked_(ws_.blocked),
+        blocked_ready_(ws_.blocked_ready),
+        order_(ws_.order),
+        to_goal_(ws_.to_goal),
+        open_(ws_.open) {
+    ws_.reset(circles.size());
+    for (const auto& c : circles) to_goal_.push_back(std::max(0.0, (c.center - goal).norm() - c.radius));
   }
 
   PlanResult run() {
     // (1) The start: every tangent from it and the direct segment to the goal.
     expand(-1, 0.0);
     while (!open_.empty()) {
-      const Entry e = open_.top();
-      open_.pop();
+      std::pop_heap(open_.begin(), open_.end(), std::greater<Entry>());
+      const Entry e = open_.back();
+      open_.pop_back();
+      if (e.node < 0) {
+        generate(e);
+        continue;
+      }
       Node& k = nodes_[e.node];
       if (k.closed || e.g > k.best_g + 1e-12 * (1.0 + e.g)) continue;  // stale
       // (2) Lazy collision check of the popped node's segment.
@@ -90,16 +148,17 @@ class TangentGraphSearch {
   }
 
  private:
-  size_t keyOf(int from, int from_s, int to, int to_s) const {
-    const size_t bits = static_cast<size_t>((from_s > 0 ? 1 : 0) | (to_s > 0 ? 2 : 0));
-    return ((static_cast<size_t>(from + 1) * static_cast<size_t>(n_ + 1)) +
-            static_cast<size_t>(to)) * 4 + bits;
+  /// The slot of node (from, from_s, to, to_s): one row per departure (circle and
+  /// orientation, or the start), allocated when that departure is first expanded.
+  int& slotOf(int from, int from_s, int to, int to_s) {
+    auto& row = node_of_key_[static_cast<size_t>(2 * (from + 1) + (from_s > 0 ? 1 : 0))];
+    if (row.empty()) row.assign(static_cast<size_t>(2 * (n_ + 1)), -1);
+    return row[static_cast<size_t>(2 * to + (to_s > 0 ? 1 : 0))];
   }
 
   int nodeFor(int from, int from_s, int to, int to_s) {
-    int& slot = node_of_key_[keyOf(from, from_s, to, to_s)];
+    int& slot = slotOf(from, from_s, to, to_s);
     if (slot >= 0) return slot;
-    slot = static_cast<int>(nodes_.size());
     Node k;
     k.from = from;
     k.from_s = from_s;
@@ -127,46 +186,77 @@ class TangentGraphSearch {
       if (from >= 0) k.depart_rad = angleOf(k.depart - c1);
       if (to < n_) k.arrive_rad = angleOf(k.arrive - c2);
     }
+    slot = static_cast<int>(nodes_.size());
     nodes_.push_back(k);
     return slot;
+  }
+
+  void pushEntry(const Entry& e) {
+    open_.push_back(e);
+    std::push_heap(open_.begin(), open_.end(), std::greater<Entry>());
   }
 
   void push(int node, int parent, double g) {
     Node& k = nodes_[node];
     if (!k.exists || k.closed || g >= k.best_g) return;
     k.best_g = g;
-    open_.push(Entry{g + (k.arrive - goal_).norm(), g, node, parent});
+    pushEntry(Entry{g + (k.arrive - goal_).norm(), g, node, parent, 0});
   }
 
-  /// Pushes every edge leaving node `p` (-1: the start) whose cost-so-far is g.
+  /// Expands node `p` (-1: the start), reached at cost g: the edge to the goal now, the
+  /// edges to other circles through a generator (see the file comment).
   void expand(int p, double g) {
-    if (p < 0) {
-      push(nodeFor(-1, 0, n_, 0), -1, 0.0);
+    const int i = p < 0 ? -1 : nodes_[p].to;
+    const int s = p < 0 ? 0 : nodes_[p].to_s;
+    relax(p, g, nodeFor(i, s, n_, 0));
+    const auto& order = candidatesOf(i);
+    if (!order.empty()) pushEntry(Entry{g + order[0].bound, g, -1, p, 0});
+  }
+
+  /// Pops of a generator: both tangents to the next candidate circle, then the generator
+  /// again at the following candidate's bound.
+  void generate(const Entry& e) {
+    const int p = e.parent;
+    const int i = p < 0 ? -1 : nodes_[p].to;
+    const int s = p < 0 ? 0 : nodes_[p].to_s;
+    const auto& order = candidatesOf(i);
+    const int j = order[static_cast<size_t>(e.next)].circle;
+    relax(p, e.g, nodeFor(i, s, j, 1));
+    relax(p, e.g, nodeFor(i, s, j, -1));
+    const size_t next = static_cast<size_t>(e.next) + 1;
+    if (next < order.size()) {
+      pushEntry(Entry{e.g + order[next].bound, e.g, -1, p, static_cast<int>(next)});
+    }
+  }
+
+  /// Pushes the edge from node p (reached at cost g) to node k when it improves k.
+  void relax(int p, double g, int k) {
+    const Node& node = nodes_[k];
+    if (!node.exists || node.closed || node.segment_ok == 0) return;
+    double cost = g + node.length;
+    if (p >= 0) {
+      const Node& from = nodes_[p];
+      cost += circles_[from.to].radius * sweepBetween(from.arrive_rad, node.depart_rad, from.to_s);
+    }
+    if (cost >= node.best_g || !arcClear(p, k)) return;
+    push(k, p, cost);
+  }
+
+  /// Circles to try from circle i (-1: the start), sorted by their f lower bound.
+  const std::vector<Candidate>& candidatesOf(int i) {
+    auto& order = order_[static_cast<size_t>(i < 0 ? n_ : i)];
+    if (order.empty() && n_ > (i < 0 ? 0 : 1)) {
+      const Eigen::Vector2d& c = i < 0 ? start_ : circles_[i].center;
+      const double r = i < 0 ? 0.0 : circles_[i].radius;
+      order.reserve(static_cast<size_t>(n_));
       for (int j = 0; j < n_; ++j) {
-        for (int s : {1, -1}) {
-          const int k = nodeFor(-1, 0, j, s);
-          push(k, -1, nodes_[k].length);
-        }
+        if (j == i) continue;
+        const double gap = std::max(0.0, (circles_[j].center - c).norm() - r - circles_[j].radius);
+        order.push_back(Candidate{gap + to_goal_[j], j});
       }
-      return;
+      std::sort(order.begin(), order.end());
     }
-    const int i = nodes_[p].to;
-    const int s = nodes_[p].to_s;
-    const double a = nodes_[p].arrive_rad;
-    const double r = circles_[i].radius;
-    auto relax = [&](int k) {
-      const Node& node = nodes_[k];
-      if (!node.exists || node.closed || node.segment_ok == 0) return;
-      const double cost = g + r * sweepBetween(a, node.depart_rad, s) + node.length;
-      if (cost >= node.best_g || !arcClear(p, k)) return;
-      push(k, p, cost);
-    };
-    relax(nodeFor(i, s, n_, 0));
-    for (int j = 0; j < n_; ++j) {
-      if (j == i) continue;
-      relax(nodeFor(i, s, j, 1));
-      relax(nodeFor(i, s, j, -1));
-    }
+    return order;
   }
 
   bool segmentClear(int node) {
@@ -236,11 +326,14 @@ class TangentGraphSearch {
   const std::vector<Circle>& circles_;
   int n_;
   double tol_;
-  std::vector<Node> nodes_;
-  std::vector<int> node_of_key_;
-  std::vector<std::vector<AngularInterval>> blocked_;
-  std::vector<bool> blocked_ready_;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
+  Workspace& ws_;
+  std::vector<Node>& nodes_;
+  std::vector<std::vector<int>>& node_of_key_;
+  std::vector<std::vector<AngularInterval>>& blocked_;
+  std::vector<char>& blocked_ready_;
+  std::vector<std::vector<Candidate>>& order_;
+  std::vector<double>& to_goal_;
+  std::vector<Entry>& open_;
 };
 
 }  // namespace

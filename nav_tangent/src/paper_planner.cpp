@@ -1,4 +1,5 @@
 // The paper's Tangent method as printed (section III.A, eq. 6-11, Fig. 4).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -62,52 +63,73 @@ bool insideAny(const Eigen::Vector2d& p, const std::vector<Circle>& circles, dou
   return false;
 }
 
+/// Greedy leg a -> b: straight if clear, else via the shorter admissible corner around
+/// the first blocking obstacle, and on from that corner. When the way to every corner is
+/// blocked too, the way to the corner is planned the same way (the paper's robot meets the
+/// next obstacle on its way to the corner and restarts from there). `budget` counts the
+/// corners left.
+bool planLeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::vector<Circle>& circles,
+             double tol, int depth, int* budget, std::vector<Eigen::Vector2d>* points, int* stuck) {
+  // (1) Eq. 8: if the segment clears every collision circle, go straight.
+  const int blocking = firstBlocking(a, b, circles, tol);
+  if (blocking < 0) {
+    points->push_back(b);
+    return true;
+  }
+  *stuck = blocking;
+  if (depth > 16 || *budget <= 0) return false;
+  // (2) Eq. 9-11: the corners c1, c2 around it, shorter route R -> c -> G first.
+  //     A corner reachable in a straight line goes before one whose way is blocked too.
+  struct Option {
+    bool reachable;
+    double length;
+    Eigen::Vector2d corner;
+  };
+  std::vector<Option> options;
+  for (int s : {1, -1}) {
+    const auto c = corner(a, b, circles[blocking], s);
+    if (!c || insideAny(*c, circles, tol)) continue;
+    options.push_back({firstBlocking(a, *c, circles, tol) < 0,
+                       (*c - a).norm() + (b - *c).norm(), *c});
+  }
+  std::sort(options.begin(), options.end(), [](const Option& x, const Option& y) {
+    return x.reachable != y.reachable ? x.reachable : x.length < y.length;
+  });
+  // (3) Drive to the corner and on from there; if that fails, the other corner.
+  for (const auto& option : options) {
+    const size_t mark = points->size();
+    const int budget_before = *budget;
+    --*budget;
+    if (planLeg(a, option.corner, circles, tol, depth + 1, budget, points, stuck) &&
+        planLeg(option.corner, b, circles, tol, depth + 1, budget, points, stuck)) {
+      return true;
+    }
+    points->resize(mark);
+    *budget = budget_before - 1;
+  }
+  return false;
+}
+
 }  // namespace
 
 PlanResult planPaper(const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
                      const std::vector<Circle>& circles, double tolerance_m, int max_corners) {
   PlanResult result;
-  Eigen::Vector2d pos = start;
-  for (int corners = 0; corners <= max_corners; ++corners) {
-    // (1) Eq. 8: if RG clears every collision circle, go straight.
-    const int b = firstBlocking(pos, goal, circles, tolerance_m);
-    if (b < 0) {
-      result.path.segments.push_back(Segment::line(pos, goal));
-      return result;
-    }
-    // (2) Eq. 9-11: the corners c1, c2 around the first blocking obstacle; take the
-    //     shorter route R -> c -> G whose corner is admissible: outside every circle and
-    //     reachable in a straight line (the paper's robot would meet any other obstacle on
-    //     R -> c and restart from there; offline, such a corner is not taken).
-    std::optional<Eigen::Vector2d> best;
-    double best_len = std::numeric_limits<double>::infinity();
-    for (int s : {1, -1}) {
-      const auto c = corner(pos, goal, circles[b], s);
-      if (!c || insideAny(*c, circles, tolerance_m)) continue;
-      if (firstBlocking(pos, *c, circles, tolerance_m) >= 0) continue;
-      const double len = (*c - pos).norm() + (goal - *c).norm();
-      if (len < best_len) {
-        best_len = len;
-        best = c;
-      }
-    }
-    if (!best) {
-      std::ostringstream msg;
-      msg << "paper method: no admissible corner around obstacle " << b << " at ("
-          << circles[b].center.x() << ", " << circles[b].center.y() << ")";
-      result.status = PlanStatus::kNoCorner;
-      result.message = msg.str();
-      result.path = Path{};
-      return result;
-    }
-    // (3) Drive to the corner and repeat from there.
-    result.path.segments.push_back(Segment::line(pos, *best));
-    pos = *best;
+  std::vector<Eigen::Vector2d> points{start};
+  int budget = max_corners;
+  int stuck = -1;
+  if (!planLeg(start, goal, circles, tolerance_m, 0, &budget, &points, &stuck)) {
+    std::ostringstream msg;
+    msg << "paper method: no admissible corner route around obstacle " << stuck << " at ("
+        << circles[stuck].center.x() << ", " << circles[stuck].center.y() << ") within "
+        << max_corners << " corners";
+    result.status = PlanStatus::kNoCorner;
+    result.message = msg.str();
+    return result;
   }
-  result.status = PlanStatus::kNoCorner;
-  result.message = "paper method: no straight run to the goal after " +
-                   std::to_string(max_corners) + " corners";
-  result.path = Path{};
+  for (size_t i = 1; i < points.size(); ++i) {
+    result.path.segments.push_back(Segment::line(points[i - 1], points[i]));
+  }
   return result;
 }
 
