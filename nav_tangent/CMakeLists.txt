@@ -1,48 +1,75 @@
 cmake_minimum_required(VERSION 3.10)
 project(nav_tangent)
 
-find_package(catkin REQUIRED COMPONENTS nav_world)
+set(CATKIN_DEPS
+  diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet
+  pluginlib roscpp tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS nav_world
+  CATKIN_DEPENDS ${CATKIN_DEPS}
   DEPENDS EIGEN3
 )
 
 # ROS-free core: geometry, exact and paper planners, replanning, JSON.
+# The core includes and links nav_world only (no ROS headers are included by it, though
+# catkin's include path is shared by the whole package).
+include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
 add_library(${PROJECT_NAME}
-  src/geometry.cpp
-  src/path.cpp
   src/exact_planner.cpp
+  src/geometry.cpp
+  src/json.cpp
   src/paper_planner.cpp
+  src/path.cpp
   src/planner.cpp
   src/replanner.cpp
-  src/json.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
-target_include_directories(${PROJECT_NAME} PUBLIC include ${EIGEN3_INCLUDE_DIRS})
-target_include_directories(${PROJECT_NAME} SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME} PUBLIC ${catkin_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(${PROJECT_NAME} PUBLIC ${nav_world_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+
+# ROS wrapper: the nodelet (src/ros/ is the only place that includes ROS headers).
+add_library(${PROJECT_NAME}_nodelet
+  src/ros/conversions.cpp
+  src/ros/planner_nodelet.cpp
+  src/ros/planner_ros.cpp
+)
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
 # rosrun nav_tangent plan --world W.yaml [--method exact|paper]
 add_executable(${PROJECT_NAME}_plan src/plan_main.cpp)
 set_target_properties(${PROJECT_NAME}_plan PROPERTIES OUTPUT_NAME plan)
 target_link_libraries(${PROJECT_NAME}_plan ${PROJECT_NAME})
 
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_plan
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_plan
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name geometry planner replanner)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()
+  # Conversions round trips (message types only, no master).
+  catkin_add_gtest(${PROJECT_NAME}_conversions_test test/conversions_test.cpp src/ros/conversions.cpp)
+  target_link_libraries(${PROJECT_NAME}_conversions_test ${PROJECT_NAME} ${catkin_LIBRARIES} GTest::gtest_main)
+  add_dependencies(${PROJECT_NAME}_conversions_test ${catkin_EXPORTED_TARGETS})
+  # The plan CLI on the shipped worlds and on bad input.
+  catkin_add_nosetests(test/test_plan_cli.py DEPENDENCIES ${PROJECT_NAME}_plan)
+  # The nodelet in a real manager under a real master.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_planner_rostest test/planner.test test/planner_rostest.cpp)
+  target_link_libraries(${PROJECT_NAME}_planner_rostest ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_planner_rostest ${PROJECT_NAME}_nodelet)
 endif()
 
 # Google Benchmark: built with the default target, never run by CI.
@@ -50,4 +77,6 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_benchmark benchmark/planner_benchmark.cpp)
   target_link_libraries(${PROJECT_NAME}_benchmark ${PROJECT_NAME} benchmark::benchmark)
+  # Installed too, so that it can be run on the robot PC itself.
+  install(TARGETS ${PROJECT_NAME}_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()

@@ -12,9 +12,26 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>diagnostic_updater</depend>
   <depend>eigen</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>nav_ros_util</depend>
+  <depend>nav_stack_msgs</depend>
   <depend>nav_world</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>roscpp</depend>
+  <depend>tf2</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <build_depend>nlohmann-json-dev</build_depend>
 
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelets.xml"/>
+  </export>
 </package>

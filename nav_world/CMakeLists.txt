@@ -11,10 +11,11 @@ catkin_package(
   DEPENDS EIGEN3 YAML_CPP
 )
 
+include_directories(include SYSTEM ${EIGEN3_INCLUDE_DIRS})
+
 add_library(${PROJECT_NAME} src/world.cpp)
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
-target_include_directories(${PROJECT_NAME} PUBLIC include ${EIGEN3_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME} PUBLIC yaml-cpp)
+target_link_libraries(${PROJECT_NAME} PUBLIC ${YAML_CPP_LIBRARIES})
 
 install(TARGETS ${PROJECT_NAME}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

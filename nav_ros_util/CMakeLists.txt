@@ -1,0 +1,15 @@
+cmake_minimum_required(VERSION 3.10)
+project(nav_ros_util)
+
+find_package(catkin REQUIRED COMPONENTS roscpp)
+
+catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp)
+
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_params_test test/params.test test/params_test.cpp)
+  target_include_directories(${PROJECT_NAME}_params_test PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_params_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+endif()

@@ -1,0 +1,16 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>nav_ros_util</name>
+  <version>0.1.0</version>
+  <description>
+    ROS-side helpers shared by the stack's nodelets: strict parameter loading that fails
+    on a missing, unknown or out-of-range parameter and names it.
+  </description>
+  <maintainer email="nav-stack@example.org">nav stack maintainers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+
+  <test_depend>rostest</test_depend>
+</package>

@@ -1,0 +1,75 @@
+// The ROS side of the Tangent planner: subscribes the robot pose, goals, routes and
+// obstacles; publishes /plan, /plan_markers and diagnostics. No planning math here: it
+// converts and calls nav_tangent::Replanner.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/Path.h>
+#include <nav_stack_msgs/CircleObstacleArray.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nav_tangent/replanner.h"
+
+namespace nav_tangent {
+
+struct PlannerRosOptions {
+  PlannerOptions planner;
+  std::string map_frame = "map";
+  double path_spacing_m = 0.02;
+  double transform_timeout_s = 0.2;
+  std::string world_file;          ///< optional: known obstacles and room from the world
+  bool route_from_world = false;   ///< plan the world's route once the first pose arrives
+  std::vector<Circle> known_obstacles;     ///< from world_file (raw)
+  std::vector<Eigen::Vector2d> world_route;
+};
+
+class PlannerRos {
+ public:
+  /// Reads parameters from private_nh (throws nav_ros_util::ParamError or
+  /// nav_world::WorldError naming the problem), then subscribes and advertises.
+  PlannerRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+
+ private:
+  static PlannerRosOptions loadOptions(const ros::NodeHandle& private_nh);
+  void onPose(const geometry_msgs::PoseWithCovarianceStamped& msg);
+  void onGoal(const geometry_msgs::PoseStamped& msg);
+  void onRoute(const nav_msgs::Path& msg);
+  void onObstacles(const nav_stack_msgs::CircleObstacleArray& msg);
+  void startRoute(const std::vector<Eigen::Vector2d>& route, const std::string& why);
+  std::optional<Eigen::Vector2d> toMap(const geometry_msgs::PoseStamped& msg);
+  void publishPlan();  ///< the current plan (empty when there is none: stop)
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  PlannerRosOptions options_;
+  ros::NodeHandle nh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Publisher plan_pub_;
+  ros::Publisher marker_pub_;
+  std::vector<ros::Subscriber> subs_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::Timer diagnostics_timer_;
+
+  // Guarded by mutex_: everything below (callbacks may run on several manager threads).
+  std::mutex mutex_;
+  Replanner replanner_;
+  std::optional<Eigen::Vector2d> robot_;
+  std::vector<Eigen::Vector2d> pending_route_;  ///< a goal that came before any pose
+  std::vector<Circle> sensed_obstacles_;
+  bool world_route_started_ = false;
+  double last_plan_ms_ = 0.0;
+  int plans_ = 0;
+  int rejected_inputs_ = 0;
+};
+
+}  // namespace nav_tangent
