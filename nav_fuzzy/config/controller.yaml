@@ -1,0 +1,31 @@
+# nav_fuzzy/ControllerNodelet parameters (defaults shown). An unknown key, a wrong type or
+# a value out of range stops the nodelet at start-up with a message naming the key.
+
+# FLL file with the paper's controller (variables, terms and rules are checked). The
+# launch file sets it to $(find nav_fuzzy)/fll/paper_controller.fll.
+# fll_file: ...
+# Grid cells of the look-up table between consecutive membership breakpoints (1 .. 1000);
+# 40 keeps the table within 1 % of direct inference.
+table_cells_per_piece: 40
+# Wheel speed at the rim that the table's fastest cell (ZE/F) maps to (m/s, 0.01 .. 5).
+max_wheel_speed_mps: 0.5
+# Per-wheel acceleration limit (m/s^2, 0.01 .. 20).
+max_wheel_accel_mps2: 1.0
+# Distance along the plan to the point theta_E is measured to (m, 0.01 .. 2).
+lookahead_m: 0.15
+# The goal counts as reached within this distance (m, 0.001 .. 1).
+goal_tolerance_m: 0.02
+# Brake to arrive this close to the goal (m, <= goal_tolerance_m).
+stop_distance_m: 0.002
+# Wheel separation, for /cmd_vel (m, 0.05 .. 5).
+wheel_base_m: 0.40
+# Control rate, in ROS time (sim time in the simulator) (Hz, 1 .. 1000).
+control_rate_hz: 50.0
+# Stop when the newest /pose is older than this (s, 0.01 .. 10).
+pose_timeout_s: 0.5
+# Steer on /pose_predicted (the paper's k+1 estimate) while it is this fresh (s, 0 .. 10).
+predicted_pose_timeout_s: 0.2
+# Stop when the plan is older than this (s; 0 = plans do not expire).
+plan_timeout_s: 0.0
+map_frame: map
+base_frame: base_link

@@ -1,0 +1,162 @@
+#include "controller_ros.h"
+
+#include <nav_ros_util/params.h>
+#include <nav_stack_msgs/WheelSpeeds.h>
+
+#include <cmath>
+
+#include "conversions.h"
+
+namespace nav_fuzzy {
+namespace {
+constexpr char kTag[] = "FUZZY";
+}
+
+ControllerRosOptions ControllerRos::loadOptions(const ros::NodeHandle& private_nh) {
+  nav_ros_util::ParamLoader p(private_nh, "FUZZY_PARAM");
+  ControllerRosOptions o;
+  o.fll_file = p.text("fll_file", "");
+  if (o.fll_file.empty()) throw nav_ros_util::ParamError("FUZZY_PARAM: parameter fll_file is required");
+  o.table_cells_per_piece = p.integer("table_cells_per_piece", 40, 1, 1000);
+  o.controller.max_wheel_speed_mps = p.number("max_wheel_speed_mps", 0.5, 0.01, 5.0);
+  o.controller.max_wheel_accel_mps2 = p.number("max_wheel_accel_mps2", 1.0, 0.01, 20.0);
+  o.controller.lookahead_m = p.number("lookahead_m", 0.15, 0.01, 2.0);
+  o.controller.goal_tolerance_m = p.number("goal_tolerance_m", 0.02, 0.001, 1.0);
+  o.controller.stop_distance_m = p.number("stop_distance_m", 0.002, 0.0001, 1.0);
+  o.wheel_base_m = p.number("wheel_base_m", 0.40, 0.05, 5.0);
+  o.control_rate_hz = p.number("control_rate_hz", 50.0, 1.0, 1000.0);
+  o.pose_timeout_s = p.number("pose_timeout_s", 0.5, 0.01, 10.0);
+  o.predicted_pose_timeout_s = p.number("predicted_pose_timeout_s", 0.2, 0.0, 10.0);
+  o.plan_timeout_s = p.number("plan_timeout_s", 0.0, 0.0, 3600.0);
+  o.map_frame = p.text("map_frame", "map");
+  o.base_frame = p.text("base_frame", "base_link");
+  p.rejectUnknown();
+  try {
+    o.controller.validate();
+  } catch (const ConfigError& e) {
+    throw nav_ros_util::ParamError(std::string("FUZZY_PARAM: ") + e.what());
+  }
+  return o;
+}
+
+ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : options_(loadOptions(private_nh)), nh_(nh), diagnostics_(nh, private_nh) {
+  {
+    FuzzyEngine engine(options_.fll_file);  // throws FllError naming the problem
+    const ros::WallTime t0 = ros::WallTime::now();
+    controller_ = std::make_unique<Controller>(
+        LookupTable::compile(engine, options_.table_cells_per_piece), options_.controller);
+    ROS_INFO("%s: look-up table %dx%d from %s in %.2f s", kTag, controller_->table().columns(),
+             controller_->table().rows(), options_.fll_file.c_str(), (ros::WallTime::now() - t0).toSec());
+  }
+  wheel_pub_ = nh_.advertise<nav_stack_msgs::WheelSpeeds>("wheel_cmd", 10);
+  twist_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  subs_.push_back(nh_.subscribe("plan", 1, &ControllerRos::onPlan, this));
+  subs_.push_back(nh_.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      "pose", 10, [this](const auto& m) { onPose(*m, false); }));
+  subs_.push_back(nh_.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      "pose_predicted", 10, [this](const auto& m) { onPose(*m, true); }));
+  diagnostics_.setHardwareID("nav_fuzzy");
+  diagnostics_.add("controller", this, &ControllerRos::diagnose);
+  timer_ = nh_.createTimer(ros::Duration(1.0 / options_.control_rate_hz), &ControllerRos::onTimer, this);
+  diagnostics_timer_ =
+      nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+}
+
+void ControllerRos::onPlan(const nav_msgs::Path& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!msg.poses.empty() && msg.header.frame_id != options_.map_frame) {
+    ++rejected_inputs_;
+    ROS_ERROR("%s_BAD_PLAN: plan in frame '%s', expected '%s'; stopping", kTag,
+              msg.header.frame_id.c_str(), options_.map_frame.c_str());
+    controller_->setPath({});
+    return;
+  }
+  auto points = toPoints(msg);
+  for (const auto& p : points) {
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+      ++rejected_inputs_;
+      ROS_ERROR("%s_BAD_PLAN: plan with a non-finite point; stopping", kTag);
+      points.clear();
+      break;
+    }
+  }
+  controller_->setPath(points);
+  plan_stamp_ = ros::Time::now();
+  state_ = points.empty() ? "no plan: stopped" : "following a plan";
+}
+
+void ControllerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg, bool predicted) {
+  const Pose2 pose = toPose2(msg.pose.pose);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (msg.header.frame_id != options_.map_frame || !std::isfinite(pose.x_m) ||
+      !std::isfinite(pose.y_m) || !std::isfinite(pose.yaw_rad)) {
+    ++rejected_inputs_;
+    ROS_WARN_THROTTLE(5.0, "%s_BAD_POSE: pose in frame '%s' or not finite; ignored", kTag,
+                      msg.header.frame_id.c_str());
+    return;
+  }
+  const ros::Time stamp = msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp;
+  if (predicted) {
+    predicted_ = pose;
+    predicted_stamp_ = stamp;
+  } else {
+    pose_ = pose;
+    pose_stamp_ = stamp;
+  }
+}
+
+void ControllerRos::onTimer(const ros::TimerEvent&) {
+  const ros::Time now = ros::Time::now();
+  Command command;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double dt = last_step_.isZero() ? 1.0 / options_.control_rate_hz : (now - last_step_).toSec();
+    last_step_ = now;
+    const bool pose_fresh = pose_ && (now - pose_stamp_).toSec() <= options_.pose_timeout_s;
+    const bool plan_fresh = options_.plan_timeout_s <= 0.0 ||
+                            (!plan_stamp_.isZero() && (now - plan_stamp_).toSec() <= options_.plan_timeout_s);
+    if (!controller_->hasPath()) {
+      command = controller_->stop();
+    } else if (!pose_fresh || !plan_fresh) {
+      command = controller_->stop();
+      ++stale_stops_;
+      state_ = !pose_fresh ? "pose stale: stopped" : "plan stale: stopped";
+      ROS_WARN_THROTTLE(2.0, "%s_STALE: %s", kTag, state_.c_str());
+    } else {
+      // The paper's (k+1) estimate when it is fresh, else the filtered pose.
+      const bool use_predicted =
+          predicted_ && (now - predicted_stamp_).toSec() <= options_.predicted_pose_timeout_s;
+      command = controller_->step(use_predicted ? *predicted_ : *pose_, dt);
+      state_ = command.goal_reached ? "goal reached" : "following a plan";
+    }
+    last_command_ = command;
+  }
+  publish(command, now);
+}
+
+void ControllerRos::publish(const Command& command, const ros::Time& stamp) {
+  nav_stack_msgs::WheelSpeeds wheels;
+  wheels.header.stamp = stamp;
+  wheels.header.frame_id = options_.base_frame;
+  wheels.left = command.left_mps;
+  wheels.right = command.right_mps;
+  wheel_pub_.publish(wheels);
+  twist_pub_.publish(toTwist(command.left_mps, command.right_mps, options_.wheel_base_m));
+}
+
+void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool stale = state_.find("stale") != std::string::npos;
+  status.summary(stale ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK,
+                 state_);
+  status.add("theta_e_deg", last_command_.theta_e_deg);
+  status.add("d_g_m", last_command_.d_g_m);
+  status.add("cross_track_m", last_command_.cross_track_m);
+  status.add("left_mps", last_command_.left_mps);
+  status.add("right_mps", last_command_.right_mps);
+  status.add("stale_stops", stale_stops_);
+  status.add("rejected_inputs", rejected_inputs_);
+}
+
+}  // namespace nav_fuzzy

@@ -1,0 +1,166 @@
+#include "nav_fuzzy/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+namespace nav_fuzzy {
+namespace {
+
+using Eigen::Vector2d;
+
+constexpr double kWheelBase = 0.40;
+
+class ControllerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    engine_ = new FuzzyEngine(std::string(NAV_FUZZY_FLL_DIR) + "/paper_controller.fll");
+    table_ = new LookupTable(LookupTable::compile(*engine_, 40));
+  }
+  static void TearDownTestSuite() {
+    delete table_;
+    delete engine_;
+  }
+  static FuzzyEngine* engine_;
+  static LookupTable* table_;
+};
+FuzzyEngine* ControllerTest::engine_ = nullptr;
+LookupTable* ControllerTest::table_ = nullptr;
+
+std::vector<Vector2d> sampled(const std::vector<Vector2d>& corners, double step) {
+  std::vector<Vector2d> out{corners.front()};
+  for (size_t i = 1; i < corners.size(); ++i) {
+    const Vector2d d = corners[i] - corners[i - 1];
+    const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / step)));
+    for (int k = 1; k <= n; ++k) out.push_back(corners[i - 1] + d * k / n);
+  }
+  return out;
+}
+
+/// Line, left quarter arc of radius 0.53 m, line: like a tangent-planner path.
+std::vector<Vector2d> lineArcLine() {
+  std::vector<Vector2d> pts;
+  for (int i = 0; i <= 100; ++i) pts.emplace_back(0.01 * i * 1.0, 0.0);
+  const Vector2d c(1.0, 0.53);
+  for (int i = 1; i <= 83; ++i) {
+    const double a = -M_PI / 2 + (M_PI / 2) * i / 83.0;
+    pts.push_back(c + 0.53 * Vector2d(std::cos(a), std::sin(a)));
+  }
+  for (int i = 1; i <= 100; ++i) pts.emplace_back(1.53, 0.53 + 0.01 * i);
+  return pts;
+}
+
+struct DriveResult {
+  bool reached = false;
+  double time_s = 0.0;
+  double final_error_m = 0.0;
+  double max_cross_track_m = 0.0;
+  double min_speed_mps = 1e9;  ///< after the first second, until 0.25 m before the goal
+  double max_wheel_mps = 0.0;
+  double max_wheel_step_mps = 0.0;
+};
+
+/// Drives a unicycle (exact integration of the wheel speeds) with the controller at 50 Hz.
+DriveResult drive(Controller& controller, const std::vector<Vector2d>& path, Pose2 pose, double limit_s) {
+  controller.setPath(path);
+  DriveResult run;
+  const double dt = 0.02;
+  double left = 0, right = 0;
+  for (double t = 0; t < limit_s; t += dt) {
+    const Command c = controller.step(pose, dt);
+    run.max_wheel_step_mps = std::max({run.max_wheel_step_mps, std::abs(c.left_mps - left),
+                                       std::abs(c.right_mps - right)});
+    left = c.left_mps;
+    right = c.right_mps;
+    run.max_wheel_mps = std::max({run.max_wheel_mps, std::abs(left), std::abs(right)});
+    if (c.goal_reached && c.left_mps == 0.0 && c.right_mps == 0.0) {
+      run.reached = true;
+      run.time_s = t;
+      break;
+    }
+    if (t > 1.0 && c.d_g_m > 0.25 && !c.goal_reached) {
+      run.min_speed_mps = std::min(run.min_speed_mps, 0.5 * (left + right));
+      run.max_cross_track_m = std::max(run.max_cross_track_m, c.cross_track_m);
+    }
+    const double v = 0.5 * (left + right), w = (right - left) / kWheelBase;
+    const double yaw_mid = pose.yaw_rad + 0.5 * w * dt;
+    pose.x_m += v * dt * std::cos(yaw_mid);
+    pose.y_m += v * dt * std::sin(yaw_mid);
+    pose.yaw_rad += w * dt;
+  }
+  run.final_error_m = (Vector2d(pose.x_m, pose.y_m) - path.back()).norm();
+  return run;
+}
+
+TEST(HeadingError, PaperSignIsTheOppositeOfRep103) {
+  // Target 10 deg to the left of the heading (ROS error +10 deg) is -10 in the paper.
+  EXPECT_NEAR(paperHeadingError(10.0 * M_PI / 180.0), -10.0, 1e-12);
+  EXPECT_NEAR(paperHeadingError(-0.5), 0.5 * 180.0 / M_PI, 1e-12);
+  // Wrapped to (-180, 180].
+  EXPECT_NEAR(paperHeadingError(2 * M_PI - 0.1), 0.1 * 180.0 / M_PI, 1e-9);
+}
+
+TEST_F(ControllerTest, FollowsLineArcLineAndStopsAtTheGoal) {
+  Controller controller(*table_, ControllerOptions{});
+  const auto path = lineArcLine();
+  const DriveResult run = drive(controller, path, Pose2{0.0, 0.0, 0.0}, 30.0);
+  std::cout << "time " << run.time_s << " s, final error " << run.final_error_m
+            << " m, max cross-track " << run.max_cross_track_m << " m, min speed "
+            << run.min_speed_mps << " m/s" << std::endl;
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.01);
+  // On an arc of 0.53 m (Fig. 9's collision circle 0.50 m plus the planner's 0.03 m
+  // margin) the robot cuts inside by less than that margin.
+  EXPECT_LE(run.max_cross_track_m, 0.025);
+  EXPECT_GT(run.min_speed_mps, 0.1);           // never stops on the way
+  EXPECT_LE(run.max_wheel_mps, 0.5 + 1e-12);   // scaled to the maximum wheel speed
+  EXPECT_LE(run.max_wheel_step_mps, 1.0 * 0.02 + 1e-12);  // acceleration limit
+}
+
+TEST_F(ControllerTest, DoesNotStopAtASharpCorner) {
+  // The paper's method gives sharp corners (R -> c1 -> G); the FLC must round them.
+  Controller controller(*table_, ControllerOptions{});
+  const auto path = sampled({{0, 0}, {1.5, 0}, {2.2, 1.2}}, 0.02);
+  const DriveResult run = drive(controller, path, Pose2{0.0, 0.0, 0.0}, 30.0);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  EXPECT_GT(run.min_speed_mps, 0.1);
+}
+
+TEST_F(ControllerTest, TurnsTowardsAGoalBehind) {
+  Controller controller(*table_, ControllerOptions{});
+  const auto path = sampled({{0, 0}, {-1.0, 0.0}}, 0.02);
+  const DriveResult run = drive(controller, path, Pose2{0.0, 0.0, 0.0}, 30.0);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+}
+
+TEST_F(ControllerTest, StopsOnBadInputAndWithoutAPath) {
+  Controller controller(*table_, ControllerOptions{});
+  Command c = controller.step(Pose2{0, 0, 0}, 0.02);
+  EXPECT_FALSE(c.active);
+  EXPECT_EQ(c.left_mps, 0.0);
+  controller.setPath(sampled({{0, 0}, {2, 0}}, 0.02));
+  for (int i = 0; i < 20; ++i) c = controller.step(Pose2{0.01 * i, 0, 0}, 0.02);
+  EXPECT_GT(c.left_mps, 0.0);
+  c = controller.step(Pose2{std::nan(""), 0, 0}, 0.02);
+  EXPECT_EQ(c.left_mps, 0.0);
+  EXPECT_EQ(c.right_mps, 0.0);
+  c = controller.step(Pose2{0.2, 0, 0}, 0.0);  // no time passed: no guess
+  EXPECT_EQ(c.left_mps, 0.0);
+  controller.setPath({});
+  EXPECT_FALSE(controller.step(Pose2{0.2, 0, 0}, 0.02).active);
+}
+
+TEST_F(ControllerTest, OptionsAreValidated) {
+  ControllerOptions o;
+  o.max_wheel_speed_mps = 0.0;
+  EXPECT_THROW(Controller(*table_, o), ConfigError);
+  o = ControllerOptions{};
+  o.stop_distance_m = 0.05;  // larger than the goal tolerance
+  EXPECT_THROW(Controller(*table_, o), ConfigError);
+}
+
+}  // namespace
+}  // namespace nav_fuzzy
