@@ -1,0 +1,161 @@
+// The localizer: the EKF driven in time order by wheel odometry and NAV200 data, with
+// data association, gating, initialisation and recovery by triangulation.
+//
+// Time: every input carries its own stamp (s). Wheel samples advance the filter; a
+// measurement older than the filter (a NAV200 scan arrives after its revolution ended,
+// each reflector seen at its own instant within it) rewinds to the state snapshot before
+// it and replays the logged wheel samples and measurements from there, so that every
+// observation is applied at the instant it was taken. Measurements newer than the last
+// wheel sample wait for odometry to reach them. Older than the history: rejected (stale).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <deque>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "nav_kalman/ekf.h"
+
+namespace nav_kalman {
+
+class ConfigError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct LocalizerOptions {
+  double wheel_radius_m = 0.075;
+  double wheel_base_m = 0.40;
+  Mount mount;                                   ///< nav200_link in base_link
+  std::map<int, Eigen::Vector2d> reflectors;     ///< id -> map position (m)
+  double range_sigma_fraction = 0.03 / 1.7320508;  ///< sigma of range / range (+-3 % uniform)
+  double range_sigma_min_m = 0.002;
+  double bearing_sigma_rad = 0.1 * 3.14159265358979 / 180.0;
+  NoiseModel noise;
+  double gate_chi2 = 13.8;              ///< per observation (2 dof, 99.9 %)
+  double association_gate_chi2 = 9.21;  ///< for unlabelled reflectors (2 dof, 99 %)
+  double pose_gate_chi2 = 16.3;         ///< NAV200 pose (3 dof, 99.9 %)
+  int recovery_scans = 3;               ///< consecutive failing scans before triangulating
+  double triangulation_max_rms = 4.0;   ///< accept a triangulation whose normalized RMS is below
+  double recovery_association_m = 0.75; ///< unlabelled reflectors, recovery: nearest within this
+  double history_s = 2.0;               ///< how far back a late measurement may reach
+  double reset_sigma_xy_m = 0.05;       ///< covariance after a (re)initialisation
+  double reset_sigma_theta_rad = 0.035;
+  /// Throws ConfigError naming the field.
+  void validate() const;
+};
+
+/// Wheel joint positions (cumulative, rad) and velocities (rad/s) at one instant.
+struct WheelSample {
+  double t_s = 0.0;
+  double left_rad = 0.0, right_rad = 0.0;
+  double left_radps = 0.0, right_radps = 0.0;
+};
+
+/// One revolution of the head; reflector i was seen at stamp + scan_time * bearing / (2 pi).
+struct ReflectorScan {
+  double stamp_s = 0.0;
+  double scan_time_s = 0.0;
+  std::vector<double> range_m, bearing_rad;
+  std::vector<int> id;  ///< -1: unknown, associated against the map
+};
+
+/// The NAV200's own pose (positioning mode): nav200_link in map, with covariance.
+struct SensorPose {
+  double t_s = 0.0;
+  Eigen::Vector3d pose = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+};
+
+struct LocalizerStats {
+  long wheel_samples = 0;
+  long scans = 0;
+  long observations = 0;       ///< reflector observations applied at least once
+  long accepted = 0;           ///< ... and accepted when last applied
+  long rejected_gate = 0;      ///< innovation outside the chi-square gate
+  long unknown_id = 0;         ///< labelled with an id not in the map
+  long unassociated = 0;       ///< unlabelled, no map reflector within the gate
+  long ambiguous = 0;          ///< unlabelled, several map reflectors within the gate
+  long poses_accepted = 0, poses_rejected = 0;
+  long stale = 0;              ///< older than the history
+  long out_of_order = 0;       ///< wheel samples going back in time
+  long invalid = 0;            ///< NaN/Inf or malformed input
+  long recoveries = 0;         ///< re-initialisations by triangulation
+  double last_innovation_range_m = 0.0, last_innovation_bearing_rad = 0.0;
+  std::string last_problem;    ///< tagged text of the last rejected input
+};
+
+class Localizer {
+ public:
+  explicit Localizer(LocalizerOptions options);
+
+  /// Sets the pose (base_link in map: x, y, yaw) at time t_s, e.g. rviz "2D Pose Estimate".
+  void setPose(double t_s, const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance);
+
+  /// Advances the filter to the sample's time. Returns false for a rejected sample.
+  bool addWheels(const WheelSample& sample);
+  /// Logs the scan's observations at their own instants (and replays if they are late).
+  void addScan(const ReflectorScan& scan);
+  void addSensorPose(const SensorPose& pose);
+
+  bool initialized() const { return initialized_; }
+  double time() const { return time_; }   ///< time of the current estimate
+  const Ekf& ekf() const { return ekf_; }
+  Vector5 predictAhead(double dt_s) const { return ekf_.predictAhead(dt_s); }
+  const LocalizerStats& stats() const { return stats_; }
+  const LocalizerOptions& options() const { return options_; }
+
+ private:
+  struct Event {
+    enum class Kind { kReflector, kSensorPose, kReset };
+    double t = 0.0;
+    Kind kind = Kind::kReflector;
+    long scan = -1;
+    double range = 0.0, bearing = 0.0;
+    int id = -1;
+    bool seen = false;  ///< applied at least once (for the statistics)
+    Eigen::Vector3d pose = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+  };
+  struct Snapshot {
+    double t;
+    Vector5 x;
+    Matrix5 P;
+    bool initialized;
+  };
+  struct ScanOutcome {
+    int accepted = 0, failed = 0;
+    double first_t = 0.0, last_t = 0.0;
+  };
+
+  void insertEvent(const Event& e);
+  void replayFrom(double t);
+  void process(double until_t);
+  void predictTo(double t);
+  void applyEvent(Event& e);
+  void applyReflector(Event& e);
+  std::optional<int> associate(const Event& e);
+  void checkRecovery();
+  bool wheelsAt(double t, double* left, double* right, double* vl, double* vr) const;
+  void trim();
+  void problem(long* counter, const std::string& text);
+
+  LocalizerOptions options_;
+  Ekf ekf_;
+  bool initialized_ = false;
+  double time_ = 0.0;
+  std::deque<WheelSample> wheels_;
+  std::deque<Snapshot> snapshots_;  ///< state after each wheel sample
+  std::vector<Event> events_;       ///< sorted by time
+  size_t next_event_ = 0;           ///< first event not yet processed
+  std::map<long, ScanOutcome> scans_;
+  long scan_count_ = 0;
+  long last_checked_scan_ = -1;
+  LocalizerStats stats_;
+};
+
+}  // namespace nav_kalman

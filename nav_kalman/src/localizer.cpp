@@ -1,0 +1,449 @@
+#include "nav_kalman/localizer.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "nav_kalman/triangulation.h"
+
+namespace nav_kalman {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool finite(double v) { return std::isfinite(v); }
+
+/// Pose b expressed in frame a (both x, y, yaw in the same frame).
+Eigen::Vector3d between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double c = std::cos(a(2)), s = std::sin(a(2));
+  const Eigen::Vector2d d = b.head<2>() - a.head<2>();
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y(), wrapPi(b(2) - a(2))};
+}
+
+}  // namespace
+
+void LocalizerOptions::validate() const {
+  auto check = [](bool ok, const std::string& what) {
+    if (!ok) throw ConfigError("localizer option " + what);
+  };
+  check(finite(wheel_radius_m) && wheel_radius_m > 0.0, "wheel_radius_m must be > 0");
+  check(finite(wheel_base_m) && wheel_base_m > 0.0, "wheel_base_m must be > 0");
+  check(finite(mount.x_m) && finite(mount.y_m) && finite(mount.yaw_rad), "mount must be finite");
+  check(finite(range_sigma_fraction) && range_sigma_fraction > 0.0, "range_sigma_fraction must be > 0");
+  check(finite(range_sigma_min_m) && range_sigma_min_m > 0.0, "range_sigma_min_m must be > 0");
+  check(finite(bearing_sigma_rad) && bearing_sigma_rad > 0.0, "bearing_sigma_rad must be > 0");
+  check(gate_chi2 > 0.0 && association_gate_chi2 > 0.0 && pose_gate_chi2 > 0.0, "gates must be > 0");
+  check(recovery_scans >= 1, "recovery_scans must be >= 1");
+  check(triangulation_max_rms > 0.0, "triangulation_max_rms must be > 0");
+  check(recovery_association_m > 0.0, "recovery_association_m must be > 0");
+  check(finite(history_s) && history_s >= 0.2, "history_s must be >= 0.2");
+  check(reset_sigma_xy_m > 0.0 && reset_sigma_theta_rad > 0.0, "reset sigmas must be > 0");
+  for (const auto& [id, p] : reflectors) {
+    check(id >= 0 && p.allFinite(), "reflector " + std::to_string(id) + " needs id >= 0 and a finite position");
+  }
+}
+
+Localizer::Localizer(LocalizerOptions options) : options_(std::move(options)) { options_.validate(); }
+
+void Localizer::problem(long* counter, const std::string& text) {
+  ++*counter;
+  stats_.last_problem = text;
+}
+
+void Localizer::setPose(double t_s, const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance) {
+  if (!finite(t_s) || !pose.allFinite() || !covariance.allFinite()) {
+    problem(&stats_.invalid, "KALMAN_BAD_POSE: initial pose is not finite");
+    return;
+  }
+  Event e;
+  e.kind = Event::Kind::kReset;
+  e.t = wheels_.empty() ? t_s : std::clamp(t_s, wheels_.front().t_s, std::max(wheels_.back().t_s, t_s));
+  e.pose = pose;
+  e.covariance = covariance;
+  insertEvent(e);
+  if (!wheels_.empty() && e.t <= time_) replayFrom(e.t);
+}
+
+bool Localizer::addWheels(const WheelSample& s) {
+  if (!finite(s.t_s) || !finite(s.left_rad) || !finite(s.right_rad) || !finite(s.left_radps) ||
+      !finite(s.right_radps)) {
+    problem(&stats_.invalid, "KALMAN_BAD_ODOM: wheel sample is not finite");
+    return false;
+  }
+  if (!wheels_.empty() && s.t_s <= wheels_.back().t_s) {
+    problem(&stats_.out_of_order, "KALMAN_OLD_ODOM: wheel sample not newer than the last one");
+    return false;
+  }
+  wheels_.push_back(s);
+  ++stats_.wheel_samples;
+  if (wheels_.size() == 1) time_ = s.t_s;
+  process(s.t_s);
+  trim();
+  return true;
+}
+
+void Localizer::addScan(const ReflectorScan& scan) {
+  const size_t n = scan.range_m.size();
+  if (n != scan.bearing_rad.size() || n != scan.id.size() || !finite(scan.stamp_s) ||
+      !finite(scan.scan_time_s) || scan.scan_time_s < 0.0) {
+    problem(&stats_.invalid, "KALMAN_BAD_SCAN: range, bearing and id differ in length, or bad stamp");
+    return;
+  }
+  const long number = scan_count_++;
+  ++stats_.scans;
+  std::vector<Event> batch;
+  for (size_t i = 0; i < n; ++i) {
+    const double r = scan.range_m[i], b = scan.bearing_rad[i];
+    if (!finite(r) || !finite(b) || r <= 0.0) {
+      problem(&stats_.invalid, "KALMAN_BAD_SCAN: reflector with a non-finite or non-positive range");
+      continue;
+    }
+    Event e;
+    e.kind = Event::Kind::kReflector;
+    e.scan = number;
+    // (1) Each reflector at the instant the head passed it.
+    double frac = std::fmod(b, 2.0 * kPi);
+    if (frac < 0.0) frac += 2.0 * kPi;
+    e.t = scan.stamp_s + scan.scan_time_s * frac / (2.0 * kPi);
+    e.range = r;
+    e.bearing = b;
+    e.id = scan.id[i];
+    batch.push_back(e);
+  }
+  if (batch.empty()) return;
+  std::sort(batch.begin(), batch.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
+  if (!wheels_.empty() && batch.front().t <= snapshots_.front().t) {
+    problem(&stats_.stale, "KALMAN_STALE: reflector scan older than the history");
+    return;
+  }
+  ScanOutcome& outcome = scans_[number];
+  outcome.first_t = batch.front().t;
+  outcome.last_t = batch.back().t;
+  for (const auto& e : batch) insertEvent(e);
+  if (!wheels_.empty() && batch.front().t <= time_) {
+    replayFrom(batch.front().t);
+  }
+}
+
+void Localizer::addSensorPose(const SensorPose& p) {
+  if (!finite(p.t_s) || !p.pose.allFinite() || !p.covariance.allFinite()) {
+    problem(&stats_.invalid, "KALMAN_BAD_NAV200_POSE: not finite");
+    return;
+  }
+  if (!wheels_.empty() && p.t_s <= snapshots_.front().t) {
+    problem(&stats_.stale, "KALMAN_STALE: NAV200 pose older than the history");
+    return;
+  }
+  Event e;
+  e.kind = Event::Kind::kSensorPose;
+  e.t = p.t_s;
+  e.pose = p.pose;
+  e.covariance = p.covariance;
+  insertEvent(e);
+  if (!wheels_.empty() && e.t <= time_) replayFrom(e.t);
+}
+
+void Localizer::insertEvent(const Event& e) {
+  const auto pos = std::upper_bound(events_.begin(), events_.end(), e.t,
+                                    [](double t, const Event& x) { return t < x.t; });
+  const size_t index = static_cast<size_t>(pos - events_.begin());
+  events_.insert(pos, e);
+  if (index < next_event_) ++next_event_;  // only happens before a replay
+}
+
+void Localizer::replayFrom(double t) {
+  // (2) Rewind to the last snapshot strictly before t ...
+  size_t k = snapshots_.size();
+  while (k > 0 && snapshots_[k - 1].t >= t) --k;
+  if (k == 0) k = 1;  // the oldest state we have (addScan rejects older measurements)
+  const Snapshot& s = snapshots_[k - 1];
+  ekf_.reset(s.x, s.P);
+  initialized_ = s.initialized;
+  time_ = s.t;
+  snapshots_.resize(k);
+  next_event_ = static_cast<size_t>(
+      std::upper_bound(events_.begin(), events_.end(), s.t, [](double v, const Event& x) { return v < x.t; }) -
+      events_.begin());
+  for (size_t i = next_event_; i < events_.size(); ++i) {
+    if (events_[i].kind == Event::Kind::kReflector) {
+      auto it = scans_.find(events_[i].scan);
+      if (it != scans_.end()) it->second.accepted = it->second.failed = 0;
+    }
+  }
+  // ... and replay from there up to the newest wheel sample.
+  process(wheels_.back().t_s);
+}
+
+void Localizer::process(double until_t) {
+  while (true) {
+    const bool has_event = next_event_ < events_.size() && events_[next_event_].t <= until_t;
+    const bool has_wheel = snapshots_.size() < wheels_.size();
+    if (has_event && (!has_wheel || events_[next_event_].t <= wheels_[snapshots_.size()].t_s)) {
+      Event& e = events_[next_event_++];
+      predictTo(e.t);
+      applyEvent(e);
+    } else if (has_wheel) {
+      const WheelSample& w = wheels_[snapshots_.size()];
+      predictTo(w.t_s);
+      time_ = w.t_s;
+      snapshots_.push_back(Snapshot{w.t_s, ekf_.state(), ekf_.covariance(), initialized_});
+    } else {
+      break;
+    }
+  }
+  checkRecovery();
+}
+
+bool Localizer::wheelsAt(double t, double* left, double* right, double* vl, double* vr) const {
+  if (wheels_.empty()) return false;
+  const auto it = std::lower_bound(wheels_.begin(), wheels_.end(), t,
+                                   [](const WheelSample& w, double v) { return w.t_s < v; });
+  if (it == wheels_.begin() || it == wheels_.end()) {
+    const WheelSample& w = it == wheels_.end() ? wheels_.back() : wheels_.front();
+    *left = w.left_rad;
+    *right = w.right_rad;
+    *vl = w.left_radps;
+    *vr = w.right_radps;
+    return true;
+  }
+  const WheelSample& b = *it;
+  const WheelSample& a = *(it - 1);
+  const double f = (t - a.t_s) / (b.t_s - a.t_s);
+  *left = a.left_rad + f * (b.left_rad - a.left_rad);
+  *right = a.right_rad + f * (b.right_rad - a.right_rad);
+  *vl = a.left_radps + f * (b.left_radps - a.left_radps);
+  *vr = a.right_radps + f * (b.right_radps - a.right_radps);
+  return true;
+}
+
+void Localizer::predictTo(double t) {
+  if (t <= time_) return;
+  if (initialized_) {
+    double l0, r0, l1, r1, vl, vr, unused_l, unused_r;
+    wheelsAt(time_, &l0, &r0, &unused_l, &unused_r);
+    wheelsAt(t, &l1, &r1, &vl, &vr);
+    const double rw = options_.wheel_radius_m;
+    OdometryIncrement u;
+    u.left_m = rw * (l1 - l0);
+    u.right_m = rw * (r1 - r0);
+    u.dt_s = t - time_;
+    u.v_mps = 0.5 * rw * (vl + vr);
+    u.omega_radps = rw * (vr - vl) / options_.wheel_base_m;
+    ekf_.predict(u, options_.wheel_base_m, options_.noise);
+  }
+  time_ = t;
+}
+
+void Localizer::applyEvent(Event& e) {
+  switch (e.kind) {
+    case Event::Kind::kReset: {
+      double l, r, vl, vr;
+      Vector5 x = Vector5::Zero();
+      x.head<3>() = e.pose;
+      if (wheelsAt(e.t, &l, &r, &vl, &vr)) {
+        x(kV) = 0.5 * options_.wheel_radius_m * (vl + vr);
+        x(kOmega) = options_.wheel_radius_m * (vr - vl) / options_.wheel_base_m;
+      }
+      Matrix5 P = Matrix5::Zero();
+      P.topLeftCorner<3, 3>() = e.covariance;
+      P(kV, kV) = options_.noise.velocity_m2ps2;
+      P(kOmega, kOmega) = options_.noise.omega_rad2ps2;
+      ekf_.reset(x, P);
+      initialized_ = true;
+      break;
+    }
+    case Event::Kind::kSensorPose: {
+      if (!initialized_) {
+        // Initialise from the NAV200's own pose: base_link = nav200_link - mount.
+        const auto& m = options_.mount;
+        const double theta = wrapPi(e.pose(2) - m.yaw_rad);
+        const double c = std::cos(theta), s = std::sin(theta);
+        Event reset = e;
+        reset.kind = Event::Kind::kReset;
+        reset.pose << e.pose(0) - (c * m.x_m - s * m.y_m), e.pose(1) - (s * m.x_m + c * m.y_m), theta;
+        applyEvent(reset);
+        break;
+      }
+      const Correction c = ekf_.correctSensorPose(e.pose, e.covariance, options_.mount, options_.pose_gate_chi2);
+      if (!e.seen) {
+        e.seen = true;
+        if (c.applied) {
+          ++stats_.poses_accepted;
+        } else {
+          problem(&stats_.poses_rejected, "KALMAN_GATE: NAV200 pose outside the gate");
+        }
+      }
+      break;
+    }
+    case Event::Kind::kReflector:
+      applyReflector(e);
+      break;
+  }
+}
+
+std::optional<int> Localizer::associate(const Event& e) {
+  // (3) Nearest neighbour by Mahalanobis distance; two candidates inside the gate: drop.
+  int best = -1, candidates = 0;
+  double best_d2 = options_.association_gate_chi2;
+  const double sr = std::max(options_.range_sigma_fraction * e.range, options_.range_sigma_min_m);
+  for (const auto& [id, position] : options_.reflectors) {
+    Eigen::Vector2d z;
+    Eigen::Matrix2d S;
+    ekf_.predictReflector(position, options_.mount, sr, options_.bearing_sigma_rad, &z, &S);
+    const Eigen::Vector2d nu(e.range - z(0), wrapPi(e.bearing - z(1)));
+    const double d2 = nu.dot(S.ldlt().solve(nu));
+    if (d2 <= options_.association_gate_chi2) {
+      ++candidates;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = id;
+      }
+    }
+  }
+  if (candidates > 1) return -2;
+  if (best < 0) return std::nullopt;
+  return best;
+}
+
+void Localizer::applyReflector(Event& e) {
+  if (!initialized_) return;
+  auto outcome = scans_.find(e.scan);
+  const bool first = !e.seen;
+  e.seen = true;
+  if (first) ++stats_.observations;
+  int id = e.id;
+  if (id < 0) {
+    const auto match = associate(e);
+    if (!match) {
+      if (first) problem(&stats_.unassociated, "KALMAN_ASSOCIATION: no map reflector within the gate");
+      if (outcome != scans_.end()) ++outcome->second.failed;
+      return;
+    }
+    if (*match == -2) {
+      if (first) problem(&stats_.ambiguous, "KALMAN_ASSOCIATION: ambiguous reflector dropped");
+      return;
+    }
+    id = *match;
+  }
+  const auto it = options_.reflectors.find(id);
+  if (it == options_.reflectors.end()) {
+    if (first) problem(&stats_.unknown_id, "KALMAN_UNKNOWN_REFLECTOR: id " + std::to_string(id) + " not in the map");
+    return;
+  }
+  const double sr = std::max(options_.range_sigma_fraction * e.range, options_.range_sigma_min_m);
+  const Correction c = ekf_.correctReflector(it->second, e.range, e.bearing, sr, options_.bearing_sigma_rad,
+                                             options_.mount, options_.gate_chi2);
+  stats_.last_innovation_range_m = c.innovation(0);
+  stats_.last_innovation_bearing_rad = c.innovation(1);
+  if (c.applied) {
+    if (first) ++stats_.accepted;
+    if (outcome != scans_.end()) ++outcome->second.accepted;
+  } else {
+    if (first) problem(&stats_.rejected_gate, "KALMAN_GATE: reflector observation outside the gate");
+    if (outcome != scans_.end()) ++outcome->second.failed;
+  }
+}
+
+void Localizer::checkRecovery() {
+  // (4) Scans whose every observation has been processed, in order: a run of
+  //     recovery_scans failing ones (most observations rejected), or no pose at all,
+  //     re-initialises by triangulation from the newest, so that a large disturbance
+  //     can never lock the filter out.
+  int streak = 0;
+  long candidate = -1;
+  for (auto& [number, outcome] : scans_) {
+    if (outcome.last_t > time_) break;
+    const bool failing = outcome.failed >= 2 && outcome.failed > outcome.accepted;
+    streak = failing ? streak + 1 : 0;
+    if (number > last_checked_scan_ && (!initialized_ || streak >= options_.recovery_scans)) candidate = number;
+  }
+  if (candidate < 0) return;
+  last_checked_scan_ = candidate;
+  const ScanOutcome outcome = scans_[candidate];
+
+  // (5) The scan's observations, each moved by odometry to the scan's last instant t_r.
+  const double t_r = outcome.last_t;
+  std::vector<MatchedObservation> matched;
+  const auto& m = options_.mount;
+  auto odomPose = [&](double t) {
+    double l, r, vl, vr;
+    wheelsAt(t, &l, &r, &vl, &vr);
+    return Eigen::Vector2d(l, r);
+  };
+  const Eigen::Vector2d wheels_r = odomPose(t_r);
+  const Vector5 current = ekf_.state();
+  for (const auto& e : events_) {
+    if (e.kind != Event::Kind::kReflector || e.scan != candidate) continue;
+    // Base pose at t_i relative to t_r from the wheels (one midpoint step, backwards).
+    const Eigen::Vector2d d = options_.wheel_radius_m * (odomPose(e.t) - wheels_r);
+    const double ds = 0.5 * (d(0) + d(1)), dth = (d(1) - d(0)) / options_.wheel_base_m;
+    const Eigen::Vector3d rel(ds * std::cos(0.5 * dth), ds * std::sin(0.5 * dth), dth);
+    // The reflector in base_link at t_r, then as range/bearing from the sensor at t_r.
+    const double a = m.yaw_rad + e.bearing;
+    const Eigen::Vector2d in_base_i(m.x_m + e.range * std::cos(a), m.y_m + e.range * std::sin(a));
+    const double c = std::cos(rel(2)), s = std::sin(rel(2));
+    const Eigen::Vector2d in_base_r = rel.head<2>() + Eigen::Vector2d(c * in_base_i.x() - s * in_base_i.y(),
+                                                                     s * in_base_i.x() + c * in_base_i.y());
+    const Eigen::Vector3d in_sensor = between(Eigen::Vector3d(m.x_m, m.y_m, m.yaw_rad),
+                                              Eigen::Vector3d(in_base_r.x(), in_base_r.y(), 0.0));
+    MatchedObservation o;
+    o.range_m = in_sensor.head<2>().norm();
+    o.bearing_rad = std::atan2(in_sensor.y(), in_sensor.x());
+    int id = e.id;
+    if (id < 0 && initialized_) {
+      // Unlabelled: the map reflector nearest to where the current estimate puts it.
+      const double ct = std::cos(current(kTheta)), st = std::sin(current(kTheta));
+      const Eigen::Vector2d world(current(kX) + ct * in_base_r.x() - st * in_base_r.y(),
+                                  current(kY) + st * in_base_r.x() + ct * in_base_r.y());
+      double best = options_.recovery_association_m;
+      for (const auto& [rid, p] : options_.reflectors) {
+        if ((p - world).norm() < best) {
+          best = (p - world).norm();
+          id = rid;
+        }
+      }
+    }
+    const auto it = options_.reflectors.find(id);
+    if (it == options_.reflectors.end()) continue;
+    o.reflector = it->second;
+    matched.push_back(o);
+  }
+  const auto result = triangulate(matched, m, options_.range_sigma_fraction, options_.range_sigma_min_m,
+                                  options_.bearing_sigma_rad);
+  if (!result || result->rms_normalized > options_.triangulation_max_rms) return;
+  Event reset;
+  reset.kind = Event::Kind::kReset;
+  reset.t = t_r;
+  reset.pose = result->pose;
+  reset.covariance = Eigen::Vector3d(options_.reset_sigma_xy_m * options_.reset_sigma_xy_m,
+                                     options_.reset_sigma_xy_m * options_.reset_sigma_xy_m,
+                                     options_.reset_sigma_theta_rad * options_.reset_sigma_theta_rad)
+                         .asDiagonal();
+  if (initialized_) {
+    std::ostringstream text;
+    text << "KALMAN_RECOVERY: re-initialised by triangulation from " << matched.size() << " reflectors";
+    problem(&stats_.recoveries, text.str());
+  }
+  insertEvent(reset);
+  replayFrom(t_r);
+}
+
+void Localizer::trim() {
+  const double horizon = time_ - options_.history_s;
+  while (snapshots_.size() > 2 && snapshots_[1].t < horizon) {
+    snapshots_.pop_front();
+    wheels_.pop_front();
+  }
+  const double oldest = snapshots_.front().t;
+  size_t drop = 0;
+  while (drop < events_.size() && drop < next_event_ && events_[drop].t < oldest) ++drop;
+  if (drop > 0) {
+    events_.erase(events_.begin(), events_.begin() + static_cast<long>(drop));
+    next_event_ -= drop;
+  }
+  while (!scans_.empty() && scans_.begin()->second.last_t < oldest) scans_.erase(scans_.begin());
+}
+
+}  // namespace nav_kalman

@@ -1,0 +1,175 @@
+#include "nav_kalman/localizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "small_sim.h"
+
+namespace nav_kalman {
+namespace {
+
+using testing::SmallSim;
+
+LocalizerOptions optionsFor(const SmallSim& sim) {
+  LocalizerOptions o;
+  o.wheel_radius_m = sim.wheel_radius;
+  o.wheel_base_m = sim.wheel_base;
+  o.mount = sim.mount;
+  o.reflectors = sim.reflectors;
+  return o;
+}
+
+struct Errors {
+  double rms_m = 0.0, max_m = 0.0, heading_rms_deg = 0.0;
+  int samples = 0;
+};
+
+/// Runs `seconds` of scans; each scan is handed over `delay_scans` revolutions after it
+/// ended (0: as soon as the revolution ends). Errors count after `settle_s`.
+Errors run(SmallSim& sim, Localizer& loc, double seconds, double settle_s, int delay_scans = 0,
+           const std::function<void(SmallSim&)>& at_each_scan = {}) {
+  Errors e;
+  double sum2 = 0.0, head2 = 0.0;
+  if (sim.t == 0.0) EXPECT_TRUE(loc.addWheels(sim.wheels()));  // odometry from the start
+  std::vector<ReflectorScan> queue;
+  const double end = sim.t + seconds;
+  while (sim.t < end) {
+    if (at_each_scan) at_each_scan(sim);
+    std::vector<SmallSim::Tick> ticks;
+    queue.push_back(sim.scan(&ticks));
+    for (const auto& tick : ticks) {
+      EXPECT_TRUE(loc.addWheels(tick.wheels));
+      if (loc.initialized() && tick.wheels.t_s > settle_s) {
+        const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
+        const double h = wrapPi(loc.ekf().state()(kTheta) - tick.truth.z()) * 180.0 / M_PI;
+        sum2 += d * d;
+        head2 += h * h;
+        e.max_m = std::max(e.max_m, d);
+        ++e.samples;
+      }
+    }
+    if (static_cast<int>(queue.size()) > delay_scans) {
+      loc.addScan(queue.front());
+      queue.erase(queue.begin());
+    }
+  }
+  if (e.samples > 0) {
+    e.rms_m = std::sqrt(sum2 / e.samples);
+    e.heading_rms_deg = std::sqrt(head2 / e.samples);
+  }
+  return e;
+}
+
+TEST(Localizer, InitialisesByTriangulationAndTracks) {
+  SmallSim sim;
+  Localizer loc(optionsFor(sim));
+  const Errors e = run(sim, loc, 30.0, 2.0);
+  std::cout << "rms " << e.rms_m * 1000 << " mm, max " << e.max_m * 1000 << " mm, heading rms "
+            << e.heading_rms_deg << " deg" << std::endl;
+  ASSERT_TRUE(loc.initialized());
+  ASSERT_GT(e.samples, 2000);
+  EXPECT_LT(e.rms_m, 0.005);
+  EXPECT_LT(e.max_m, 0.015);
+  EXPECT_LT(e.heading_rms_deg, 0.3);
+  EXPECT_EQ(loc.stats().recoveries, 0);
+  EXPECT_GT(loc.stats().accepted, 0.95 * loc.stats().observations);
+}
+
+TEST(Localizer, AssociatesUnlabelledReflectors) {
+  SmallSim sim;
+  sim.labelled = false;
+  Localizer loc(optionsFor(sim));
+  // Unlabelled reflectors need a first pose: rviz's 2D Pose Estimate, 10 cm off.
+  loc.setPose(0.0, sim.pose + Eigen::Vector3d(0.1, -0.05, 0.02), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal());
+  const Errors e = run(sim, loc, 20.0, 2.0);
+  EXPECT_LT(e.rms_m, 0.005);
+  EXPECT_GT(loc.stats().accepted, 0.9 * loc.stats().observations);
+  EXPECT_EQ(loc.stats().unknown_id, 0);
+}
+
+TEST(Localizer, RecoversFromAPoseJumpByTriangulation) {
+  SmallSim sim;
+  Localizer loc(optionsFor(sim));
+  run(sim, loc, 10.0, 2.0);
+  // Wheel slip: the true pose jumps 0.3 m / 10 deg against odometry.
+  sim.pose += Eigen::Vector3d(0.3, 0.0, 10.0 * M_PI / 180.0);
+  const double jump_t = sim.t;
+  double recovered_at = -1.0;
+  std::vector<SmallSim::Tick> ticks;
+  while (sim.t < jump_t + 3.0) {
+    ticks.clear();
+    const auto scan = sim.scan(&ticks);
+    for (const auto& tick : ticks) {
+      loc.addWheels(tick.wheels);
+      const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
+      if (recovered_at < 0 && d < 0.02) recovered_at = tick.wheels.t_s;
+      if (d >= 0.02) recovered_at = -1.0;
+    }
+    loc.addScan(scan);
+  }
+  ASSERT_GT(recovered_at, 0.0) << "never back under 2 cm";
+  std::cout << "back under 2 cm " << recovered_at - jump_t << " s after the jump" << std::endl;
+  EXPECT_LT(recovered_at - jump_t, 1.0);
+  EXPECT_GE(loc.stats().recoveries, 1);
+}
+
+TEST(Localizer, LateScansAreAppliedAtTheirOwnInstants) {
+  SmallSim sim;
+  Localizer loc(optionsFor(sim));
+  // Every scan arrives two revolutions (0.25 s) late: still every observation is used.
+  const Errors e = run(sim, loc, 20.0, 2.0, 2);
+  EXPECT_LT(e.rms_m, 0.006);
+  EXPECT_EQ(loc.stats().stale, 0);
+}
+
+TEST(Localizer, RejectsBadAndStaleInput) {
+  SmallSim sim;
+  Localizer loc(optionsFor(sim));
+  run(sim, loc, 5.0, 2.0);
+  const Vector5 before = loc.ekf().state();
+  const double t = loc.time();
+  WheelSample bad{t + 0.01, std::nan(""), 0.0, 0.0, 0.0};
+  EXPECT_FALSE(loc.addWheels(bad));
+  EXPECT_EQ(loc.stats().invalid, 1);
+  WheelSample old = sim.wheels();
+  old.t_s = t - 1.0;
+  EXPECT_FALSE(loc.addWheels(old));
+  EXPECT_EQ(loc.stats().out_of_order, 1);
+  EXPECT_EQ(loc.ekf().state(), before);
+  // A scan from 3 s ago (history is 2 s): rejected as stale.
+  ReflectorScan stale;
+  stale.stamp_s = t - 3.0;
+  stale.scan_time_s = 0.125;
+  stale.range_m = {2.0};
+  stale.bearing_rad = {1.0};
+  stale.id = {1};
+  loc.addScan(stale);
+  EXPECT_EQ(loc.stats().stale, 1);
+  // Mismatched lengths, an unknown id.
+  ReflectorScan broken = stale;
+  broken.stamp_s = t;
+  broken.id = {};
+  loc.addScan(broken);
+  EXPECT_EQ(loc.stats().invalid, 2);
+  ReflectorScan unknown = stale;
+  unknown.stamp_s = t - 0.05;  // seen 0.03 s ago: applied now, by replay
+  unknown.id = {99};
+  loc.addScan(unknown);
+  EXPECT_EQ(loc.stats().unknown_id, 1);
+  EXPECT_NE(loc.stats().last_problem.find("KALMAN_UNKNOWN_REFLECTOR"), std::string::npos);
+  EXPECT_TRUE(loc.ekf().state().allFinite());
+}
+
+TEST(Localizer, OptionsAreValidated) {
+  LocalizerOptions o;
+  o.wheel_base_m = 0.0;
+  EXPECT_THROW(Localizer{o}, ConfigError);
+  o = LocalizerOptions{};
+  o.reflectors[-3] = Eigen::Vector2d(1, 1);
+  EXPECT_THROW(Localizer{o}, ConfigError);
+}
+
+}  // namespace
+}  // namespace nav_kalman
