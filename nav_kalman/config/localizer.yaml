@@ -1,0 +1,42 @@
+# nav_kalman/LocalizerNodelet parameters. world_file is required (the launch file sets
+# it): the reflector map, robot geometry (wheel radius and base) and the NAV200 mounting
+# and noise come from it. Every other key is optional (defaults shown); an unknown key,
+# a wrong type or a value out of range stops the nodelet at start-up, naming the key.
+
+# Chi-square gate per reflector observation (2 dof; 13.8 = 99.9 %).
+gate_chi2: 13.8
+# Gate for associating an unlabelled reflector (id -1) with the map (2 dof; 9.21 = 99 %).
+association_gate_chi2: 9.21
+# Gate for the NAV200's own pose (3 dof; 16.3 = 99.9 %).
+pose_gate_chi2: 16.3
+# Consecutive scans with most observations rejected before re-initialising by
+# triangulation (1 .. 100); at 8 Hz, 3 scans = 0.375 s.
+recovery_scans: 3
+# Accept a triangulation whose residual RMS, in sigmas, is below this.
+triangulation_max_rms: 4.0
+# Recovery with unlabelled reflectors: nearest map reflector within this (m).
+recovery_association_m: 0.75
+# How far back a late measurement may reach (s, 0.2 .. 30).
+history_s: 2.0
+# Covariance after a (re)initialisation: sigma of x and y (m) and of the heading (rad).
+reset_sigma_xy_m: 0.05
+reset_sigma_theta_rad: 0.035
+# Smallest range sigma (m); otherwise sigma = range * range_noise_pct / 100 / sqrt(3).
+range_sigma_min_m: 0.002
+# Odometry noise: wheel distance variance per metre (m^2/m), position and heading random
+# walk for unmodelled slip (m^2/s, rad^2/s).
+wheel_m2_per_m: 1.0e-6
+slip_xy_m2_per_s: 1.0e-6
+slip_theta_rad2_per_s: 1.0e-6
+map_frame: map
+odom_frame: odom
+left_joint: left_wheel_joint
+right_joint: right_wheel_joint
+# /pose_predicted is the state this far ahead (the paper's k+1; one control step, s).
+prediction_horizon_s: 0.02
+# /nav200/pose: always | fallback (only while no reflector scan came for
+# fallback_after_s) | never. Reflector scans carry the same information, better.
+nav200_pose_mode: fallback
+fallback_after_s: 1.0
+# Broadcast map->odom (REP 105).
+publish_tf: true

@@ -1,0 +1,21 @@
+// nav_kalman/LocalizerNodelet: the EKF localizer in a nodelet manager.
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <memory>
+
+#include "localizer_ros.h"
+
+namespace nav_kalman {
+
+class LocalizerNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    localizer_ = std::make_unique<LocalizerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
+  }
+  std::unique_ptr<LocalizerRos> localizer_;
+};
+
+}  // namespace nav_kalman
+
+PLUGINLIB_EXPORT_CLASS(nav_kalman::LocalizerNodelet, nodelet::Nodelet)

@@ -1,0 +1,47 @@
+// The ROS side of the localizer: subscriptions, /pose, /pose_predicted, the map->odom
+// transform and diagnostics around a LocalizerPipeline. No filter math here.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "pipeline.h"
+
+namespace nav_kalman {
+
+class LocalizerRos {
+ public:
+  /// Reads the parameters (throws naming a bad one), subscribes and advertises.
+  LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+
+ private:
+  void onJointState(const sensor_msgs::JointState& msg);
+  void onOdom(const nav_msgs::Odometry& msg);
+  void publishTransformIfMatched(const ros::Time& stamp);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  ros::NodeHandle nh_;
+  ros::Publisher pose_pub_, predicted_pub_;
+  std::vector<ros::Subscriber> subs_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::Timer diagnostics_timer_;
+  bool publish_tf_ = true;
+
+  // Guarded by mutex_: the pipeline and the stamp-matched buffers (callbacks may run on
+  // several manager threads).
+  std::mutex mutex_;
+  std::unique_ptr<LocalizerPipeline> pipeline_;
+  std::map<ros::Time, Eigen::Vector3d> filtered_by_stamp_;   ///< map->base_link per stamp
+  std::map<ros::Time, geometry_msgs::Pose> odom_by_stamp_;   ///< odom->base_link per stamp
+  ros::Time last_tf_stamp_;
+};
+
+}  // namespace nav_kalman

@@ -1,0 +1,71 @@
+// Messages in, messages out: the localizer as the nodelet and `localize_bag` both run it,
+// so that a bag replay computes exactly what the live node computed.
+#pragma once
+
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_stack_msgs/ReflectorScan.h>
+#include <ros/node_handle.h>
+#include <sensor_msgs/JointState.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nav_kalman/localizer.h"
+
+namespace nav_kalman {
+
+struct PipelineOptions {
+  LocalizerOptions localizer;
+  std::string map_frame = "map";
+  std::string odom_frame = "odom";
+  std::string left_joint = "left_wheel_joint";
+  std::string right_joint = "right_wheel_joint";
+  double prediction_horizon_s = 0.02;  ///< /pose_predicted: the paper's (k+1), one control step
+  /// /nav200/pose: "always" applied, "fallback" only while no reflector scan came for
+  /// fallback_after_s, "never".
+  std::string nav200_pose_mode = "fallback";
+  double fallback_after_s = 1.0;
+};
+
+/// Options for a world file (nav_world): reflectors, robot geometry, NAV200 mount and
+/// noise; everything else at its default. Throws nav_world::WorldError / ConfigError.
+PipelineOptions optionsFromWorld(const std::string& world_file);
+
+/// The same, then every other parameter of the node's private namespace (strict: unknown
+/// or out-of-range keys throw nav_ros_util::ParamError naming them; `also_allowed` are
+/// keys the caller reads itself).
+PipelineOptions loadOptions(const ros::NodeHandle& private_nh, const std::vector<std::string>& also_allowed = {});
+
+class LocalizerPipeline {
+ public:
+  struct Output {
+    geometry_msgs::PoseWithCovarianceStamped pose;       ///< at the wheel sample's stamp
+    geometry_msgs::PoseWithCovarianceStamped predicted;  ///< prediction_horizon_s later
+  };
+
+  explicit LocalizerPipeline(PipelineOptions options);
+
+  /// Odometry advances the filter: the estimate at the message's stamp, once initialised.
+  std::optional<Output> onJointState(const sensor_msgs::JointState& msg);
+  void onScan(const nav_stack_msgs::ReflectorScan& msg);
+  void onNav200Pose(const geometry_msgs::PoseWithCovarianceStamped& msg);
+  /// rviz "2D Pose Estimate": base_link in map.
+  void onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg);
+
+  const Localizer& localizer() const { return localizer_; }
+  const PipelineOptions& options() const { return options_; }
+  long rejectedMessages() const { return rejected_; }
+  const std::string& lastProblem() const { return last_problem_; }
+
+ private:
+  void reject(const std::string& text);
+
+  PipelineOptions options_;
+  Localizer localizer_;
+  double last_scan_s_ = -1e9;
+  long rejected_ = 0;
+  std::string last_problem_;
+};
+
+}  // namespace nav_kalman
