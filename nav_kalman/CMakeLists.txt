@@ -44,7 +44,7 @@ add_executable(${PROJECT_NAME}_localize_bag src/ros/localize_bag_main.cpp)
 set_target_properties(${PROJECT_NAME}_localize_bag PROPERTIES OUTPUT_NAME localize_bag)
 target_link_libraries(${PROJECT_NAME}_localize_bag ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_localize_bag
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_localize_bag ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
