@@ -1,18 +1,65 @@
 cmake_minimum_required(VERSION 3.10)
 project(nav_sim)
 
-find_package(catkin REQUIRED)
-catkin_package()
+set(CATKIN_DEPS
+  geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib rosgraph_msgs roscpp
+  sensor_msgs tf2_ros)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}
+  CATKIN_DEPENDS ${CATKIN_DEPS}
+  DEPENDS EIGEN3 OpenCV
+)
+
+include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+
+# ROS-free core: the simulator, scenario metrics, off-screen images.
+add_library(${PROJECT_NAME}
+  src/metrics.cpp
+  src/render.cpp
+  src/simulator.cpp
+)
+target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
+target_link_libraries(${PROJECT_NAME} ${nav_world_LIBRARIES} ${OpenCV_LIBS})
+
+# ROS side: the simulator nodelet and the scenario monitor.
+add_library(${PROJECT_NAME}_nodelet
+  src/ros/simulator_nodelet.cpp
+  src/ros/simulator_ros.cpp
+)
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
+
+add_executable(scenario_monitor src/ros/scenario_monitor.cpp)
+target_link_libraries(scenario_monitor ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(scenario_monitor ${catkin_EXPORTED_TARGETS})
+
+catkin_install_python(PROGRAMS scripts/run_scenario DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet scenario_monitor
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  find_package(roscpp REQUIRED)
-  find_package(nodelet REQUIRED)
   # Harness: a real master (rostest, own port) and a real nodelet manager.
   add_rostest_gtest(${PROJECT_NAME}_manager_test test/manager.test test/manager_test.cpp)
-  target_include_directories(${PROJECT_NAME}_manager_test PRIVATE
-    ${roscpp_INCLUDE_DIRS} ${nodelet_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_manager_test ${roscpp_LIBRARIES} ${GTEST_LIBRARIES})
+  target_link_libraries(${PROJECT_NAME}_manager_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  foreach(name simulator metrics)
+    catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
+    target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
+    target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE
+      NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds" NAV_SIM_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/artifacts/nav_sim")
+  endforeach()
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/artifacts/nav_sim)
+  # The paper's scenarios end to end through run_scenario (real master, all nodelets).
+  catkin_add_nosetests(test/test_scenarios.py
+    DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 900)
 endif()

@@ -3,19 +3,41 @@
   <name>nav_sim</name>
   <version>0.1.0</version>
   <description>
-    Simulator and whole-stack launch of the nav stack: the nodelet manager that hosts
-    every algorithm nodelet, and (as it lands) the simulated robot and the paper's
-    scenarios.
+    The stack's simulator (differential drive, NAV200, ultrasonic ring, LMS291, the paper's
+    disturbances), the whole-stack launch files, run_scenario with its metrics and images,
+    and the nodelet manager launch that hosts every nodelet.
   </description>
   <maintainer email="nav-stack@example.org">nav stack maintainers</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
 
-  <exec_depend>nodelet</exec_depend>
+  <depend>eigen</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>nav_ros_util</depend>
+  <depend>nav_stack_msgs</depend>
+  <depend>nav_world</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>tf2_ros</depend>
+  <build_depend>libopencv-dev</build_depend>
+  <exec_depend>libopencv-imgcodecs406</exec_depend>
 
-  <test_depend>nodelet</test_depend>
+  <exec_depend>nav_fuzzy</exec_depend>
+  <exec_depend>nav_kalman</exec_depend>
+  <exec_depend>nav_tangent</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
 
-  <test_depend>roscpp</test_depend>
+  <test_depend>rosbag</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelets.xml"/>
+  </export>
 </package>

@@ -19,7 +19,11 @@ goal_tolerance_m: 0.02
 stop_distance_m: 0.002
 # Wheel separation, for /cmd_vel (m, 0.05 .. 5).
 wheel_base_m: 0.40
-# Control rate, in ROS time (sim time in the simulator) (Hz, 1 .. 1000).
+# pose: one control step per /pose message (the odometry rate, 100 Hz in the simulator;
+# the loop then runs as fast as the poses come); timer: at control_rate_hz.
+trigger: pose
+# Timer rate, in ROS time (sim time in the simulator): the control rate with trigger
+# timer, the staleness check with trigger pose (Hz, 1 .. 1000).
 control_rate_hz: 50.0
 # Stop when the newest /pose is older than this (s, 0.01 .. 10).
 pose_timeout_s: 0.5

@@ -90,7 +90,15 @@ PlanResult Planner::plan(const Eigen::Vector2d& start, const std::vector<Eigen::
                      "obstacle " + std::to_string(i) + " needs a finite centre and radius > 0");
     }
   }
-  const auto circles = inflate(obstacles, options_.robot_radius_m + options_.clearance_margin_m);
+  // The same obstacle twice (the map and a sensor both report it) is one obstacle: two
+  // identical circles would each count the other's whole boundary as blocked.
+  std::vector<Circle> unique;
+  for (const auto& o : obstacles) {
+    bool seen = false;
+    for (const auto& u : unique) seen |= (u.center - o.center).norm() < tol && std::abs(u.radius - o.radius) < tol;
+    if (!seen) unique.push_back(o);
+  }
+  const auto circles = inflate(unique, options_.robot_radius_m + options_.clearance_margin_m);
 
   // (2) A start slightly inside a circle (tracking error) goes onto its boundary.
   Eigen::Vector2d from = start;

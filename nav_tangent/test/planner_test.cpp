@@ -180,6 +180,17 @@ TEST(Planner, RejectsBadInputWithAReason) {
   EXPECT_STREQ(toString(PlanStatus::kUnreachable), "TANGENT_UNREACHABLE");
 }
 
+TEST(Planner, DuplicateObstaclesCountOnce) {
+  const Planner planner(options());
+  const std::vector<Circle> once{{{2.0, 0.05}, 0.2}};
+  const std::vector<Circle> twice{{{2.0, 0.05}, 0.2}, {{2.0, 0.05}, 0.2}};
+  const auto a = planner.plan({0, 0}, {{4, 0}}, once);
+  const auto b = planner.plan({0, 0}, {{4, 0}}, twice);
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(b.ok()) << b.message;
+  EXPECT_NEAR(a.path.length(), b.path.length(), 1e-12);
+}
+
 TEST(Planner, StartJustInsideIsMovedOutWithinTolerance) {
   PlannerOptions o = options();
   o.start_inside_tolerance_m = 0.05;

@@ -11,7 +11,13 @@ namespace nav_fuzzy {
 class ControllerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
-    controller_ = std::make_unique<ControllerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
+    // A bad parameter or file ends the load; say why before the manager reports failure.
+    try {
+      controller_ = std::make_unique<ControllerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<ControllerRos> controller_;
 };

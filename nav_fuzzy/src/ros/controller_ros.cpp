@@ -25,6 +25,7 @@ ControllerRosOptions ControllerRos::loadOptions(const ros::NodeHandle& private_n
   o.controller.stop_distance_m = p.number("stop_distance_m", 0.002, 0.0001, 1.0);
   o.wheel_base_m = p.number("wheel_base_m", 0.40, 0.05, 5.0);
   o.control_rate_hz = p.number("control_rate_hz", 50.0, 1.0, 1000.0);
+  o.trigger = p.text("trigger", "pose", {"pose", "timer"});
   o.pose_timeout_s = p.number("pose_timeout_s", 0.5, 0.01, 10.0);
   o.predicted_pose_timeout_s = p.number("predicted_pose_timeout_s", 0.2, 0.0, 10.0);
   o.plan_timeout_s = p.number("plan_timeout_s", 0.0, 0.0, 3600.0);
@@ -88,30 +89,50 @@ void ControllerRos::onPlan(const nav_msgs::Path& msg) {
 
 void ControllerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg, bool predicted) {
   const Pose2 pose = toPose2(msg.pose.pose);
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (msg.header.frame_id != options_.map_frame || !std::isfinite(pose.x_m) ||
-      !std::isfinite(pose.y_m) || !std::isfinite(pose.yaw_rad)) {
-    ++rejected_inputs_;
-    ROS_WARN_THROTTLE(5.0, "%s_BAD_POSE: pose in frame '%s' or not finite; ignored", kTag,
-                      msg.header.frame_id.c_str());
-    return;
-  }
-  const ros::Time stamp = msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp;
-  if (predicted) {
-    predicted_ = pose;
-    predicted_stamp_ = stamp;
-  } else {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (msg.header.frame_id != options_.map_frame || !std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) ||
+        !std::isfinite(pose.yaw_rad)) {
+      ++rejected_inputs_;
+      ROS_WARN_THROTTLE(5.0, "%s_BAD_POSE: pose in frame '%s' or not finite; ignored", kTag,
+                        msg.header.frame_id.c_str());
+      return;
+    }
+    const ros::Time stamp = msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp;
+    if (predicted) {
+      predicted_ = pose;
+      predicted_stamp_ = stamp;
+      return;
+    }
     pose_ = pose;
     pose_stamp_ = stamp;
   }
+  // trigger "pose": one control step per filtered pose (at the odometry rate), stamped
+  // with the pose's time, so the loop runs as fast as the poses come.
+  if (options_.trigger == "pose") control(msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp);
 }
 
 void ControllerRos::onTimer(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
+  if (options_.trigger == "timer") {
+    control(now);
+    return;
+  }
+  // trigger "pose": the timer only stops the robot when the poses stop.
+  bool stale = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stale = controller_->hasPath() && (!pose_ || (now - pose_stamp_).toSec() > options_.pose_timeout_s);
+  }
+  if (stale) control(now);
+}
+
+void ControllerRos::control(const ros::Time& now) {
   Command command;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const double dt = last_step_.isZero() ? 1.0 / options_.control_rate_hz : (now - last_step_).toSec();
+    const double dt = last_step_.isZero() || now <= last_step_ ? 1.0 / options_.control_rate_hz
+                                                               : (now - last_step_).toSec();
     last_step_ = now;
     const bool pose_fresh = pose_ && (now - pose_stamp_).toSec() <= options_.pose_timeout_s;
     const bool plan_fresh = options_.plan_timeout_s <= 0.0 ||

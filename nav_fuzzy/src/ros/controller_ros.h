@@ -22,7 +22,8 @@ struct ControllerRosOptions {
   std::string fll_file;
   int table_cells_per_piece = 40;
   double wheel_base_m = 0.40;
-  double control_rate_hz = 50.0;
+  double control_rate_hz = 50.0;        ///< timer trigger; also the staleness check rate
+  std::string trigger = "pose";         ///< "pose": a step per /pose message; "timer": at control_rate_hz
   double pose_timeout_s = 0.5;            ///< no fresh pose for longer: stop
   double predicted_pose_timeout_s = 0.2;  ///< steer on /pose_predicted while this fresh
   double plan_timeout_s = 0.0;            ///< 0: a plan does not expire
@@ -41,6 +42,8 @@ class ControllerRos {
   void onPlan(const nav_msgs::Path& msg);
   void onPose(const geometry_msgs::PoseWithCovarianceStamped& msg, bool predicted);
   void onTimer(const ros::TimerEvent& event);
+  /// One control step at `now` (caller holds no lock); publishes the command.
+  void control(const ros::Time& now);
   void publish(const Command& command, const ros::Time& stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 

@@ -11,7 +11,13 @@ namespace nav_kalman {
 class LocalizerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
-    localizer_ = std::make_unique<LocalizerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
+    // A bad parameter or file ends the load; say why before the manager reports failure.
+    try {
+      localizer_ = std::make_unique<LocalizerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<LocalizerRos> localizer_;
 };

@@ -63,8 +63,9 @@ void LocalizerRos::onJointState(const sensor_msgs::JointState& msg) {
     }
   }
   if (out) {
-    pose_pub_.publish(out->pose);
+    // The prediction first: a controller that steps on /pose then has this instant's.
     predicted_pub_.publish(out->predicted);
+    pose_pub_.publish(out->pose);
   }
 }
 

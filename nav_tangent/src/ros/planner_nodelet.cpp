@@ -11,7 +11,13 @@ namespace nav_tangent {
 class PlannerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
-    planner_ = std::make_unique<PlannerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
+    // A bad parameter or file ends the load; say why before the manager reports failure.
+    try {
+      planner_ = std::make_unique<PlannerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
+    }
   }
   std::unique_ptr<PlannerRos> planner_;
 };

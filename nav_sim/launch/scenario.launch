@@ -1,0 +1,24 @@
+<!-- One scenario, headless, as fast as the stack keeps up: the whole stack on the
+     simulator plus scenario_monitor, which writes metrics.json and PNGs into out_dir and
+     ends the launch. Used by `rosrun nav_sim run_scenario`. -->
+<launch>
+  <arg name="world"/>
+  <arg name="out_dir"/>
+  <arg name="timeout_s" default="120.0" doc="sim time limit"/>
+  <arg name="seed" default="1"/>
+  <arg name="method" default="exact"/>
+  <arg name="real_time_factor" default="0.0"/>
+  <include file="$(find nav_sim)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="sync_period_s" value="0.01"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="method" value="$(arg method)"/>
+    <arg name="publish_laser" value="false"/>
+  </include>
+  <node pkg="nav_sim" type="scenario_monitor" name="scenario_monitor" required="true" output="screen">
+    <param name="world_file" value="$(arg world)"/>
+    <param name="out_dir" value="$(arg out_dir)"/>
+    <param name="timeout_s" value="$(arg timeout_s)"/>
+  </node>
+</launch>

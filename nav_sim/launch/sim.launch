@@ -1,0 +1,45 @@
+<!-- The whole stack on the simulator, in one nodelet manager: simulator, EKF localizer,
+     Tangent planner (planning the world's route once the robot is localized) and fuzzy
+     controller, with sim time. The robot launch file of nav_drivers mirrors this. -->
+<launch>
+  <arg name="world" default="$(find nav_world)/worlds/fig9.yaml" doc="nav_world file"/>
+  <arg name="manager" default="nav_manager"/>
+  <arg name="real_time_factor" default="1.0" doc="0: as fast as the stack keeps up"/>
+  <arg name="sync_period_s" default="0.0" doc="lock-step with the controller every this many s (0: off)"/>
+  <arg name="seed" default="1"/>
+  <arg name="method" default="exact" doc="planner: exact | paper"/>
+  <arg name="publish_laser" default="true"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find nav_sim)/urdf/robot.urdf"/>
+
+  <include file="$(find nav_sim)/launch/manager.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
+
+  <node pkg="nodelet" type="nodelet" name="simulator" args="load nav_sim/SimulatorNodelet $(arg manager)" output="screen">
+    <param name="world_file" value="$(arg world)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="sync_period_s" value="$(arg sync_period_s)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="publish_laser" value="$(arg publish_laser)"/>
+  </node>
+
+  <include file="$(find nav_kalman)/launch/localizer.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="world_file" value="$(arg world)"/>
+  </include>
+
+  <include file="$(find nav_tangent)/launch/planner.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="world_file" value="$(arg world)"/>
+    <arg name="route_from_world" value="true"/>
+  </include>
+  <param name="planner/method" value="$(arg method)"/>
+
+  <include file="$(find nav_fuzzy)/launch/controller.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
+
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+</launch>

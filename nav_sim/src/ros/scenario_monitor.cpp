@@ -1,0 +1,129 @@
+// scenario_monitor: records a simulated run (/ground_truth, /pose, /plan) until the robot
+// has stopped at the goal or the time limit passes, then writes metrics.json and the PNG
+// images into out_dir and shuts down (run_scenario launches it as the required node).
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <nav_ros_util/params.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <fstream>
+#include <mutex>
+
+#include "nav_sim/metrics.h"
+#include "nav_sim/render.h"
+
+namespace {
+
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+class Monitor {
+ public:
+  Monitor(ros::NodeHandle nh, ros::NodeHandle pnh) {
+    nav_ros_util::ParamLoader p(pnh, "SCENARIO_PARAM");
+    world_file_ = p.text("world_file", "");
+    out_dir_ = p.text("out_dir", "");
+    timeout_s_ = p.number("timeout_s", 120.0, 1.0, 1e6);
+    goal_tolerance_m_ = p.number("goal_tolerance_m", 0.02, 0.001, 1.0);
+    p.rejectUnknown();
+    if (world_file_.empty() || out_dir_.empty()) {
+      throw nav_ros_util::ParamError("SCENARIO_PARAM: world_file and out_dir are required");
+    }
+    using namespace nav_world;
+    world_ = loadWorld(world_file_, kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
+                       kDisturbances | kSensors);
+    nav_sim::writeOccupancyImage(world_, out_dir_ + "/occupancy.png");
+    subs_.push_back(nh.subscribe("ground_truth", 1000, &Monitor::onTruth, this));
+    subs_.push_back(nh.subscribe("pose", 1000, &Monitor::onPose, this));
+    subs_.push_back(nh.subscribe("plan", 10, &Monitor::onPlan, this));
+  }
+
+ private:
+  void onTruth(const nav_msgs::Odometry& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_) return;
+    const double t = msg.header.stamp.toSec();
+    if (record_.truth.empty()) {
+      wall_start_ = ros::WallTime::now();
+      sim_start_ = t;
+    }
+    const auto& p = msg.pose.pose;
+    record_.truth.push_back({t, p.position.x, p.position.y, yawOf(p.orientation)});
+    const double to_goal = std::hypot(p.position.x - world_.goal().x(), p.position.y - world_.goal().y());
+    // Reached: stopped (for 0.2 s) within the tolerance of the goal.
+    if (to_goal <= goal_tolerance_m_ && std::abs(msg.twist.twist.linear.x) < 1e-3) {
+      if (stopped_since_ < 0) stopped_since_ = t;
+      if (t - stopped_since_ >= 0.2) finish(true, stopped_since_);
+    } else {
+      stopped_since_ = -1;
+    }
+    if (t >= timeout_s_) finish(false, t);
+  }
+
+  void onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_) return;
+    const auto& p = msg.pose.pose;
+    record_.estimate.push_back({msg.header.stamp.toSec(), p.position.x, p.position.y, yawOf(p.orientation)});
+  }
+
+  void onPlan(const nav_msgs::Path& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_) return;
+    std::vector<Eigen::Vector2d> pts;
+    double length = 0.0;
+    for (const auto& pose : msg.poses) {
+      pts.emplace_back(pose.pose.position.x, pose.pose.position.y);
+      if (pts.size() > 1) length += (pts.back() - pts[pts.size() - 2]).norm();
+    }
+    if (record_.plans.empty()) record_.planned_length_m = length;
+    record_.plans.push_back(pts);
+    record_.plan_times_s.push_back(msg.header.stamp.toSec());
+  }
+
+  void finish(bool reached, double t) {
+    done_ = true;
+    record_.reached = reached;
+    record_.reached_t_s = t;
+    record_.wall_s = (ros::WallTime::now() - wall_start_).toSec();
+    record_.sim_s = record_.truth.back().t_s - sim_start_;
+    const nav_sim::Metrics m = nav_sim::computeMetrics(world_, record_);
+    std::ofstream(out_dir_ + "/metrics.json") << nav_sim::toJson(m);
+    nav_sim::writePathImage(world_, record_, out_dir_ + "/path.png");
+    nav_sim::writeErrorPlot(world_, record_, out_dir_ + "/localization_error.png");
+    ROS_INFO("SCENARIO: %s at %.2f s, final error %.4f m, loc rms %.4f m, real-time factor %.1f; wrote %s",
+             reached ? "reached" : "NOT reached", t, m.final_position_error_m, m.loc_rms_m, m.real_time_factor,
+             out_dir_.c_str());
+    ros::shutdown();
+  }
+
+  std::string world_file_, out_dir_;
+  double timeout_s_ = 120.0, goal_tolerance_m_ = 0.02;
+  nav_world::World world_;
+  std::vector<ros::Subscriber> subs_;
+  std::mutex mutex_;  // guards everything below
+  nav_sim::ScenarioRecord record_;
+  bool done_ = false;
+  double stopped_since_ = -1.0, sim_start_ = 0.0;
+  ros::WallTime wall_start_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "scenario_monitor");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    Monitor monitor(nh, pnh);
+    ros::AsyncSpinner spinner(1);
+    spinner.start();
+    ros::waitForShutdown();
+  } catch (const std::exception& e) {
+    ROS_FATAL("SCENARIO: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,259 @@
+#include "simulator_ros.h"
+
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_ros_util/params.h>
+#include <nav_stack_msgs/CircleObstacleArray.h>
+#include <nav_stack_msgs/ReflectorScan.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/Range.h>
+
+#include <cmath>
+
+namespace nav_sim {
+namespace {
+
+constexpr char kTag[] = "SIM";
+
+geometry_msgs::Quaternion yawQuaternion(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(yaw / 2.0);
+  q.w = std::cos(yaw / 2.0);
+  return q;
+}
+
+}  // namespace
+
+SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_(nh) {
+  nav_ros_util::ParamLoader p(private_nh, "SIM_PARAM");
+  const std::string world_file = p.text("world_file", "");
+  if (world_file.empty()) throw nav_ros_util::ParamError("SIM_PARAM: parameter world_file is required");
+  SimOptions o;
+  o.seed = static_cast<unsigned>(p.integer("seed", 1, 0, 1 << 30));
+  o.nav200_report_ids = p.boolean("nav200_report_ids", true);
+  o.sighting_range_m = p.number("sighting_range_m", o.sighting_range_m, 0.0, 100.0);
+  real_time_factor_ = p.number("real_time_factor", 1.0, 0.0, 1000.0);
+  clock_step_s_ = p.number("clock_step_s", 0.01, 0.001, 0.1);
+  command_timeout_s_ = p.number("command_timeout_s", 0.5, 0.01, 10.0);
+  sync_period_s_ = p.number("sync_period_s", 0.0, 0.0, 1.0);
+  sync_timeout_wall_s_ = p.number("sync_timeout_wall_s", 0.2, 0.001, 10.0);
+  const bool laser = p.boolean("publish_laser", true);
+  start_timeout_wall_s_ = p.number("start_timeout_wall_s", 30.0, 0.0, 600.0);
+  idle_real_time_factor_ = p.number("idle_real_time_factor", 5.0, 0.1, 1000.0);
+  p.rejectUnknown();
+  using namespace nav_world;
+  const World world = loadWorld(world_file, kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors |
+                                                kDisturbances, kGoal | kDisturbances);
+  sim_ = std::make_unique<Simulator>(world, simOptionsFromWorld(world, o));
+  sim_->enableLaser(laser);
+
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 100);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 100);
+  nav200_scan_pub_ = nh_.advertise<nav_stack_msgs::ReflectorScan>("nav200/reflectors", 20);
+  nav200_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("nav200/pose", 20);
+  sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", 100);
+  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 20);
+  obstacles_pub_ = nh_.advertise<nav_stack_msgs::CircleObstacleArray>("obstacles", 1, true);
+  subs_.push_back(nh_.subscribe("wheel_cmd", 10, &SimulatorRos::onWheelCmd, this));
+  subs_.push_back(nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this));
+  ROS_INFO("%s: %s, %zu obstacles, %zu reflectors, real-time factor %s", kTag, world_file.c_str(),
+           world.obstacles.size(), world.reflectors.size(),
+           real_time_factor_ > 0 ? std::to_string(real_time_factor_).c_str() : "as fast as possible");
+  thread_ = std::thread([this] { run(); });
+}
+
+SimulatorRos::~SimulatorRos() {
+  running_ = false;
+  if (thread_.joinable()) thread_.join();
+}
+
+void SimulatorRos::onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!std::isfinite(msg.left) || !std::isfinite(msg.right)) {
+    ROS_WARN_THROTTLE(5.0, "%s_BAD_COMMAND: non-finite wheel command ignored", kTag);
+    return;
+  }
+  cmd_left_ = msg.left;
+  cmd_right_ = msg.right;
+  cmd_t_ = sim_time_;
+  last_cmd_stamp_ = msg.header.stamp.toSec();
+}
+
+void SimulatorRos::onCmdVel(const geometry_msgs::Twist& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!std::isfinite(msg.linear.x) || !std::isfinite(msg.angular.z)) return;
+  const double b = sim_->world().robot.wheel_base_m;
+  cmd_left_ = msg.linear.x - 0.5 * b * msg.angular.z;
+  cmd_right_ = msg.linear.x + 0.5 * b * msg.angular.z;
+  cmd_t_ = sim_time_;
+}
+
+void SimulatorRos::run() {
+  // The clock starts once the stack listens (a localizer on /joint_states and the NAV200,
+  // a controller commanding): else the first seconds would pass before anyone sees them.
+  const ros::WallTime wait_until = ros::WallTime::now() + ros::WallDuration(start_timeout_wall_s_);
+  while (running_ && ros::ok() && ros::WallTime::now() < wait_until &&
+         (joint_pub_.getNumSubscribers() == 0 || nav200_scan_pub_.getNumSubscribers() == 0 ||
+          subs_[0].getNumPublishers() == 0)) {
+    ros::WallDuration(0.01).sleep();
+  }
+  if (subs_[0].getNumPublishers() == 0) {
+    ROS_WARN("%s: nobody publishes /wheel_cmd after %.0f s; starting the clock anyway", kTag, start_timeout_wall_s_);
+  }
+  ros::WallDuration(0.2).sleep();  // let the connections settle
+  const ros::WallTime wall_start = ros::WallTime::now();
+  double next_sync = sync_period_s_;
+  while (running_ && ros::ok()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      // A base stops when commands stop (as a real motor controller's watchdog does).
+      if (sim_->time() - cmd_t_ > command_timeout_s_) sim_->command(0.0, 0.0);
+      else sim_->command(cmd_left_, cmd_right_);
+    }
+    sim_->step(clock_step_s_);
+    sim_time_ = sim_->time();
+    rosgraph_msgs::Clock clock;
+    clock.clock = ros::Time(sim_->time());
+    clock_pub_.publish(clock);
+    publishOutputs();
+    bool engaged = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      engaged = sim_->time() - cmd_t_ <= command_timeout_s_;
+    }
+    if (real_time_factor_ > 0.0) {
+      const ros::WallTime due = wall_start + ros::WallDuration(sim_->time() / real_time_factor_);
+      const ros::WallDuration wait = due - ros::WallTime::now();
+      if (wait.toSec() > 0.0) wait.sleep();
+    } else if (!engaged && sync_period_s_ > 0.0) {
+      // Lock-step without a controller engaged yet (the robot not localized): run at
+      // idle_real_time_factor so the localizer and planner have time to start.
+      ros::WallDuration(clock_step_s_ / idle_real_time_factor_).sleep();
+    }
+    // Lock-step: each sync period, wait (a bounded wall time) for the controller's
+    // command of that period, so the stack keeps up however fast the clock runs. Only
+    // while a controller is engaged (a command in the last command_timeout_s): before
+    // the robot is localized, or under teleop, the clock runs free.
+    if (sync_period_s_ > 0.0 && engaged && sim_->time() + 1e-9 >= next_sync) {
+      const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(sync_timeout_wall_s_);
+      while (running_ && ros::ok() && ros::WallTime::now() < give_up) {
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          if (last_cmd_stamp_ >= next_sync - 1e-6) break;
+        }
+        ros::WallDuration(0.0002).sleep();
+      }
+    }
+    while (sync_period_s_ > 0.0 && next_sync <= sim_->time() + 1e-9) next_sync += sync_period_s_;
+  }
+}
+
+void SimulatorRos::publishOutputs() {
+  const auto& world = sim_->world();
+  for (const auto& w : sim_->takeWheels()) {
+    const ros::Time stamp(w.t_s);
+    sensor_msgs::JointState js;
+    js.header.stamp = stamp;
+    js.name = {"left_wheel_joint", "right_wheel_joint"};
+    js.position = {w.left_rad, w.right_rad};
+    js.velocity = {w.left_radps, w.right_radps};
+    joint_pub_.publish(js);
+    nav_msgs::Odometry odom;
+    odom.header.stamp = stamp;
+    odom.header.frame_id = odom_frame_;
+    odom.child_frame_id = base_frame_;
+    odom.pose.pose.position.x = w.odom.x;
+    odom.pose.pose.position.y = w.odom.y;
+    odom.pose.pose.orientation = yawQuaternion(w.odom.yaw);
+    odom.twist.twist.linear.x = w.v_mps;
+    odom.twist.twist.angular.z = w.omega_radps;
+    odom_pub_.publish(odom);
+    geometry_msgs::TransformStamped t;
+    t.header = odom.header;
+    t.child_frame_id = base_frame_;
+    t.transform.translation.x = w.odom.x;
+    t.transform.translation.y = w.odom.y;
+    t.transform.rotation = odom.pose.pose.orientation;
+    tf_.sendTransform(t);
+    nav_msgs::Odometry truth;
+    truth.header.stamp = stamp;
+    truth.header.frame_id = map_frame_;
+    truth.child_frame_id = base_frame_;
+    const Pose2& p = sim_->truth();
+    truth.pose.pose.position.x = p.x;
+    truth.pose.pose.position.y = p.y;
+    truth.pose.pose.orientation = yawQuaternion(p.yaw);
+    truth.twist.twist.linear.x = sim_->trueSpeed();
+    truth_pub_.publish(truth);
+  }
+  for (const auto& s : sim_->takeScans()) {
+    nav_stack_msgs::ReflectorScan msg;
+    msg.header.stamp = ros::Time(std::max(s.stamp_s, 1e-6));
+    msg.header.frame_id = "nav200_link";
+    msg.scan_time = static_cast<float>(s.scan_time_s);
+    msg.range.assign(s.range_m.begin(), s.range_m.end());
+    msg.bearing.assign(s.bearing_rad.begin(), s.bearing_rad.end());
+    msg.id = s.id;
+    nav200_scan_pub_.publish(msg);
+  }
+  for (const auto& pose : sim_->takePoses()) {
+    if (pose.quality == 0) continue;  // invalid: the device reports no position
+    geometry_msgs::PoseWithCovarianceStamped msg;
+    msg.header.stamp = ros::Time(pose.t_s);
+    msg.header.frame_id = map_frame_;
+    msg.pose.pose.position.x = pose.sensor.x;
+    msg.pose.pose.position.y = pose.sensor.y;
+    msg.pose.pose.orientation = yawQuaternion(pose.sensor.yaw);
+    const double sxy = sim_->options().nav200_pose_sigma_m, sth = sim_->options().nav200_pose_sigma_rad;
+    msg.pose.covariance[0] = msg.pose.covariance[7] = sxy * sxy;
+    msg.pose.covariance[35] = sth * sth;
+    msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] = 1e6;  // z, roll, pitch unknown
+    nav200_pose_pub_.publish(msg);
+  }
+  for (const auto& s : sim_->takeSonar()) {
+    sensor_msgs::Range r;
+    r.header.stamp = ros::Time(s.t_s);
+    r.header.frame_id = "sonar_" + std::to_string(s.index) + "_link";
+    r.radiation_type = sensor_msgs::Range::ULTRASOUND;
+    r.field_of_view = static_cast<float>(sim_->options().sonar_fov_rad);
+    r.min_range = static_cast<float>(sim_->options().sonar_min_range_m);
+    r.max_range = static_cast<float>(sim_->options().sonar_max_range_m);
+    r.range = static_cast<float>(s.range_m);
+    sonar_pub_.publish(r);
+  }
+  for (const auto& l : sim_->takeLaser()) {
+    sensor_msgs::LaserScan scan;
+    // Stamp: end of scan minus half the scan time (as the LMS291 driver stamps).
+    scan.header.stamp = ros::Time(std::max(l.t_s - 0.5 * l.scan_time_s, 1e-6));
+    scan.header.frame_id = "laser_link";
+    scan.angle_min = static_cast<float>(-M_PI / 2);
+    scan.angle_increment = static_cast<float>(sim_->options().lms_resolution_rad);
+    scan.angle_max = static_cast<float>(scan.angle_min + scan.angle_increment * (l.ranges.size() - 1));
+    scan.scan_time = static_cast<float>(l.scan_time_s);
+    scan.time_increment = static_cast<float>(l.scan_time_s / 2.0 / l.ranges.size());
+    scan.range_min = 0.1f;
+    scan.range_max = static_cast<float>(sim_->options().lms_max_range_m);
+    scan.ranges = l.ranges;
+    scan_pub_.publish(scan);
+  }
+  if (sim_->sightingsChanged()) {
+    nav_stack_msgs::CircleObstacleArray a;
+    a.header.stamp = ros::Time(sim_->time());
+    a.header.frame_id = map_frame_;
+    for (int i : sim_->sighted()) {
+      nav_stack_msgs::CircleObstacle o;
+      o.center.x = world.obstacles[static_cast<size_t>(i)].center_m.x();
+      o.center.y = world.obstacles[static_cast<size_t>(i)].center_m.y();
+      o.radius = world.obstacles[static_cast<size_t>(i)].radius_m;
+      o.id = static_cast<uint32_t>(i);
+      a.obstacles.push_back(o);
+    }
+    obstacles_pub_.publish(a);
+  }
+}
+
+}  // namespace nav_sim

@@ -1,0 +1,54 @@
+// The ROS side of the simulator: drives /clock (sim time) from its own thread, publishes
+// the robot's sensors and ground truth, takes /wheel_cmd or /cmd_vel. No physics here.
+#pragma once
+
+#include <geometry_msgs/Twist.h>
+#include <nav_stack_msgs/WheelSpeeds.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "nav_sim/simulator.h"
+
+namespace nav_sim {
+
+class SimulatorRos {
+ public:
+  SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  ~SimulatorRos();
+
+ private:
+  void run();
+  void publishOutputs();
+  void onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg);
+  void onCmdVel(const geometry_msgs::Twist& msg);
+
+  ros::NodeHandle nh_;
+  std::unique_ptr<Simulator> sim_;
+  double real_time_factor_ = 1.0;   ///< 0: as fast as the stack keeps up
+  double clock_step_s_ = 0.01;
+  double command_timeout_s_ = 0.5;
+  double sync_period_s_ = 0.02;     ///< wait for a command each period (0: never)
+  double sync_timeout_wall_s_ = 0.2;
+  double start_timeout_wall_s_ = 30.0;
+  double idle_real_time_factor_ = 5.0;  ///< lock-step mode before a controller engages  ///< wait this long for the stack before starting the clock
+  std::string odom_frame_ = "odom", base_frame_ = "base_link", map_frame_ = "map";
+  ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_, nav200_pose_pub_,
+      sonar_pub_, obstacles_pub_;
+  std::vector<ros::Subscriber> subs_;
+  tf2_ros::TransformBroadcaster tf_;
+
+  // Guarded by mutex_: the command from the subscriber threads to the sim thread.
+  std::mutex mutex_;
+  double cmd_left_ = 0.0, cmd_right_ = 0.0, cmd_t_ = -1e9;
+  double last_cmd_stamp_ = -1e9;
+  std::atomic<double> sim_time_{0.0};  ///< for the subscriber threads
+  std::atomic<bool> running_{true};
+  std::thread thread_;
+};
+
+}  // namespace nav_sim

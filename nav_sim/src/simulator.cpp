@@ -1,0 +1,305 @@
+#include "nav_sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace nav_sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double wrapPi(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+double wrapTwoPi(double a) {
+  a = std::fmod(a, 2.0 * kPi);
+  return a < 0.0 ? a + 2.0 * kPi : a;
+}
+
+/// First positive distance along the ray from p in direction u to circle (c, r), or inf.
+double rayCircle(const Eigen::Vector2d& p, const Eigen::Vector2d& u, const Eigen::Vector2d& c, double r) {
+  const Eigen::Vector2d f = p - c;
+  const double b = f.dot(u);
+  const double disc = b * b - (f.squaredNorm() - r * r);
+  if (disc < 0.0) return kInf;
+  const double s = std::sqrt(disc);
+  const double t0 = -b - s, t1 = -b + s;
+  if (t0 > 0.0) return t0;
+  if (t1 > 0.0) return 0.0;  // inside the circle
+  return kInf;
+}
+
+}  // namespace
+
+SimOptions simOptionsFromWorld(const nav_world::World& world, SimOptions o) {
+  auto get = [&](const char* section, const char* key, double* value) {
+    const auto s = world.sensor_sections.find(section);
+    if (s == world.sensor_sections.end()) return;
+    const auto v = s->second.find(key);
+    if (v != s->second.end()) *value = v->second;
+  };
+  auto check = [&](const char* section, const std::vector<std::string>& keys) {
+    const auto s = world.sensor_sections.find(section);
+    if (s != world.sensor_sections.end()) nav_world::checkKeys(s->second, keys, {}, section, world.source);
+  };
+  check("sonar", {"count", "fov_deg", "min_range", "max_range", "rate_hz", "mount_radius"});
+  check("lms291", {"rate_hz", "resolution_deg", "max_range", "noise_sigma", "x"});
+  check("encoders", {"rate_hz", "slip_sigma"});
+  double count = o.sonar_count, fov_deg = o.sonar_fov_rad * 180.0 / kPi, res_deg = o.lms_resolution_rad * 180.0 / kPi;
+  get("sonar", "count", &count);
+  get("sonar", "fov_deg", &fov_deg);
+  get("sonar", "min_range", &o.sonar_min_range_m);
+  get("sonar", "max_range", &o.sonar_max_range_m);
+  get("sonar", "rate_hz", &o.sonar_rate_hz);
+  get("sonar", "mount_radius", &o.sonar_mount_radius_m);
+  get("lms291", "rate_hz", &o.lms_rate_hz);
+  get("lms291", "resolution_deg", &res_deg);
+  get("lms291", "max_range", &o.lms_max_range_m);
+  get("lms291", "noise_sigma", &o.lms_noise_sigma_m);
+  get("lms291", "x", &o.lms_mount_x_m);
+  get("encoders", "rate_hz", &o.encoder_rate_hz);
+  get("encoders", "slip_sigma", &o.slip_sigma);
+  auto fail = [&](const std::string& what) { throw nav_world::WorldError(world.source + ": sensors." + what); };
+  if (count < 1 || count > 32 || count != std::floor(count)) fail("sonar: count must be a whole number 1 .. 32");
+  if (std::abs(res_deg - 0.5) > 1e-9 && std::abs(res_deg - 1.0) > 1e-9) fail("lms291: resolution_deg must be 0.5 or 1");
+  res_deg = std::abs(res_deg - 0.5) <= 1e-9 ? 0.5 : 1.0;
+  if (o.encoder_rate_hz <= 0 || o.sonar_rate_hz <= 0 || o.lms_rate_hz <= 0) fail("rates must be > 0");
+  o.sonar_count = static_cast<int>(count);
+  o.sonar_fov_rad = fov_deg * kPi / 180.0;
+  o.lms_resolution_rad = res_deg * kPi / 180.0;
+  return o;
+}
+
+Simulator::Simulator(const nav_world::World& world, SimOptions options)
+    : world_(world), options_(options), rng_(options.seed) {
+  if (!world_.nav200) throw nav_world::WorldError(world_.source + ": sensors.nav200 is required by the simulator");
+  nav200_ = *world_.nav200;
+  truth_ = Pose2{world_.start.x_m, world_.start.y_m, world_.start.yaw_rad};
+  // Known obstacles are in the map (the planner reads them from the world file); the
+  // others are reported once sighted.
+  is_sighted_.assign(world_.obstacles.size(), false);
+  for (size_t i = 0; i < world_.obstacles.size(); ++i) is_sighted_[i] = world_.obstacles[i].known;
+  scan_.stamp_s = 0.0;
+  scan_.scan_time_s = 1.0 / nav200_.rate_hz;
+}
+
+void Simulator::command(double left_mps, double right_mps) {
+  const double vmax = world_.robot.max_wheel_speed_mps;
+  target_left_ = std::isfinite(left_mps) ? std::clamp(left_mps, -vmax, vmax) : 0.0;
+  target_right_ = std::isfinite(right_mps) ? std::clamp(right_mps, -vmax, vmax) : 0.0;
+}
+
+void Simulator::step(double dt_s) {
+  const int n = std::max(1, static_cast<int>(std::lround(dt_s / options_.physics_dt_s)));
+  const double dt = dt_s / n;
+  for (int i = 0; i < n; ++i) {
+    const double t0 = t_;
+    physics(dt);
+    t_ = t0 + dt;
+    sensors(t0, t_);
+  }
+}
+
+void Simulator::physics(double dt) {
+  // (1) Wheel speeds follow the command within the acceleration limit.
+  const double max_step = world_.robot.max_wheel_accel_mps2 * dt;
+  left_ += std::clamp(target_left_ - left_, -max_step, max_step);
+  right_ += std::clamp(target_right_ - right_, -max_step, max_step);
+  const double r = world_.robot.wheel_radius_m, b = world_.robot.wheel_base_m;
+  left_angle_ += left_ * dt / r;
+  right_angle_ += right_ * dt / r;
+  // (2) Ground motion (eq. 3-5), the wheels slipping by slip_sigma.
+  double dl = left_ * dt, dr = right_ * dt;
+  if (options_.slip_sigma > 0.0) {
+    std::normal_distribution<double> slip(0.0, options_.slip_sigma);
+    dl *= 1.0 + slip(rng_);
+    dr *= 1.0 + slip(rng_);
+  }
+  const double ds = 0.5 * (dl + dr), dth = (dr - dl) / b;
+  truth_.x += ds * std::cos(truth_.yaw + 0.5 * dth);
+  truth_.y += ds * std::sin(truth_.yaw + 0.5 * dth);
+  truth_.yaw = wrapPi(truth_.yaw + dth);
+  // (3) Fig. 7 (b): the true pose jumps against odometry.
+  while (next_disturbance_ < world_.disturbances.size() && world_.disturbances[next_disturbance_].t_s <= t_ + dt) {
+    const auto& d = world_.disturbances[next_disturbance_++];
+    if (d.kind == nav_world::Disturbance::Kind::kPoseJump) {
+      truth_.x += d.dx_m;
+      truth_.y += d.dy_m;
+      truth_.yaw = wrapPi(truth_.yaw + d.dyaw_rad);
+    }
+  }
+}
+
+Eigen::Vector2d Simulator::sensorPosition(const Pose2& p) const {
+  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+  return {p.x + c * nav200_.x_m - s * nav200_.y_m, p.y + s * nav200_.x_m + c * nav200_.y_m};
+}
+
+double Simulator::measurementOffset(double t) const {
+  double offset = 0.0;
+  for (const auto& d : world_.disturbances) {
+    if (d.kind == nav_world::Disturbance::Kind::kMeasurementOffset && t >= d.t_s && t < d.t_s + d.duration_s) {
+      offset += d.offset_m;
+    }
+  }
+  return offset;
+}
+
+bool Simulator::occluded(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  for (const auto& o : world_.obstacles) {
+    const double t = std::clamp((o.center_m - a).dot(ab) / len2, 0.0, 1.0);
+    if ((a + t * ab - o.center_m).norm() < o.radius_m) return true;
+  }
+  return false;
+}
+
+double Simulator::castRay(const Eigen::Vector2d& from, double angle, double max_range) const {
+  const Eigen::Vector2d u(std::cos(angle), std::sin(angle));
+  double best = kInf;
+  for (const auto& o : world_.obstacles) best = std::min(best, rayCircle(from, u, o.center_m, o.radius_m));
+  const auto& room = world_.room;
+  if (u.x() > 1e-12) best = std::min(best, (room.x_max_m - from.x()) / u.x());
+  if (u.x() < -1e-12) best = std::min(best, (room.x_min_m - from.x()) / u.x());
+  if (u.y() > 1e-12) best = std::min(best, (room.y_max_m - from.y()) / u.y());
+  if (u.y() < -1e-12) best = std::min(best, (room.y_min_m - from.y()) / u.y());
+  return best <= max_range ? best : kInf;
+}
+
+Pose2 Simulator::sonarMount(int i) const {
+  const double a = -kPi / 2 + kPi * (i + 0.5) / options_.sonar_count;
+  return {options_.sonar_mount_radius_m * std::cos(a), options_.sonar_mount_radius_m * std::sin(a), a};
+}
+
+void Simulator::nav200Head(double t0, double t1) {
+  const double period = 1.0 / nav200_.rate_hz;
+  // The head turns counter-clockwise once per period; a reflector is seen when the head
+  // passes its bearing (from where the sensor is at that instant).
+  const double a0 = 2.0 * kPi * (t0 - scan_start_t_) / period;
+  const double a1 = 2.0 * kPi * (t1 - scan_start_t_) / period;
+  Eigen::Vector2d ps = sensorPosition(truth_);
+  const double offset = measurementOffset(t1);  // Fig. 7 (a): the data as if from elsewhere
+  const Eigen::Vector2d apparent = ps + Eigen::Vector2d(offset, 0.0);
+  const double heading = truth_.yaw + nav200_.yaw_rad;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const auto& r : world_.reflectors) {
+    const Eigen::Vector2d d = r.position_m - apparent;
+    const double bearing = wrapTwoPi(std::atan2(d.y(), d.x()) - heading);
+    if (bearing < a0 || bearing >= a1) continue;
+    const double range = d.norm();
+    if (range > nav200_.max_range_m || occluded(ps, r.position_m)) continue;
+    scan_.range_m.push_back(range * (1.0 + nav200_.range_noise_pct / 100.0 * unit(rng_)));
+    scan_.bearing_rad.push_back(wrapTwoPi(bearing + nav200_.bearing_noise_deg * kPi / 180.0 * unit(rng_)));
+    scan_.id.push_back(options_.nav200_report_ids ? r.id : -1);
+  }
+  if (t1 >= scan_start_t_ + period - 1e-12) {
+    scans_out_.push_back(scan_);
+    scan_start_t_ += period;
+    scan_ = Nav200Scan{};
+    scan_.stamp_s = scan_start_t_;
+    scan_.scan_time_s = period;
+  }
+}
+
+void Simulator::sensors(double t0, double t1) {
+  nav200Head(t0, t1);
+  const double eps = 1e-9;
+  if (t1 + eps >= next_encoder_t_) {
+    // Encoders: whole ticks; velocity from the counts over the period; odometry from them.
+    const double period = 1.0 / options_.encoder_rate_hz;
+    const double per_tick = 2.0 * kPi / world_.robot.encoder_ticks_per_rev;
+    const long lt = static_cast<long>(std::floor(left_angle_ / per_tick));
+    const long rt = static_cast<long>(std::floor(right_angle_ / per_tick));
+    const double r = world_.robot.wheel_radius_m, b = world_.robot.wheel_base_m;
+    const double dl = r * per_tick * static_cast<double>(lt - left_ticks_prev_);
+    const double dr = r * per_tick * static_cast<double>(rt - right_ticks_prev_);
+    const double ds = 0.5 * (dl + dr), dth = (dr - dl) / b;
+    odom_.x += ds * std::cos(odom_.yaw + 0.5 * dth);
+    odom_.y += ds * std::sin(odom_.yaw + 0.5 * dth);
+    odom_.yaw = wrapPi(odom_.yaw + dth);
+    const bool first = next_encoder_t_ == 0.0;
+    WheelState w{t1, lt * per_tick, rt * per_tick,
+                 first ? 0.0 : per_tick * (lt - left_ticks_prev_) / period,
+                 first ? 0.0 : per_tick * (rt - right_ticks_prev_) / period,
+                 odom_, first ? 0.0 : ds / period, first ? 0.0 : dth / period};
+    wheels_out_.push_back(w);
+    left_ticks_prev_ = lt;
+    right_ticks_prev_ = rt;
+    next_encoder_t_ += period;
+    // Oracle sightings: obstacles close in front become known.
+    for (size_t i = 0; i < world_.obstacles.size(); ++i) {
+      if (is_sighted_[i]) continue;
+      const Eigen::Vector2d d = world_.obstacles[i].center_m - Eigen::Vector2d(truth_.x, truth_.y);
+      const double angle = std::abs(wrapPi(std::atan2(d.y(), d.x()) - truth_.yaw));
+      if (d.norm() - world_.obstacles[i].radius_m <= options_.sighting_range_m && angle <= kPi / 2) {
+        is_sighted_[i] = true;
+        sighted_.push_back(static_cast<int>(i));
+        sightings_changed_ = true;
+      }
+    }
+  }
+  if (t1 + eps >= next_pose_t_) {
+    // NAV200 positioning mode: its own pose and the number of reflectors it sees.
+    std::normal_distribution<double> n(0.0, 1.0);
+    const Eigen::Vector2d ps = sensorPosition(truth_);
+    int visible = 0;
+    for (const auto& r : world_.reflectors) {
+      if ((r.position_m - ps).norm() <= nav200_.max_range_m && !occluded(ps, r.position_m)) ++visible;
+    }
+    const double offset = measurementOffset(t1);
+    Nav200Pose p{t1,
+                 {ps.x() + offset + options_.nav200_pose_sigma_m * n(rng_), ps.y() + options_.nav200_pose_sigma_m * n(rng_),
+                  wrapPi(truth_.yaw + nav200_.yaw_rad + options_.nav200_pose_sigma_rad * n(rng_))},
+                 visible >= 3 ? visible : 0};
+    poses_out_.push_back(p);
+    next_pose_t_ += 1.0 / nav200_.rate_hz;
+  }
+  if (t1 + eps >= next_sonar_t_) {
+    for (int i = 0; i < options_.sonar_count; ++i) {
+      const Pose2 m = sonarMount(i);
+      const double c = std::cos(truth_.yaw), s = std::sin(truth_.yaw);
+      const Eigen::Vector2d p(truth_.x + c * m.x - s * m.y, truth_.y + s * m.x + c * m.y);
+      const double dir = truth_.yaw + m.yaw, half = 0.5 * options_.sonar_fov_rad;
+      // Cone model: the nearest echo within the cone (walls by three rays, circles whole).
+      double range = std::min({castRay(p, dir - half, kInf), castRay(p, dir, kInf), castRay(p, dir + half, kInf)});
+      for (const auto& o : world_.obstacles) {
+        const Eigen::Vector2d d = o.center_m - p;
+        const double dist = d.norm();
+        if (dist <= o.radius_m) {
+          range = 0.0;
+          continue;
+        }
+        const double off = std::abs(wrapPi(std::atan2(d.y(), d.x()) - dir));
+        if (off <= half + std::asin(std::min(1.0, o.radius_m / dist))) range = std::min(range, dist - o.radius_m);
+      }
+      if (range < options_.sonar_min_range_m) range = -kInf;
+      else if (range > options_.sonar_max_range_m) range = kInf;
+      sonar_out_.push_back({t1, i, range});
+    }
+    next_sonar_t_ += 1.0 / options_.sonar_rate_hz;
+  }
+  if (t1 + eps >= next_laser_t_) {
+    if (laser_on_) {
+      LaserScanData scan{t1, 1.0 / options_.lms_rate_hz, {}};
+      const double c = std::cos(truth_.yaw), s = std::sin(truth_.yaw);
+      const Eigen::Vector2d p(truth_.x + c * options_.lms_mount_x_m, truth_.y + s * options_.lms_mount_x_m);
+      std::normal_distribution<double> noise(0.0, options_.lms_noise_sigma_m);
+      const int beams = static_cast<int>(std::lround(kPi / options_.lms_resolution_rad)) + 1;
+      scan.ranges.reserve(static_cast<size_t>(beams));
+      for (int i = 0; i < beams; ++i) {
+        const double range = castRay(p, truth_.yaw - kPi / 2 + i * options_.lms_resolution_rad, options_.lms_max_range_m);
+        scan.ranges.push_back(static_cast<float>(std::isfinite(range) ? range + noise(rng_) : range));
+      }
+      laser_out_.push_back(std::move(scan));
+    }
+    next_laser_t_ += 1.0 / options_.lms_rate_hz;
+  }
+}
+
+}  // namespace nav_sim

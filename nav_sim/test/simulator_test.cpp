@@ -1,0 +1,102 @@
+#include "nav_sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace nav_sim {
+namespace {
+
+nav_world::World fig9() {
+  using namespace nav_world;
+  return loadWorld(std::string(NAV_WORLD_DIR) + "/fig9.yaml",
+                   kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances, kDisturbances);
+}
+
+TEST(Simulator, DrivesStraightWithinTheLimits) {
+  Simulator sim(fig9(), SimOptions{});
+  const Pose2 start = sim.truth();
+  sim.command(5.0, 5.0);  // clamped to max_wheel_speed 0.5
+  sim.step(2.0);
+  // 0.5 s to accelerate at 1 m/s^2 (0.125 m), then 1.5 s at 0.5 m/s.
+  const double moved = std::hypot(sim.truth().x - start.x, sim.truth().y - start.y);
+  EXPECT_NEAR(moved, 0.125 + 0.75, 2e-3);
+  EXPECT_NEAR(sim.trueSpeed(), 0.5, 1e-9);
+  EXPECT_NEAR(std::remainder(sim.truth().yaw - start.yaw, 2 * M_PI), 0.0, 1e-9);
+  // Encoders at 100 Hz, whole ticks: odometry agrees with the truth to the tick.
+  const auto wheels = sim.takeWheels();
+  ASSERT_NEAR(static_cast<double>(wheels.size()), 200.0, 1.0);
+  const double per_tick = 2 * M_PI / 2048 * 0.075;
+  EXPECT_NEAR(std::hypot(wheels.back().odom.x, wheels.back().odom.y), moved, 2 * per_tick);
+  EXPECT_NEAR(std::fmod(wheels.back().left_rad / (2 * M_PI / 2048), 1.0), 0.0, 1e-6);
+}
+
+TEST(Simulator, Nav200SeesEachReflectorAtItsInstantOncePerRevolution) {
+  Simulator sim(fig9(), SimOptions{});
+  sim.step(1.0);
+  const auto scans = sim.takeScans();
+  ASSERT_EQ(scans.size(), 8u);  // 8 Hz
+  for (const auto& s : scans) {
+    EXPECT_NEAR(s.scan_time_s, 0.125, 1e-12);
+    EXPECT_GE(s.range_m.size(), 6u);  // 8 reflectors on the walls, obstacles hide few
+    for (size_t i = 0; i < s.range_m.size(); ++i) {
+      EXPECT_GE(s.bearing_rad[i], 0.0);
+      EXPECT_LT(s.bearing_rad[i], 2 * M_PI);
+      EXPECT_GE(s.id[i], 1);
+      if (i > 0) EXPECT_GE(s.bearing_rad[i], s.bearing_rad[i - 1] - 0.01);  // counter-clockwise order
+    }
+  }
+  EXPECT_NEAR(scans[1].stamp_s - scans[0].stamp_s, 0.125, 1e-9);
+}
+
+TEST(Simulator, SeededRunsAreIdentical) {
+  auto run = [](unsigned seed) {
+    SimOptions o;
+    o.seed = seed;
+    o.slip_sigma = 0.01;
+    Simulator sim(fig9(), o);
+    sim.command(0.3, 0.35);
+    sim.step(3.0);
+    const auto scans = sim.takeScans();
+    return std::make_pair(sim.truth().x, scans.back().range_m.front());
+  };
+  EXPECT_EQ(run(7), run(7));
+  EXPECT_NE(run(7), run(8));
+}
+
+TEST(Simulator, DisturbancesFromTheWorld) {
+  auto world = fig9();
+  nav_world::Disturbance jump;
+  jump.t_s = 0.5;
+  jump.kind = nav_world::Disturbance::Kind::kPoseJump;
+  jump.dx_m = 0.3;
+  jump.dyaw_rad = 0.1;
+  world.disturbances = {jump};
+  Simulator sim(world, SimOptions{});
+  const Pose2 before = sim.truth();
+  sim.step(1.0);
+  EXPECT_NEAR(sim.truth().x - before.x, 0.3, 1e-12);
+  EXPECT_NEAR(sim.truth().yaw - before.yaw, 0.1, 1e-12);
+  // Odometry did not see it.
+  EXPECT_NEAR(sim.takeWheels().back().odom.x, 0.0, 1e-12);
+}
+
+TEST(Simulator, SonarAndLaserFollowRep117) {
+  Simulator sim(fig9(), SimOptions{});
+  sim.step(0.2);
+  const auto sonar = sim.takeSonar();
+  ASSERT_GE(sonar.size(), 12u);
+  for (const auto& s : sonar) EXPECT_TRUE(std::isinf(s.range_m) || (s.range_m >= 0.05 && s.range_m <= 3.0));
+  const auto laser = sim.takeLaser();
+  ASSERT_FALSE(laser.empty());
+  EXPECT_EQ(laser.front().ranges.size(), 181u);
+  // From the start (2.55, 0.95, yaw 1.64 rad = 94 deg), the laser 0.1 m ahead: the nearer
+  // obstacle, (2.80, 2.25) r 0.20, lies 16 deg to the right, 1.23 m away: beam 74 (1 deg).
+  const float obstacle = laser.front().ranges[74];
+  EXPECT_NEAR(obstacle, 1.03f, 0.05f);
+  // Straight ahead it misses the obstacle and ends on the far wall, y = 5.5.
+  EXPECT_NEAR(laser.front().ranges[90], 4.45f, 0.05f);
+}
+
+}  // namespace
+}  // namespace nav_sim
