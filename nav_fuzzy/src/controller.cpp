@@ -123,8 +123,8 @@ Command Controller::step(const Pose2& pose, double dt_s) {
   const double v = std::max(0.0, 0.5 * (left_ + right_));
   const double braking_m = v * v / (2.0 * options_.max_wheel_accel_mps2);
   const bool near_end = c.d_g_m <= options_.goal_tolerance_m + braking_m;
-  if ((near_end && !goal_behind && to_goal <= options_.stop_distance_m + braking_m) ||
-      (to_goal <= options_.goal_tolerance_m && goal_behind)) {
+  if (near_end && ((!goal_behind && to_goal <= options_.stop_distance_m + braking_m) ||
+                   (goal_behind && to_goal <= options_.goal_tolerance_m))) {
     reached_ = true;
     return decelerate(dt_s);
   }

@@ -8,6 +8,10 @@
   <arg name="seed" default="1"/>
   <arg name="method" default="exact"/>
   <arg name="real_time_factor" default="0.0"/>
+  <!-- One worker thread: the lock-step chain (sim, localizer, controller) runs without
+       hand-offs between threads, 12.9x real time on Fig. 9 vs 8.8x with four. -->
+  <arg name="num_worker_threads" default="1"/>
+  <arg name="robot_state_publisher" default="false"/>
   <include file="$(find nav_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -15,6 +19,8 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="method" value="$(arg method)"/>
     <arg name="publish_laser" value="false"/>
+    <arg name="num_worker_threads" value="$(arg num_worker_threads)"/>
+    <arg name="robot_state_publisher" value="$(arg robot_state_publisher)"/>
   </include>
   <node pkg="nav_sim" type="scenario_monitor" name="scenario_monitor" required="true" output="screen">
     <param name="world_file" value="$(arg world)"/>

@@ -9,12 +9,15 @@
   <arg name="seed" default="1"/>
   <arg name="method" default="exact" doc="planner: exact | paper"/>
   <arg name="publish_laser" default="true"/>
+  <arg name="num_worker_threads" default="4"/>
+  <arg name="robot_state_publisher" default="true" doc="sensor frames for rviz"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find nav_sim)/urdf/robot.urdf"/>
 
   <include file="$(find nav_sim)/launch/manager.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="num_worker_threads" value="$(arg num_worker_threads)"/>
   </include>
 
   <node pkg="nodelet" type="nodelet" name="simulator" args="load nav_sim/SimulatorNodelet $(arg manager)" output="screen">
@@ -41,5 +44,6 @@
     <arg name="manager" value="$(arg manager)"/>
   </include>
 
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <node if="$(arg robot_state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
+        name="robot_state_publisher"/>
 </launch>

@@ -133,7 +133,7 @@ TEST(World, RoomContainsWithMargin) {
 }
 
 TEST(World, ShippedWorldsLoad) {
-  for (const char* name : {"fig8.yaml", "fig9.yaml", "large_room.yaml"}) {
+  for (const char* name : {"fig7.yaml", "fig8.yaml", "fig9.yaml", "large_room.yaml"}) {
     const std::string path = std::string(NAV_WORLD_DIR) + "/" + name;
     SCOPED_TRACE(path);
     const World w = loadWorld(path, kAll, kDisturbances);

@@ -28,6 +28,7 @@ class Monitor {
     out_dir_ = p.text("out_dir", "");
     timeout_s_ = p.number("timeout_s", 120.0, 1.0, 1e6);
     goal_tolerance_m_ = p.number("goal_tolerance_m", 0.02, 0.001, 1.0);
+    waypoint_radius_m_ = p.number("waypoint_radius_m", 0.3, 0.01, 10.0);
     p.rejectUnknown();
     if (world_file_.empty() || out_dir_.empty()) {
       throw nav_ros_util::ParamError("SCENARIO_PARAM: world_file and out_dir are required");
@@ -52,9 +53,17 @@ class Monitor {
     }
     const auto& p = msg.pose.pose;
     record_.truth.push_back({t, p.position.x, p.position.y, yawOf(p.orientation)});
+    // The route's waypoints are passed in order (within waypoint_radius_m); the goal only
+    // counts after all of them (a route may end where it began).
+    while (next_waypoint_ + 1 < world_.route.size() &&
+           std::hypot(p.position.x - world_.route[next_waypoint_].x(), p.position.y - world_.route[next_waypoint_].y()) <=
+               waypoint_radius_m_) {
+      ++next_waypoint_;
+    }
     const double to_goal = std::hypot(p.position.x - world_.goal().x(), p.position.y - world_.goal().y());
     // Reached: stopped (for 0.2 s) within the tolerance of the goal.
-    if (to_goal <= goal_tolerance_m_ && std::abs(msg.twist.twist.linear.x) < 1e-3) {
+    if (next_waypoint_ + 1 == world_.route.size() && to_goal <= goal_tolerance_m_ &&
+        std::abs(msg.twist.twist.linear.x) < 1e-3) {
       if (stopped_since_ < 0) stopped_since_ = t;
       if (t - stopped_since_ >= 0.2) finish(true, stopped_since_);
     } else {
@@ -101,7 +110,8 @@ class Monitor {
   }
 
   std::string world_file_, out_dir_;
-  double timeout_s_ = 120.0, goal_tolerance_m_ = 0.02;
+  double timeout_s_ = 120.0, goal_tolerance_m_ = 0.02, waypoint_radius_m_ = 0.3;
+  size_t next_waypoint_ = 0;  ///< guarded by mutex_
   nav_world::World world_;
   std::vector<ros::Subscriber> subs_;
   std::mutex mutex_;  // guards everything below

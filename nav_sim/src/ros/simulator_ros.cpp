@@ -68,6 +68,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_
 
 SimulatorRos::~SimulatorRos() {
   running_ = false;
+  command_arrived_.notify_all();
   if (thread_.joinable()) thread_.join();
 }
 
@@ -81,6 +82,7 @@ void SimulatorRos::onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg) {
   cmd_right_ = msg.right;
   cmd_t_ = sim_time_;
   last_cmd_stamp_ = msg.header.stamp.toSec();
+  command_arrived_.notify_all();
 }
 
 void SimulatorRos::onCmdVel(const geometry_msgs::Twist& msg) {
@@ -139,14 +141,9 @@ void SimulatorRos::run() {
     // while a controller is engaged (a command in the last command_timeout_s): before
     // the robot is localized, or under teleop, the clock runs free.
     if (sync_period_s_ > 0.0 && engaged && sim_->time() + 1e-9 >= next_sync) {
-      const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(sync_timeout_wall_s_);
-      while (running_ && ros::ok() && ros::WallTime::now() < give_up) {
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          if (last_cmd_stamp_ >= next_sync - 1e-6) break;
-        }
-        ros::WallDuration(0.0002).sleep();
-      }
+      std::unique_lock<std::mutex> lock(mutex_);
+      command_arrived_.wait_for(lock, std::chrono::duration<double>(sync_timeout_wall_s_),
+                                [&] { return !running_ || last_cmd_stamp_ >= next_sync - 1e-6; });
     }
     while (sync_period_s_ > 0.0 && next_sync <= sim_->time() + 1e-9) next_sync += sync_period_s_;
   }

@@ -8,6 +8,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -46,6 +47,7 @@ class SimulatorRos {
   std::mutex mutex_;
   double cmd_left_ = 0.0, cmd_right_ = 0.0, cmd_t_ = -1e9;
   double last_cmd_stamp_ = -1e9;
+  std::condition_variable command_arrived_;  ///< wakes the lock-step wait
   std::atomic<double> sim_time_{0.0};  ///< for the subscriber threads
   std::atomic<bool> running_{true};
   std::thread thread_;
