@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(nav_sim)
 
 set(CATKIN_DEPS
-  geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib rosgraph_msgs roscpp
+  geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib roscpp rosgraph_msgs
   sensor_msgs tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
@@ -56,9 +56,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
     target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE
-      NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds" NAV_SIM_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/artifacts/nav_sim")
+      NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds" NAV_SIM_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/artifacts/${PROJECT_NAME}")
   endforeach()
-  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/artifacts/nav_sim)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/artifacts/${PROJECT_NAME})
   # The paper's scenarios end to end through run_scenario (real master, all nodelets).
   catkin_add_nosetests(test/test_scenarios.py
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 900)

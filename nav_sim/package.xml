@@ -31,9 +31,9 @@
   <exec_depend>nav_kalman</exec_depend>
   <exec_depend>nav_tangent</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
   <exec_depend>roslaunch</exec_depend>
 
-  <test_depend>rosbag</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 

@@ -20,8 +20,9 @@ class ControllerTest : public ::testing::Test {
     plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
     pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
     spinner_.start();
-    // The nodelet compiles its table first: wait until it publishes.
-    ASSERT_TRUE(waitFor([&] { return count() > 5; }, 30.0)) << "no /wheel_cmd from the controller";
+    // The nodelet compiles its table first, then subscribes.
+    ASSERT_TRUE(waitFor([&] { return pose_pub_.getNumSubscribers() > 0 && plan_pub_.getNumSubscribers() > 0; }, 30.0))
+        << "the controller never subscribed to /pose and /plan";
   }
 
   void onWheels(const nav_stack_msgs::WheelSpeeds& msg) {
@@ -95,7 +96,9 @@ class ControllerTest : public ::testing::Test {
 };
 
 TEST_F(ControllerTest, DrivesAlongThePlanAndStopsWhenThePoseGoesStale) {
-  // No plan yet: zero command.
+  // Poses but no plan yet: a zero command for each pose (trigger "pose").
+  holdPose(0.0, 0.0, 0.0, 0.3);
+  EXPECT_GT(count(), 5) << "no /wheel_cmd from the controller";
   EXPECT_EQ(last().left, 0.0);
   EXPECT_EQ(last().right, 0.0);
 

@@ -12,6 +12,7 @@
        hand-offs between threads, 12.9x real time on Fig. 9 vs 8.8x with four. -->
   <arg name="num_worker_threads" default="1"/>
   <arg name="robot_state_publisher" default="false"/>
+  <arg name="record_bag" default="false" doc="record the run to out_dir/run.bag"/>
   <include file="$(find nav_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -21,7 +22,10 @@
     <arg name="publish_laser" value="false"/>
     <arg name="num_worker_threads" value="$(arg num_worker_threads)"/>
     <arg name="robot_state_publisher" value="$(arg robot_state_publisher)"/>
+    <arg name="start_subscribers" value="$(eval 2 if arg('record_bag') else 1)"/>
   </include>
+  <node if="$(arg record_bag)" pkg="rosbag" type="record" name="recorder"
+        args="-b 1024 -O $(arg out_dir)/run.bag /joint_states /odom /nav200/reflectors /nav200/pose /initialpose /pose /pose_predicted /ground_truth /plan /wheel_cmd"/>
   <node pkg="nav_sim" type="scenario_monitor" name="scenario_monitor" required="true" output="screen">
     <param name="world_file" value="$(arg world)"/>
     <param name="out_dir" value="$(arg out_dir)"/>

@@ -10,6 +10,7 @@
   <arg name="method" default="exact" doc="planner: exact | paper"/>
   <arg name="publish_laser" default="true"/>
   <arg name="num_worker_threads" default="4"/>
+  <arg name="start_subscribers" default="1" doc="the clock starts when this many listen to the sensors"/>
   <arg name="robot_state_publisher" default="true" doc="sensor frames for rviz"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -26,6 +27,7 @@
     <param name="sync_period_s" value="$(arg sync_period_s)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_laser" value="$(arg publish_laser)"/>
+    <param name="start_subscribers" value="$(arg start_subscribers)"/>
   </node>
 
   <include file="$(find nav_kalman)/launch/localizer.launch">

@@ -21,8 +21,8 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   publish_tf_ = nav_ros_util::ParamLoader(private_nh, "KALMAN_PARAM").boolean("publish_tf", true);
   pipeline_ = std::make_unique<LocalizerPipeline>(loadOptions(private_nh, {"publish_tf"}));
   const auto& o = pipeline_->options();
-  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
-  predicted_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose_predicted", 10);
+  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 2000);
+  predicted_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose_predicted", 2000);
   subs_.push_back(nh_.subscribe("joint_states", 100, &LocalizerRos::onJointState, this));
   subs_.push_back(nh_.subscribe("odom", 100, &LocalizerRos::onOdom, this));
   subs_.push_back(nh_.subscribe<nav_stack_msgs::ReflectorScan>("nav200/reflectors", 20, [this](const auto& m) {

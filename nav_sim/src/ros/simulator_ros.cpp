@@ -42,6 +42,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_
   const bool laser = p.boolean("publish_laser", true);
   start_timeout_wall_s_ = p.number("start_timeout_wall_s", 30.0, 0.0, 600.0);
   idle_real_time_factor_ = p.number("idle_real_time_factor", 5.0, 0.1, 1000.0);
+  start_subscribers_ = p.integer("start_subscribers", 1, 0, 100);
   p.rejectUnknown();
   using namespace nav_world;
   const World world = loadWorld(world_file, kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors |
@@ -50,11 +51,11 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_
   sim_->enableLaser(laser);
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 100);
-  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 100);
-  nav200_scan_pub_ = nh_.advertise<nav_stack_msgs::ReflectorScan>("nav200/reflectors", 20);
-  nav200_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("nav200/pose", 20);
+  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 2000);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 2000);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 2000);
+  nav200_scan_pub_ = nh_.advertise<nav_stack_msgs::ReflectorScan>("nav200/reflectors", 200);
+  nav200_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("nav200/pose", 200);
   sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", 100);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 20);
   obstacles_pub_ = nh_.advertise<nav_stack_msgs::CircleObstacleArray>("obstacles", 1, true);
@@ -99,7 +100,8 @@ void SimulatorRos::run() {
   // a controller commanding): else the first seconds would pass before anyone sees them.
   const ros::WallTime wait_until = ros::WallTime::now() + ros::WallDuration(start_timeout_wall_s_);
   while (running_ && ros::ok() && ros::WallTime::now() < wait_until &&
-         (joint_pub_.getNumSubscribers() == 0 || nav200_scan_pub_.getNumSubscribers() == 0 ||
+         (joint_pub_.getNumSubscribers() < static_cast<uint32_t>(start_subscribers_) ||
+          nav200_scan_pub_.getNumSubscribers() < static_cast<uint32_t>(start_subscribers_) ||
           subs_[0].getNumPublishers() == 0)) {
     ros::WallDuration(0.01).sleep();
   }

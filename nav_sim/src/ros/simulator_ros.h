@@ -36,7 +36,8 @@ class SimulatorRos {
   double sync_period_s_ = 0.02;     ///< wait for a command each period (0: never)
   double sync_timeout_wall_s_ = 0.2;
   double start_timeout_wall_s_ = 30.0;
-  double idle_real_time_factor_ = 5.0;  ///< lock-step mode before a controller engages  ///< wait this long for the stack before starting the clock
+  double idle_real_time_factor_ = 5.0;
+  int start_subscribers_ = 1;  ///< subscribers of /joint_states and the NAV200 to wait for (a recorder too)  ///< lock-step mode before a controller engages  ///< wait this long for the stack before starting the clock
   std::string odom_frame_ = "odom", base_frame_ = "base_link", map_frame_ = "map";
   ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_, nav200_pose_pub_,
       sonar_pub_, obstacles_pub_;

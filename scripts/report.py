@@ -1,0 +1,44 @@
+#!/usr/bin/env python3
+"""Prints the main job's table: the scenarios' metrics beside the paper's numbers."""
+import json
+import os
+import sys
+
+out = sys.argv[1]
+rows = [
+    ('fig8', "Fig. 8: route 1 -> 2 -> 3, no obstacle", 'smooth route via the midway; +-2 cm (hardware, Fig. 11)'),
+    ('fig9', "Fig. 9: two obstacles, found on the way", 'avoids both, reaches the goal; +-2 cm (Fig. 12)'),
+    ('fig7', "Fig. 7: long run, disturbances at 100/200 s", 'back in 2 s; +-1 cm without noise, +-2 cm on hardware'),
+]
+
+
+def fmt(v, unit='', scale=1.0, digits=3):
+    if v is None:
+        return '-'
+    return ('%.' + str(digits) + 'f%s') % (v * scale, unit)
+
+
+print()
+print('%-44s %-8s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
+    'scenario', 'reached', 'time s', 'x ideal', 'final mm', 'loc rms mm', 'loc max mm', 'clear cm',
+    'recovery s', 'RTF'))
+for key, name, _ in rows:
+    path = os.path.join(out, key, 'metrics.json')
+    if not os.path.exists(path):
+        print('%-44s (no metrics: the run failed)' % name)
+        continue
+    m = json.load(open(path))
+    rec = ', '.join('%.2f' % r for r in m.get('recovery_s', [])) or '-'
+    print('%-44s %-8s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
+        name, 'yes' if m['reached'] else 'NO', fmt(m['time_to_goal_s'], digits=2), fmt(m['time_ratio'], digits=2),
+        fmt(m['final_position_error_m'], scale=1000, digits=1), fmt(m['loc_rms_m'], scale=1000, digits=2),
+        fmt(m['loc_max_m'], scale=1000, digits=2),
+        fmt(m['min_clearance_m'], scale=100, digits=1), rec, fmt(m['real_time_factor'], digits=1)))
+print()
+print('The paper:')
+for key, name, paper in rows:
+    print('  %-44s %s' % (name, paper))
+print()
+print('Targets (../shared/SPEC.md): goal within 2 cm; never touch a collision circle (clear >= 0);')
+print('time <= 1.15 x ideal (planned length / max wheel speed); recovery <= 0.5 s; >= 50x real time.')
+print('Images and metrics.json: %s/<scenario>/' % out)
