@@ -62,4 +62,6 @@ if(CATKIN_ENABLE_TESTING)
   # The paper's scenarios end to end through run_scenario (real master, all nodelets).
   catkin_add_nosetests(test/test_scenarios.py
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 900)
+  # Alone: the lock-stepped runs and the recorder want both cores.
+  set_tests_properties(_ctest_${PROJECT_NAME}_nosetests_test.test_scenarios.py PROPERTIES RUN_SERIAL TRUE)
 endif()

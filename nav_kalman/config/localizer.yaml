@@ -34,9 +34,11 @@ left_joint: left_wheel_joint
 right_joint: right_wheel_joint
 # /pose_predicted is the state this far ahead (the paper's k+1; one control step, s).
 prediction_horizon_s: 0.02
-# /nav200/pose: always | fallback (only while no reflector scan came for
-# fallback_after_s) | never. Reflector scans carry the same information, better.
-nav200_pose_mode: fallback
+# /nav200/pose: always (a NAV200 in positioning mode) | fallback (only while no reflector
+# scan came for fallback_after_s; which one comes first then depends on arrival order, so
+# a bag replay may start differently from the live run) | never (reflector scans only:
+# they carry the same information, better, each at its own instant).
+nav200_pose_mode: never
 fallback_after_s: 1.0
 # Broadcast map->odom (REP 105).
 publish_tf: true

@@ -9,9 +9,9 @@ import unittest
 WORLDS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'nav_world', 'worlds')
 
 
-def run_scenario(world, out):
+def run_scenario(world, out, *extra):
     r = subprocess.run(['rosrun', 'nav_sim', 'run_scenario', '--world', os.path.join(WORLDS, world),
-                        '--out', out], capture_output=True, text=True, timeout=600)
+                        '--out', out] + list(extra), capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr + open(os.path.join(out, 'roslaunch.log')).read()[-3000:]
     with open(os.path.join(out, 'metrics.json')) as f:
         return json.load(f)
@@ -32,10 +32,40 @@ class ScenarioTest(unittest.TestCase):
 
     def test_fig9_two_obstacles_found_on_the_way(self):
         out = tempfile.mkdtemp(prefix='fig9_')
-        m = run_scenario('fig9.yaml', out)
+        m = run_scenario('fig9.yaml', out, '--record')
         self.check(m, out)
         self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)  # never touches a collision circle
         self.assertGreaterEqual(m['replans'], 2, m)  # the near obstacle, then the second
+        self.check_replay(out)
+
+    def check_replay(self, out):
+        """The recorded run through localize_bag: twice the same poses, bit for bit, and
+        the same poses as the live localizer (up to the arrival order of the first
+        messages, which only moves the start of the filter)."""
+        import rosbag  # Debian's python3-rosbag, on the devel space's PYTHONPATH
+        world = os.path.join(WORLDS, 'fig9.yaml')
+        replays = []
+        for name in ('replay1.bag', 'replay2.bag'):
+            path = os.path.join(out, name)
+            r = subprocess.run(['rosrun', 'nav_kalman', 'localize_bag', os.path.join(out, 'run.bag'), path,
+                                '--world', world], capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with rosbag.Bag(path) as bag:
+                replays.append([(m.header.stamp.to_nsec(), m.pose.pose.position.x, m.pose.pose.position.y,
+                                 m.pose.pose.orientation.z, m.pose.pose.orientation.w)
+                                for _, m, _ in bag.read_messages(topics=['/pose'])])
+        self.assertGreater(len(replays[0]), 500)
+        self.assertEqual(replays[0], replays[1])
+        with rosbag.Bag(os.path.join(out, 'run.bag')) as bag:
+            live = {m.header.stamp.to_nsec(): (m.pose.pose.position.x, m.pose.pose.position.y)
+                    for _, m, _ in bag.read_messages(topics=['/pose'])}
+        diffs = [((x - live[t][0]) ** 2 + (y - live[t][1]) ** 2) ** 0.5
+                 for t, x, y, _, _ in replays[0] if t in live]
+        self.assertGreater(len(diffs), 0.9 * len(replays[0]))
+        self.assertLess(max(diffs), 0.002)
+        # Alone on the machine the second half agrees to 1e-15 m; a message the recorder
+        # missed under load shows as a fraction of a millimetre.
+        self.assertLess(max(diffs[len(diffs) // 2:]), 0.0005)
 
 
 if __name__ == '__main__':

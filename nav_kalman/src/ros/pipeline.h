@@ -22,9 +22,10 @@ struct PipelineOptions {
   std::string left_joint = "left_wheel_joint";
   std::string right_joint = "right_wheel_joint";
   double prediction_horizon_s = 0.02;  ///< /pose_predicted: the paper's (k+1), one control step
-  /// /nav200/pose: "always" applied, "fallback" only while no reflector scan came for
-  /// fallback_after_s, "never".
-  std::string nav200_pose_mode = "fallback";
+  /// /nav200/pose: "always" applied (a NAV200 in positioning mode), "fallback" only while
+  /// no reflector scan came for fallback_after_s (depends on arrival order: a bag replay
+  /// may then start differently from the live run), "never" (reflector scans only).
+  std::string nav200_pose_mode = "never";
   double fallback_after_s = 1.0;
 };
 
