@@ -61,6 +61,9 @@ class ScenarioTest(unittest.TestCase):
                     for _, m, _ in bag.read_messages(topics=['/pose'])}
         diffs = [((x - live[t][0]) ** 2 + (y - live[t][1]) ** 2) ** 0.5
                  for t, x, y, _, _ in replays[0] if t in live]
+        identical = sum(1 for t, x, y, _, _ in replays[0] if t in live and live[t] == (x, y))
+        # Measured alone: 1182 of 1183 bit for bit.
+        self.assertGreater(identical, 0.5 * len(diffs))
         self.assertGreater(len(diffs), 0.9 * len(replays[0]))
         self.assertLess(max(diffs), 0.002)
         # Alone on the machine the second half agrees to 1e-15 m; a message the recorder
