@@ -38,8 +38,14 @@ add_executable(scenario_monitor src/ros/scenario_monitor.cpp)
 target_link_libraries(scenario_monitor ${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(scenario_monitor ${catkin_EXPORTED_TARGETS})
 
+# The localization evaluation (ROS-free): simulator + nav_kalman's core, many seeds.
+find_package(nav_kalman REQUIRED)
+add_executable(evaluate_localization src/evaluate_localization.cpp)
+target_include_directories(evaluate_localization SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
+target_link_libraries(evaluate_localization ${PROJECT_NAME} ${nav_kalman_LIBRARIES})
+
 catkin_install_python(PROGRAMS scripts/run_scenario DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet scenario_monitor
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet evaluate_localization scenario_monitor
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -14,6 +14,7 @@
 
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
+  <depend>nav_kalman</depend>
   <depend>nav_msgs</depend>
   <depend>nav_ros_util</depend>
   <depend>nav_stack_msgs</depend>
@@ -28,7 +29,6 @@
   <exec_depend>libopencv-imgcodecs406</exec_depend>
 
   <exec_depend>nav_fuzzy</exec_depend>
-  <exec_depend>nav_kalman</exec_depend>
   <exec_depend>nav_tangent</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rosbag</exec_depend>
