@@ -3,7 +3,7 @@ project(nav_sim)
 
 set(CATKIN_DEPS
   geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib roscpp rosgraph_msgs
-  sensor_msgs tf2_ros)
+  sensor_msgs tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -45,12 +45,12 @@ target_include_directories(evaluate_localization SYSTEM PRIVATE ${nav_kalman_INC
 target_link_libraries(evaluate_localization ${PROJECT_NAME} ${nav_kalman_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/run_scenario DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet evaluate_localization scenario_monitor
+install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_nodelet scenario_monitor
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch rviz urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -68,6 +68,8 @@ if(CATKIN_ENABLE_TESTING)
   # The paper's scenarios end to end through run_scenario (real master, all nodelets).
   catkin_add_nosetests(test/test_scenarios.py
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 900)
+  # rviz on a running simulation under Xvfb, a screenshot kept as an artifact.
+  catkin_add_nosetests(test/test_rviz.py DEPENDENCIES ${PROJECT_NAME}_nodelet TIMEOUT 300)
   # Alone: the lock-stepped runs and the recorder want both cores.
   set_tests_properties(_ctest_${PROJECT_NAME}_nosetests_test.test_scenarios.py PROPERTIES RUN_SERIAL TRUE)
 endif()

@@ -13,6 +13,8 @@
   <arg name="num_worker_threads" default="1"/>
   <arg name="robot_state_publisher" default="false"/>
   <arg name="record_bag" default="false" doc="record the run to out_dir/run.bag"/>
+  <!-- Timers (the controller's staleness check, diagnostics) need no finer clock. -->
+  <arg name="clock_publish_period_s" default="0.05"/>
   <include file="$(find nav_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -23,6 +25,7 @@
     <arg name="num_worker_threads" value="$(arg num_worker_threads)"/>
     <arg name="robot_state_publisher" value="$(arg robot_state_publisher)"/>
     <arg name="start_subscribers" value="$(eval 2 if arg('record_bag') else 1)"/>
+    <arg name="clock_publish_period_s" value="$(arg clock_publish_period_s)"/>
   </include>
   <node if="$(arg record_bag)" pkg="rosbag" type="record" name="recorder"
         args="-b 1024 -O $(arg out_dir)/run.bag /joint_states /odom /nav200/reflectors /nav200/pose /initialpose /pose /pose_predicted /ground_truth /plan /wheel_cmd"/>

@@ -11,6 +11,7 @@
   <arg name="publish_laser" default="true"/>
   <arg name="num_worker_threads" default="4"/>
   <arg name="start_subscribers" default="1" doc="the clock starts when this many listen to the sensors"/>
+  <arg name="clock_publish_period_s" default="0.01" doc="/clock at most this often (sim s)"/>
   <arg name="robot_state_publisher" default="true" doc="sensor frames for rviz"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -28,6 +29,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_laser" value="$(arg publish_laser)"/>
     <param name="start_subscribers" value="$(arg start_subscribers)"/>
+    <param name="clock_publish_period_s" value="$(arg clock_publish_period_s)"/>
   </node>
 
   <include file="$(find nav_kalman)/launch/localizer.launch">

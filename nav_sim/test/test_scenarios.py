@@ -61,14 +61,15 @@ class ScenarioTest(unittest.TestCase):
                     for _, m, _ in bag.read_messages(topics=['/pose'])}
         diffs = [((x - live[t][0]) ** 2 + (y - live[t][1]) ** 2) ** 0.5
                  for t, x, y, _, _ in replays[0] if t in live]
-        identical = sum(1 for t, x, y, _, _ in replays[0] if t in live and live[t] == (x, y))
-        # Measured alone: 1182 of 1183 bit for bit.
-        self.assertGreater(identical, 0.5 * len(diffs))
         self.assertGreater(len(diffs), 0.9 * len(replays[0]))
         self.assertLess(max(diffs), 0.002)
-        # Alone on the machine the second half agrees to 1e-15 m; a message the recorder
-        # missed under load shows as a fraction of a millimetre.
-        self.assertLess(max(diffs[len(diffs) // 2:]), 0.0005)
+        # The live node publishes each pose with what it has at that instant; when a scan
+        # reaches it after the next odometry message (the recorder may have them the other
+        # way round), that one live pose lacks the scan's last observations and differs by
+        # a fraction of a millimetre; the next ones agree again. Measured: 1172 of 1187 and
+        # 1182 of 1183 bit for bit.
+        identical = sum(1 for t, x, y, _, _ in replays[0] if t in live and live[t] == (x, y))
+        self.assertGreater(identical, 0.9 * len(diffs))
 
 
 if __name__ == '__main__':

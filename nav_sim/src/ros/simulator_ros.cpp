@@ -9,6 +9,7 @@
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/Range.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
 
@@ -36,6 +37,7 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_
   o.sighting_range_m = p.number("sighting_range_m", o.sighting_range_m, 0.0, 100.0);
   real_time_factor_ = p.number("real_time_factor", 1.0, 0.0, 1000.0);
   clock_step_s_ = p.number("clock_step_s", 0.01, 0.001, 0.1);
+  clock_publish_period_s_ = p.number("clock_publish_period_s", 0.01, 0.001, 1.0);
   command_timeout_s_ = p.number("command_timeout_s", 0.5, 0.01, 10.0);
   sync_period_s_ = p.number("sync_period_s", 0.0, 0.0, 1.0);
   sync_timeout_wall_s_ = p.number("sync_timeout_wall_s", 0.2, 0.001, 10.0);
@@ -59,6 +61,8 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_
   sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", 100);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 20);
   obstacles_pub_ = nh_.advertise<nav_stack_msgs::CircleObstacleArray>("obstacles", 1, true);
+  world_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
+  publishWorldMarkers(world);
   subs_.push_back(nh_.subscribe("wheel_cmd", 10, &SimulatorRos::onWheelCmd, this));
   subs_.push_back(nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this));
   ROS_INFO("%s: %s, %zu obstacles, %zu reflectors, real-time factor %s", kTag, world_file.c_str(),
@@ -71,6 +75,45 @@ SimulatorRos::~SimulatorRos() {
   running_ = false;
   command_arrived_.notify_all();
   if (thread_.joinable()) thread_.join();
+}
+
+void SimulatorRos::publishWorldMarkers(const nav_world::World& world) {
+  // The room's walls and the reflectors, for rviz (latched, once).
+  visualization_msgs::MarkerArray markers;
+  visualization_msgs::Marker walls;
+  walls.header.frame_id = map_frame_;
+  walls.ns = "room";
+  walls.type = visualization_msgs::Marker::LINE_STRIP;
+  walls.pose.orientation.w = 1.0;
+  walls.scale.x = 0.03;
+  walls.color.a = 1.0;
+  const auto& r = world.room;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
+           {r.x_min_m, r.y_min_m}, {r.x_max_m, r.y_min_m}, {r.x_max_m, r.y_max_m}, {r.x_min_m, r.y_max_m}, {r.x_min_m, r.y_min_m}}) {
+    geometry_msgs::Point p;
+    p.x = x;
+    p.y = y;
+    walls.points.push_back(p);
+  }
+  markers.markers.push_back(walls);
+  for (const auto& reflector : world.reflectors) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = map_frame_;
+    m.ns = "reflectors";
+    m.id = reflector.id;
+    m.type = visualization_msgs::Marker::CUBE;
+    m.pose.position.x = reflector.position_m.x();
+    m.pose.position.y = reflector.position_m.y();
+    m.pose.position.z = 1.2;  // the NAV200's height
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = 0.08;
+    m.scale.z = 0.3;
+    m.color.b = 1.0;
+    m.color.g = 0.5;
+    m.color.a = 1.0;
+    markers.markers.push_back(m);
+  }
+  world_pub_.publish(markers);
 }
 
 void SimulatorRos::onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg) {
@@ -111,6 +154,7 @@ void SimulatorRos::run() {
   ros::WallDuration(0.2).sleep();  // let the connections settle
   const ros::WallTime wall_start = ros::WallTime::now();
   double next_sync = sync_period_s_;
+  double next_clock = 0.0;
   while (running_ && ros::ok()) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -120,9 +164,14 @@ void SimulatorRos::run() {
     }
     sim_->step(clock_step_s_);
     sim_time_ = sim_->time();
-    rosgraph_msgs::Clock clock;
-    clock.clock = ros::Time(sim_->time());
-    clock_pub_.publish(clock);
+    // /clock goes to every node over TCP (each has use_sim_time): publishing it less often
+    // than the physics steps saves most of the wall time per step when running fast.
+    if (sim_->time() + 1e-9 >= next_clock) {
+      rosgraph_msgs::Clock clock;
+      clock.clock = ros::Time(sim_->time());
+      clock_pub_.publish(clock);
+      next_clock += clock_publish_period_s_;
+    }
     publishOutputs();
     bool engaged = false;
     {

@@ -25,6 +25,7 @@ class SimulatorRos {
  private:
   void run();
   void publishOutputs();
+  void publishWorldMarkers(const nav_world::World& world);
   void onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg);
   void onCmdVel(const geometry_msgs::Twist& msg);
 
@@ -32,6 +33,7 @@ class SimulatorRos {
   std::unique_ptr<Simulator> sim_;
   double real_time_factor_ = 1.0;   ///< 0: as fast as the stack keeps up
   double clock_step_s_ = 0.01;
+  double clock_publish_period_s_ = 0.01;  ///< /clock at most this often (sim time)
   double command_timeout_s_ = 0.5;
   double sync_period_s_ = 0.02;     ///< wait for a command each period (0: never)
   double sync_timeout_wall_s_ = 0.2;
@@ -40,7 +42,7 @@ class SimulatorRos {
   int start_subscribers_ = 1;  ///< subscribers of /joint_states and the NAV200 to wait for (a recorder too)  ///< lock-step mode before a controller engages  ///< wait this long for the stack before starting the clock
   std::string odom_frame_ = "odom", base_frame_ = "base_link", map_frame_ = "map";
   ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_, nav200_pose_pub_,
-      sonar_pub_, obstacles_pub_;
+      sonar_pub_, obstacles_pub_, world_pub_;
   std::vector<ros::Subscriber> subs_;
   tf2_ros::TransformBroadcaster tf_;
 

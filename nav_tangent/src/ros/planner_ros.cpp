@@ -112,6 +112,7 @@ void PlannerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
   }
   const bool first = !robot_;
   robot_ = toEigen(p);
+  pose_stamp_ = msg.header.stamp;
   replanner_.updateRobot(*robot_);
   if (!pending_route_.empty()) {
     auto route = std::move(pending_route_);
@@ -239,7 +240,8 @@ void PlannerRos::publishPlan() {
   nav_msgs::Path path;
   path.header.frame_id = options_.map_frame;
   if (r.ok()) path = toMsg(r.path, options_.path_spacing_m, options_.map_frame);
-  path.header.stamp = ros::Time::now();
+  // Stamped with the pose it was planned from (the clock may be coarser than the poses).
+  path.header.stamp = pose_stamp_.isZero() ? ros::Time::now() : pose_stamp_;
   plan_pub_.publish(path);
 
   visualization_msgs::MarkerArray markers;

@@ -64,6 +64,7 @@ class PlannerRos {
   std::mutex mutex_;
   Replanner replanner_;
   std::optional<Eigen::Vector2d> robot_;
+  ros::Time pose_stamp_;  ///< of the latest pose
   std::vector<Eigen::Vector2d> pending_route_;  ///< a goal that came before any pose
   std::vector<Circle> sensed_obstacles_;
   bool world_route_started_ = false;
