@@ -1,9 +1,9 @@
 cmake_minimum_required(VERSION 3.10)
 project(nav_ros_util)
 
-find_package(catkin REQUIRED COMPONENTS roscpp)
+find_package(catkin REQUIRED COMPONENTS nodelet roscpp)
 
-catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp)
+catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS nodelet roscpp)
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 

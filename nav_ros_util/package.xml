@@ -4,12 +4,14 @@
   <version>0.1.0</version>
   <description>
     ROS-side helpers shared by the stack's nodelets: strict parameter loading that fails
-    on a missing, unknown or out-of-range parameter and names it.
+    on a missing, unknown or out-of-range parameter and names it, and the nodelet that
+    wraps one ROS wrapper object.
   </description>
   <maintainer email="nav-stack@example.org">nav stack maintainers</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>nodelet</depend>
   <depend>roscpp</depend>
 
   <test_depend>rostest</test_depend>

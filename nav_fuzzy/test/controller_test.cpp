@@ -5,6 +5,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "shipped_table.h"
+
 namespace nav_fuzzy {
 namespace {
 
@@ -14,19 +16,9 @@ constexpr double kWheelBase = 0.40;
 
 class ControllerTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    engine_ = new FuzzyEngine(std::string(NAV_FUZZY_FLL_DIR) + "/paper_controller.fll");
-    table_ = new LookupTable(LookupTable::compile(*engine_, 40));
-  }
-  static void TearDownTestSuite() {
-    delete table_;
-    delete engine_;
-  }
-  static FuzzyEngine* engine_;
-  static LookupTable* table_;
+  FuzzyEngine* engine_ = &testing::shippedEngine();
+  const LookupTable* table_ = &testing::shippedTable();
 };
-FuzzyEngine* ControllerTest::engine_ = nullptr;
-LookupTable* ControllerTest::table_ = nullptr;
 
 std::vector<Vector2d> sampled(const std::vector<Vector2d>& corners, double step) {
   std::vector<Vector2d> out{corners.front()};

@@ -7,26 +7,16 @@
 #include <cmath>
 #include <iostream>
 
+#include "shipped_table.h"
+
 namespace nav_fuzzy {
 namespace {
 
-std::string shipped() { return std::string(NAV_FUZZY_FLL_DIR) + "/paper_controller.fll"; }
-
 class LookupTableTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    engine_ = new FuzzyEngine(shipped());
-    table_ = new LookupTable(LookupTable::compile(*engine_, 40));
-  }
-  static void TearDownTestSuite() {
-    delete table_;
-    delete engine_;
-  }
-  static FuzzyEngine* engine_;
-  static LookupTable* table_;
+  FuzzyEngine* engine_ = &testing::shippedEngine();
+  const LookupTable* table_ = &testing::shippedTable();
 };
-FuzzyEngine* LookupTableTest::engine_ = nullptr;
-LookupTable* LookupTableTest::table_ = nullptr;
 
 TEST_F(LookupTableTest, MatchesDirectInferenceWithinOnePercent) {
   // A dense grid off the table's nodes (steps 0.13 deg and 0.0037 m), over the ranges.

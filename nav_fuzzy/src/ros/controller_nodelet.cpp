@@ -1,26 +1,12 @@
 // nav_fuzzy/ControllerNodelet: the fuzzy controller in a nodelet manager.
-#include <nodelet/nodelet.h>
+#include <nav_ros_util/wrapper_nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
-
-#include <memory>
 
 #include "controller_ros.h"
 
 namespace nav_fuzzy {
 
-class ControllerNodelet : public nodelet::Nodelet {
- private:
-  void onInit() override {
-    // A bad parameter or file ends the load; say why before the manager reports failure.
-    try {
-      controller_ = std::make_unique<ControllerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
-    } catch (const std::exception& e) {
-      NODELET_FATAL("%s", e.what());
-      throw;
-    }
-  }
-  std::unique_ptr<ControllerRos> controller_;
-};
+class ControllerNodelet : public nav_ros_util::WrapperNodelet<ControllerRos> {};
 
 }  // namespace nav_fuzzy
 

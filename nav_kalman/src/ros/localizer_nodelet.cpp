@@ -1,26 +1,12 @@
 // nav_kalman/LocalizerNodelet: the EKF localizer in a nodelet manager.
-#include <nodelet/nodelet.h>
+#include <nav_ros_util/wrapper_nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
-
-#include <memory>
 
 #include "localizer_ros.h"
 
 namespace nav_kalman {
 
-class LocalizerNodelet : public nodelet::Nodelet {
- private:
-  void onInit() override {
-    // A bad parameter or file ends the load; say why before the manager reports failure.
-    try {
-      localizer_ = std::make_unique<LocalizerRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
-    } catch (const std::exception& e) {
-      NODELET_FATAL("%s", e.what());
-      throw;
-    }
-  }
-  std::unique_ptr<LocalizerRos> localizer_;
-};
+class LocalizerNodelet : public nav_ros_util::WrapperNodelet<LocalizerRos> {};
 
 }  // namespace nav_kalman
 

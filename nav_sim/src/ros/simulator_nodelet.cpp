@@ -1,26 +1,12 @@
 // nav_sim/SimulatorNodelet: the simulated robot in a nodelet manager.
-#include <nodelet/nodelet.h>
+#include <nav_ros_util/wrapper_nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
-
-#include <memory>
 
 #include "simulator_ros.h"
 
 namespace nav_sim {
 
-class SimulatorNodelet : public nodelet::Nodelet {
- private:
-  void onInit() override {
-    // A bad parameter or file ends the load; say why before the manager reports failure.
-    try {
-      simulator_ = std::make_unique<SimulatorRos>(getMTNodeHandle(), getMTPrivateNodeHandle());
-    } catch (const std::exception& e) {
-      NODELET_FATAL("%s", e.what());
-      throw;
-    }
-  }
-  std::unique_ptr<SimulatorRos> simulator_;
-};
+class SimulatorNodelet : public nav_ros_util::WrapperNodelet<SimulatorRos> {};
 
 }  // namespace nav_sim
 
