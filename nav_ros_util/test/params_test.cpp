@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
-#include "nav_ros_util/params.h"
+#include "nav_ros_util/ros/params.h"
 
 namespace nav_ros_util {
 namespace {

@@ -1,6 +1,6 @@
 #include "controller_ros.h"
 
-#include <nav_ros_util/params.h>
+#include <nav_ros_util/ros/params.h>
 #include <nav_stack_msgs/WheelSpeeds.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // nav_kalman/LocalizerNodelet: the EKF localizer in a nodelet manager.
-#include <nav_ros_util/wrapper_nodelet.h>
+#include <nav_ros_util/ros/wrapper_nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "localizer_ros.h"

@@ -1,6 +1,6 @@
 #include "localizer_ros.h"
 
-#include <nav_ros_util/params.h>
+#include <nav_ros_util/ros/params.h>
 
 #include "conversions.h"
 

@@ -1,6 +1,6 @@
 #include "pipeline.h"
 
-#include <nav_ros_util/params.h>
+#include <nav_ros_util/ros/params.h>
 #include <nav_world/world.h>
 
 #include <Eigen/Dense>

@@ -4,7 +4,7 @@
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
-#include <nav_ros_util/params.h>
+#include <nav_ros_util/ros/params.h>
 #include <ros/ros.h>
 
 #include <cmath>

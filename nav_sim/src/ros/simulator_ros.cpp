@@ -2,7 +2,7 @@
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
-#include <nav_ros_util/params.h>
+#include <nav_ros_util/ros/params.h>
 #include <nav_stack_msgs/CircleObstacleArray.h>
 #include <nav_stack_msgs/ReflectorScan.h>
 #include <rosgraph_msgs/Clock.h>

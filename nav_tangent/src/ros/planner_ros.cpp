@@ -1,6 +1,6 @@
 #include "planner_ros.h"
 
-#include <nav_ros_util/params.h>
+#include <nav_ros_util/ros/params.h>
 #include <nav_world/world.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <visualization_msgs/MarkerArray.h>
