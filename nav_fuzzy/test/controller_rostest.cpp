@@ -21,8 +21,10 @@ class ControllerTest : public ::testing::Test {
     pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
     spinner_.start();
     // The nodelet compiles its table first, then subscribes.
-    ASSERT_TRUE(waitFor([&] { return pose_pub_.getNumSubscribers() > 0 && plan_pub_.getNumSubscribers() > 0; }, 30.0))
-        << "the controller never subscribed to /pose and /plan";
+    ASSERT_TRUE(waitFor([&] {
+      return pose_pub_.getNumSubscribers() > 0 && plan_pub_.getNumSubscribers() > 0 &&
+             wheel_sub_.getNumPublishers() > 0 && twist_sub_.getNumPublishers() > 0;
+    }, 30.0)) << "the controller never connected (/pose, /plan, /wheel_cmd, /cmd_vel)";
   }
 
   void onWheels(const nav_stack_msgs::WheelSpeeds& msg) {
@@ -97,7 +99,7 @@ class ControllerTest : public ::testing::Test {
 
 TEST_F(ControllerTest, DrivesAlongThePlanAndStopsWhenThePoseGoesStale) {
   // Poses but no plan yet: a zero command for each pose (trigger "pose").
-  holdPose(0.0, 0.0, 0.0, 0.3);
+  holdPose(0.0, 0.0, 0.0, 0.5);
   EXPECT_GT(count(), 5) << "no /wheel_cmd from the controller";
   EXPECT_EQ(last().left, 0.0);
   EXPECT_EQ(last().right, 0.0);

@@ -12,6 +12,12 @@ pose_gate_chi2: 16.3
 # Consecutive scans with most observations rejected before re-initialising by
 # triangulation (1 .. 100); at 8 Hz, 3 scans = 0.375 s.
 recovery_scans: 3
+# ... unless the triangulated heading agrees with the estimate within recovery_heading_rad
+# (rad): a position-only disagreement is more likely a glitch of the NAV200 data than slip,
+# so it waits for recovery_scans_translation failing scans (5 = 0.625 s), bridging shorter
+# glitches with odometry (>= recovery_scans).
+recovery_scans_translation: 5
+recovery_heading_rad: 0.05
 # Accept a triangulation whose residual RMS, in sigmas, is below this.
 triangulation_max_rms: 4.0
 # Recovery with unlabelled reflectors: nearest map reflector within this (m).

@@ -36,6 +36,8 @@ void LocalizerOptions::validate() const {
   check(finite(bearing_sigma_rad) && bearing_sigma_rad > 0.0, "bearing_sigma_rad must be > 0");
   check(gate_chi2 > 0.0 && association_gate_chi2 > 0.0 && pose_gate_chi2 > 0.0, "gates must be > 0");
   check(recovery_scans >= 1, "recovery_scans must be >= 1");
+  check(recovery_scans_translation >= recovery_scans, "recovery_scans_translation must be >= recovery_scans");
+  check(finite(recovery_heading_rad) && recovery_heading_rad >= 0.0, "recovery_heading_rad must be >= 0");
   check(triangulation_max_rms > 0.0, "triangulation_max_rms must be > 0");
   check(recovery_association_m > 0.0, "recovery_association_m must be > 0");
   check(finite(history_s) && history_s >= 0.2, "history_s must be >= 0.2");
@@ -351,13 +353,16 @@ void Localizer::checkRecovery() {
   //     recovery_scans failing ones (most observations rejected), or no pose at all,
   //     re-initialises by triangulation from the newest, so that a large disturbance
   //     can never lock the filter out.
-  int streak = 0;
+  int streak = 0, candidate_streak = 0;
   long candidate = -1;
   for (auto& [number, outcome] : scans_) {
     if (outcome.last_t > time_) break;
     const bool failing = outcome.failed >= 2 && outcome.failed > outcome.accepted;
     streak = failing ? streak + 1 : 0;
-    if (number > last_checked_scan_ && (!initialized_ || streak >= options_.recovery_scans)) candidate = number;
+    if (number > last_checked_scan_ && (!initialized_ || streak >= options_.recovery_scans)) {
+      candidate = number;
+      candidate_streak = streak;
+    }
   }
   if (candidate < 0) return;
   last_checked_scan_ = candidate;
@@ -413,6 +418,16 @@ void Localizer::checkRecovery() {
   const auto result = triangulate(matched, m, options_.range_sigma_fraction, options_.range_sigma_min_m,
                                   options_.bearing_sigma_rad);
   if (!result || result->rms_normalized > options_.triangulation_max_rms) return;
+  // (6) Slip or a kidnapped robot turns the heading too; a glitch of the NAV200 data (a
+  //     reflection, an offset) moves only the position. A recovery that keeps the heading
+  //     waits for recovery_scans_translation failing scans, so that a short glitch is
+  //     bridged by odometry instead of followed.
+  if (initialized_ && candidate_streak < options_.recovery_scans_translation) {
+    auto before = std::upper_bound(snapshots_.begin(), snapshots_.end(), t_r,
+                                   [](double t, const Snapshot& s) { return t < s.t; });
+    if (before != snapshots_.begin()) --before;
+    if (std::abs(wrapPi(result->pose(2) - before->x(kTheta))) < options_.recovery_heading_rad) return;
+  }
   Event reset;
   reset.kind = Event::Kind::kReset;
   reset.t = t_r;

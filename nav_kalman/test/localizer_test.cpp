@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <iostream>
 
 #include "small_sim.h"
@@ -112,6 +113,58 @@ TEST(Localizer, RecoversFromAPoseJumpByTriangulation) {
   ASSERT_GT(recovered_at, 0.0) << "never back under 2 cm";
   std::cout << "back under 2 cm " << recovered_at - jump_t << " s after the jump" << std::endl;
   EXPECT_LT(recovered_at - jump_t, 1.0);
+  EXPECT_GE(loc.stats().recoveries, 1);
+}
+
+/// Runs `seconds` of scans, calling `disturb` before each scan, and returns the time of the
+/// last wheel sample whose error was >= 2 cm after `from` (-1: none).
+double lastBadAfter(SmallSim& sim, Localizer& loc, double seconds, double from,
+                    const std::function<void(SmallSim&)>& disturb) {
+  double last_bad = -1.0;
+  const double end = sim.t + seconds;
+  std::vector<SmallSim::Tick> ticks;
+  while (sim.t < end) {
+    disturb(sim);
+    ticks.clear();
+    const auto scan = sim.scan(&ticks);
+    for (const auto& tick : ticks) {
+      loc.addWheels(tick.wheels);
+      const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
+      if (tick.wheels.t_s >= from && d >= 0.02) last_bad = tick.wheels.t_s;
+    }
+    loc.addScan(scan);
+  }
+  return last_bad;
+}
+
+TEST(Localizer, BridgesAShortGlitchOfTheNavigatorWithOdometry) {
+  // Fig. 7 (a): 0.5 s of NAV200 data as if from 0.3 m away (same heading): the filter keeps
+  // to odometry and never leaves 2 cm.
+  SmallSim sim;
+  Localizer loc(optionsFor(sim));
+  run(sim, loc, 10.0, 2.0);
+  const double t0 = sim.t;
+  const double last_bad = lastBadAfter(sim, loc, 3.0, t0, [&](SmallSim& s) {
+    // Four revolutions of 0.125 s (the scan starting at t0 + 0.5 is clean again).
+    s.measurement_offset = (s.t >= t0 && s.t < t0 + 0.5 - 1e-6) ? Eigen::Vector2d(0.3, 0.0) : Eigen::Vector2d::Zero();
+  });
+  EXPECT_LT(last_bad, 0.0) << "error over 2 cm at " << last_bad - t0 << " s";
+  EXPECT_EQ(loc.stats().recoveries, 0);
+  EXPECT_GT(loc.stats().rejected_gate, 10);
+}
+
+TEST(Localizer, APersistentShiftWithoutTurningIsRecoveredAfterLonger) {
+  // The same offset, persistent: a real move of the robot (slip without turning) after all.
+  SmallSim sim;
+  Localizer loc(optionsFor(sim));
+  run(sim, loc, 10.0, 2.0);
+  const double t0 = sim.t;
+  sim.pose += Eigen::Vector3d(0.3, 0.0, 0.0);
+  const double last_bad = lastBadAfter(sim, loc, 3.0, t0, [](SmallSim&) {});
+  ASSERT_GT(last_bad, 0.0);
+  // recovery_scans_translation = 5 scans of 0.125 s, then the triangulation.
+  EXPECT_GT(last_bad - t0, 0.5);
+  EXPECT_LT(last_bad - t0, 1.0);
   EXPECT_GE(loc.stats().recoveries, 1);
 }
 

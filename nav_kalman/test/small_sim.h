@@ -27,6 +27,7 @@ struct SmallSim {
                                             {7, {5.0, 0.5}}, {8, {2.0, 0.0}}};
   double range_noise_pct = 3.0, bearing_noise_deg = 0.1, scan_period = 0.125;
   bool labelled = true;
+  Eigen::Vector2d measurement_offset{0.0, 0.0};  ///< NAV200 data as if from here (Fig. 7 a)
   std::mt19937 rng{42};
 
   /// Advances the true motion by dt (exact arc), the wheel angles with it.
@@ -71,7 +72,9 @@ struct SmallSim {
       const double head_next = 2.0 * M_PI * (k + 1) / steps;
       for (const auto& [id, m] : reflectors) {
         const double c = std::cos(pose.z()), sn = std::sin(pose.z());
-        const Eigen::Vector2d ps(pose.x() + c * mount.x_m - sn * mount.y_m, pose.y() + sn * mount.x_m + c * mount.y_m);
+        const Eigen::Vector2d ps = Eigen::Vector2d(pose.x() + c * mount.x_m - sn * mount.y_m,
+                                                   pose.y() + sn * mount.x_m + c * mount.y_m) +
+                                   measurement_offset;
         double b = std::atan2(m.y() - ps.y(), m.x() - ps.x()) - pose.z() - mount.yaw_rad;
         b = std::fmod(b, 2 * M_PI);
         if (b < 0) b += 2 * M_PI;

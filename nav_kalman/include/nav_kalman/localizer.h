@@ -40,6 +40,10 @@ struct LocalizerOptions {
   double association_gate_chi2 = 9.21;  ///< for unlabelled reflectors (2 dof, 99 %)
   double pose_gate_chi2 = 16.3;         ///< NAV200 pose (3 dof, 99.9 %)
   int recovery_scans = 3;               ///< consecutive failing scans before triangulating
+  /// ... when the triangulated heading agrees with the estimate within
+  /// recovery_heading_rad (a position-only disagreement: likely a glitch of the data).
+  int recovery_scans_translation = 5;
+  double recovery_heading_rad = 0.05;   ///< about 3 deg
   double triangulation_max_rms = 4.0;   ///< accept a triangulation whose normalized RMS is below
   double recovery_association_m = 0.75; ///< unlabelled reflectors, recovery: nearest within this
   double history_s = 2.0;               ///< how far back a late measurement may reach

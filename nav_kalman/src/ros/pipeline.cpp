@@ -32,6 +32,8 @@ PipelineOptions loadOptions(const ros::NodeHandle& private_nh, const std::vector
   l.association_gate_chi2 = p.number("association_gate_chi2", l.association_gate_chi2, 0.1, 1000.0);
   l.pose_gate_chi2 = p.number("pose_gate_chi2", l.pose_gate_chi2, 0.1, 1000.0);
   l.recovery_scans = p.integer("recovery_scans", l.recovery_scans, 1, 100);
+  l.recovery_scans_translation = p.integer("recovery_scans_translation", l.recovery_scans_translation, 1, 100);
+  l.recovery_heading_rad = p.number("recovery_heading_rad", l.recovery_heading_rad, 0.0, 3.2);
   l.triangulation_max_rms = p.number("triangulation_max_rms", l.triangulation_max_rms, 0.1, 100.0);
   l.recovery_association_m = p.number("recovery_association_m", l.recovery_association_m, 0.01, 10.0);
   l.history_s = p.number("history_s", l.history_s, 0.2, 30.0);
