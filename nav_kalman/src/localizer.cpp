@@ -348,28 +348,7 @@ void Localizer::applyReflector(Event& e) {
   }
 }
 
-void Localizer::checkRecovery() {
-  // (4) Scans whose every observation has been processed, in order: a run of
-  //     recovery_scans failing ones (most observations rejected), or no pose at all,
-  //     re-initialises by triangulation from the newest, so that a large disturbance
-  //     can never lock the filter out.
-  int streak = 0, candidate_streak = 0;
-  long candidate = -1;
-  for (auto& [number, outcome] : scans_) {
-    if (outcome.last_t > time_) break;
-    const bool failing = outcome.failed >= 2 && outcome.failed > outcome.accepted;
-    streak = failing ? streak + 1 : 0;
-    if (number > last_checked_scan_ && (!initialized_ || streak >= options_.recovery_scans)) {
-      candidate = number;
-      candidate_streak = streak;
-    }
-  }
-  if (candidate < 0) return;
-  last_checked_scan_ = candidate;
-  const ScanOutcome outcome = scans_[candidate];
-
-  // (5) The scan's observations, each moved by odometry to the scan's last instant t_r.
-  const double t_r = outcome.last_t;
+std::vector<MatchedObservation> Localizer::observationsAt(long scan, double t_r) const {
   std::vector<MatchedObservation> matched;
   const auto& m = options_.mount;
   auto odomPose = [&](double t) {
@@ -380,7 +359,7 @@ void Localizer::checkRecovery() {
   const Eigen::Vector2d wheels_r = odomPose(t_r);
   const Vector5 current = ekf_.state();
   for (const auto& e : events_) {
-    if (e.kind != Event::Kind::kReflector || e.scan != candidate) continue;
+    if (e.kind != Event::Kind::kReflector || e.scan != scan) continue;
     // Base pose at t_i relative to t_r from the wheels (one midpoint step, backwards).
     const Eigen::Vector2d d = options_.wheel_radius_m * (odomPose(e.t) - wheels_r);
     const double ds = 0.5 * (d(0) + d(1)), dth = (d(1) - d(0)) / options_.wheel_base_m;
@@ -415,6 +394,33 @@ void Localizer::checkRecovery() {
     o.reflector = it->second;
     matched.push_back(o);
   }
+  return matched;
+}
+
+void Localizer::checkRecovery() {
+  // (4) Scans whose every observation has been processed, in order: a run of
+  //     recovery_scans failing ones (most observations rejected), or no pose at all,
+  //     re-initialises by triangulation from the newest, so that a large disturbance
+  //     can never lock the filter out.
+  int streak = 0, candidate_streak = 0;
+  long candidate = -1;
+  for (auto& [number, outcome] : scans_) {
+    if (outcome.last_t > time_) break;
+    const bool failing = outcome.failed >= 2 && outcome.failed > outcome.accepted;
+    streak = failing ? streak + 1 : 0;
+    if (number > last_checked_scan_ && (!initialized_ || streak >= options_.recovery_scans)) {
+      candidate = number;
+      candidate_streak = streak;
+    }
+  }
+  if (candidate < 0) return;
+  last_checked_scan_ = candidate;
+  const ScanOutcome outcome = scans_[candidate];
+
+  // (5) The scan's observations, each moved by odometry to the scan's last instant t_r.
+  const double t_r = outcome.last_t;
+  const auto& m = options_.mount;
+  const std::vector<MatchedObservation> matched = observationsAt(candidate, t_r);
   const auto result = triangulate(matched, m, options_.range_sigma_fraction, options_.range_sigma_min_m,
                                   options_.bearing_sigma_rad);
   if (!result || result->rms_normalized > options_.triangulation_max_rms) return;

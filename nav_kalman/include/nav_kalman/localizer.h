@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "nav_kalman/ekf.h"
+#include "nav_kalman/triangulation.h"
 
 namespace nav_kalman {
 
@@ -144,6 +145,10 @@ class Localizer {
   void applyReflector(Event& e);
   std::optional<int> associate(const Event& e);
   void checkRecovery();
+  /// The observations of `scan`, matched to map reflectors (unlabelled ones: the nearest
+  /// to where the estimate puts them) and moved by odometry to instant t_r, as range and
+  /// bearing from the sensor at t_r.
+  std::vector<MatchedObservation> observationsAt(long scan, double t_r) const;
   bool wheelsAt(double t, double* left, double* right, double* vl, double* vr) const;
   void trim();
   void problem(long* counter, const std::string& text);
