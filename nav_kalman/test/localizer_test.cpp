@@ -33,7 +33,9 @@ Errors run(SmallSim& sim, Localizer& loc, double seconds, double settle_s, int d
            const std::function<void(SmallSim&)>& at_each_scan = {}) {
   Errors e;
   double sum2 = 0.0, head2 = 0.0;
-  if (sim.t == 0.0) EXPECT_TRUE(loc.addWheels(sim.wheels()));  // odometry from the start
+  if (sim.t == 0.0) {
+    EXPECT_TRUE(loc.addWheels(sim.wheels()));  // odometry from the start
+  }
   std::vector<ReflectorScan> queue;
   const double end = sim.t + seconds;
   while (sim.t < end) {

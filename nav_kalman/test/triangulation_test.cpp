@@ -31,7 +31,7 @@ const std::vector<Eigen::Vector2d> kRoom{{0, 1}, {0, 3}, {0, 5}, {2.5, 5.5}, {5,
 
 TEST(Triangulation, ExactObservationsGiveTheExactPose) {
   const Mount mount{0.1, 0.02, 0.3};
-  for (const Eigen::Vector3d pose : {Eigen::Vector3d(2.55, 0.95, 1.64), Eigen::Vector3d(1.0, 4.0, -2.9),
+  for (const Eigen::Vector3d& pose : {Eigen::Vector3d(2.55, 0.95, 1.64), Eigen::Vector3d(1.0, 4.0, -2.9),
                                      Eigen::Vector3d(4.0, 2.0, 0.0)}) {
     const auto r = triangulate(observe(pose, mount, kRoom, 0.0, 0.0, 1), mount, 0.017, 0.002, 0.0017);
     ASSERT_TRUE(r.has_value());

@@ -43,7 +43,9 @@ TEST(Simulator, Nav200SeesEachReflectorAtItsInstantOncePerRevolution) {
       EXPECT_GE(s.bearing_rad[i], 0.0);
       EXPECT_LT(s.bearing_rad[i], 2 * M_PI);
       EXPECT_GE(s.id[i], 1);
-      if (i > 0) EXPECT_GE(s.bearing_rad[i], s.bearing_rad[i - 1] - 0.01);  // counter-clockwise order
+      if (i > 0) {
+        EXPECT_GE(s.bearing_rad[i], s.bearing_rad[i - 1] - 0.01);  // counter-clockwise order
+      }
     }
   }
   EXPECT_NEAR(scans[1].stamp_s - scans[0].stamp_s, 0.125, 1e-9);
