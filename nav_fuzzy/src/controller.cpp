@@ -26,11 +26,14 @@ void ControllerOptions::validate() const {
   auto check = [](bool ok, const std::string& what) {
     if (!ok) throw ConfigError("controller option " + what);
   };
-  check(std::isfinite(max_wheel_speed_mps) && max_wheel_speed_mps > 0.0, "max_wheel_speed_mps must be > 0");
-  check(std::isfinite(max_wheel_accel_mps2) && max_wheel_accel_mps2 > 0.0, "max_wheel_accel_mps2 must be > 0");
+  check(std::isfinite(max_wheel_speed_mps) && max_wheel_speed_mps > 0.0,
+        "max_wheel_speed_mps must be > 0");
+  check(std::isfinite(max_wheel_accel_mps2) && max_wheel_accel_mps2 > 0.0,
+        "max_wheel_accel_mps2 must be > 0");
   check(std::isfinite(lookahead_m) && lookahead_m > 0.0, "lookahead_m must be > 0");
   check(std::isfinite(goal_tolerance_m) && goal_tolerance_m > 0.0, "goal_tolerance_m must be > 0");
-  check(std::isfinite(stop_distance_m) && stop_distance_m > 0.0 && stop_distance_m <= goal_tolerance_m,
+  check(std::isfinite(stop_distance_m) && stop_distance_m > 0.0 &&
+            stop_distance_m <= goal_tolerance_m,
         "stop_distance_m must be in (0, goal_tolerance_m]");
 }
 
@@ -45,7 +48,8 @@ Controller::Controller(LookupTable table, ControllerOptions options)
 void Controller::setPath(const std::vector<Eigen::Vector2d>& points) {
   points_ = points;
   s_.assign(points_.size(), 0.0);
-  for (size_t i = 1; i < points_.size(); ++i) s_[i] = s_[i - 1] + (points_[i] - points_[i - 1]).norm();
+  for (size_t i = 1; i < points_.size(); ++i)
+    s_[i] = s_[i - 1] + (points_[i] - points_[i - 1]).norm();
   index_ = 0;
   progress_m_ = 0.0;
   reached_ = false;

@@ -50,7 +50,8 @@ std::string normalized(const std::string& text) {
 }
 
 template <typename Variable>
-void checkTerms(const Variable* v, const std::vector<std::string>& names, const std::string& where) {
+void checkTerms(const Variable* v, const std::vector<std::string>& names,
+                const std::string& where) {
   std::set<std::string> have;
   for (std::size_t i = 0; i < v->numberOfTerms(); ++i) have.insert(v->getTerm(i)->getName());
   const std::set<std::string> want(names.begin(), names.end());
@@ -145,8 +146,10 @@ FuzzyEngine::FuzzyEngine(const std::string& fll_path) : path_(fll_path) {
   // (4) No input may leave the outputs undefined: sample the whole input space.
   for (int i = 0; i <= 180; ++i) {
     for (int j = 0; j <= 60; ++j) {
-      const double t = ranges_.theta_min_deg + (ranges_.theta_max_deg - ranges_.theta_min_deg) * i / 180.0;
-      const double d = ranges_.distance_min_m + (ranges_.distance_max_m - ranges_.distance_min_m) * j / 60.0;
+      const double t =
+          ranges_.theta_min_deg + (ranges_.theta_max_deg - ranges_.theta_min_deg) * i / 180.0;
+      const double d =
+          ranges_.distance_min_m + (ranges_.distance_max_m - ranges_.distance_min_m) * j / 60.0;
       const auto out = infer(t, d);
       if (!std::isfinite(out.left) || !std::isfinite(out.right)) {
         std::ostringstream msg;

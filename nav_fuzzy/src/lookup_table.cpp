@@ -8,15 +8,18 @@ TableAxis::TableAxis(std::vector<double> breakpoints, int cells_per_piece)
     : breaks_(std::move(breakpoints)), cells_(cells_per_piece) {
   std::sort(breaks_.begin(), breaks_.end());
   breaks_.erase(std::unique(breaks_.begin(), breaks_.end()), breaks_.end());
-  if (breaks_.size() < 2 || cells_ < 1) throw FllError("a table axis needs 2 breakpoints and 1 cell");
+  if (breaks_.size() < 2 || cells_ < 1)
+    throw FllError("a table axis needs 2 breakpoints and 1 cell");
   inv_width_.clear();
-  for (size_t k = 0; k + 1 < breaks_.size(); ++k) inv_width_.push_back(1.0 / (breaks_[k + 1] - breaks_[k]));
+  for (size_t k = 0; k + 1 < breaks_.size(); ++k)
+    inv_width_.push_back(1.0 / (breaks_[k + 1] - breaks_[k]));
 }
 
 double TableAxis::valueAt(int i) const {
   const int k = std::min(i / cells_, static_cast<int>(breaks_.size()) - 2);
   const double f = static_cast<double>(i - k * cells_) / cells_;
-  return breaks_[static_cast<size_t>(k)] + f * (breaks_[static_cast<size_t>(k) + 1] - breaks_[static_cast<size_t>(k)]);
+  return breaks_[static_cast<size_t>(k)] +
+         f * (breaks_[static_cast<size_t>(k) + 1] - breaks_[static_cast<size_t>(k)]);
 }
 
 LookupTable LookupTable::compile(FuzzyEngine& engine, int cells_per_piece) {

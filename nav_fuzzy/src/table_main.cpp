@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
           used = 0;
         }
         if (used != value.size() || cells < 1) {
-          std::cerr << "table: --cells needs a whole number >= 1, got '" << value << "'" << std::endl;
+          std::cerr << "table: --cells needs a whole number >= 1, got '" << value << "'"
+                    << std::endl;
           return 2;
         }
       } else if (arg == "--csv") {
@@ -54,7 +55,8 @@ int main(int argc, char** argv) {
     for (int j = 0; j < table.rows(); ++j) {
       for (int i = 0; i < table.columns(); ++i) {
         const auto v = table.at(i, j);
-        std::printf("%.6g,%.6g,%.9g,%.9g\n", table.thetaAt(i), table.distanceAt(j), v.left, v.right);
+        std::printf("%.6g,%.6g,%.9g,%.9g\n", table.thetaAt(i), table.distanceAt(j), v.left,
+                    v.right);
       }
     }
     return 0;

@@ -21,10 +21,13 @@ class ControllerTest : public ::testing::Test {
     pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
     spinner_.start();
     // The nodelet compiles its table first, then subscribes.
-    ASSERT_TRUE(waitFor([&] {
-      return pose_pub_.getNumSubscribers() > 0 && plan_pub_.getNumSubscribers() > 0 &&
-             wheel_sub_.getNumPublishers() > 0 && twist_sub_.getNumPublishers() > 0;
-    }, 30.0)) << "the controller never connected (/pose, /plan, /wheel_cmd, /cmd_vel)";
+    ASSERT_TRUE(waitFor(
+        [&] {
+          return pose_pub_.getNumSubscribers() > 0 && plan_pub_.getNumSubscribers() > 0 &&
+                 wheel_sub_.getNumPublishers() > 0 && twist_sub_.getNumPublishers() > 0;
+        },
+        30.0))
+        << "the controller never connected (/pose, /plan, /wheel_cmd, /cmd_vel)";
   }
 
   void onWheels(const nav_stack_msgs::WheelSpeeds& msg) {

@@ -54,15 +54,16 @@ struct DriveResult {
 };
 
 /// Drives a unicycle (exact integration of the wheel speeds) with the controller at 50 Hz.
-DriveResult drive(Controller& controller, const std::vector<Vector2d>& path, Pose2 pose, double limit_s) {
+DriveResult drive(Controller& controller, const std::vector<Vector2d>& path, Pose2 pose,
+                  double limit_s) {
   controller.setPath(path);
   DriveResult run;
   const double dt = 0.02;
   double left = 0, right = 0;
   for (double t = 0; t < limit_s; t += dt) {
     const Command c = controller.step(pose, dt);
-    run.max_wheel_step_mps = std::max({run.max_wheel_step_mps, std::abs(c.left_mps - left),
-                                       std::abs(c.right_mps - right)});
+    run.max_wheel_step_mps = std::max(
+        {run.max_wheel_step_mps, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
     left = c.left_mps;
     right = c.right_mps;
     run.max_wheel_mps = std::max({run.max_wheel_mps, std::abs(left), std::abs(right)});
@@ -105,8 +106,8 @@ TEST_F(ControllerTest, FollowsLineArcLineAndStopsAtTheGoal) {
   // On an arc of 0.53 m (Fig. 9's collision circle 0.50 m plus the planner's 0.03 m
   // margin) the robot cuts inside by less than that margin.
   EXPECT_LE(run.max_cross_track_m, 0.025);
-  EXPECT_GT(run.min_speed_mps, 0.1);           // never stops on the way
-  EXPECT_LE(run.max_wheel_mps, 0.5 + 1e-12);   // scaled to the maximum wheel speed
+  EXPECT_GT(run.min_speed_mps, 0.1);                      // never stops on the way
+  EXPECT_LE(run.max_wheel_mps, 0.5 + 1e-12);              // scaled to the maximum wheel speed
   EXPECT_LE(run.max_wheel_step_mps, 1.0 * 0.02 + 1e-12);  // acceleration limit
 }
 

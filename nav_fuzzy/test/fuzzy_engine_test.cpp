@@ -44,10 +44,10 @@ TEST(FuzzyEngine, LoadsTheShippedControllerAndFollowsTable1) {
   // Pure cells of Table 1 (one rule fires fully): centroids of the single output terms.
   // L = Ramp(0.5, 0) has its centroid at 1/6, M = Triangle(0, .5, 1) at 1/2, H at 5/6.
   const double L = 1.0 / 6.0, M = 0.5, H = 5.0 / 6.0, tol = 5e-3;
-  const auto zf = engine.infer(0.0, 1.0);   // ZE, F: H H
+  const auto zf = engine.infer(0.0, 1.0);  // ZE, F: H H
   EXPECT_NEAR(zf.left, H, tol);
   EXPECT_NEAR(zf.right, H, tol);
-  const auto zn = engine.infer(0.0, 0.0);   // ZE, N: L L
+  const auto zn = engine.infer(0.0, 0.0);  // ZE, N: L L
   EXPECT_NEAR(zn.left, L, tol);
   EXPECT_NEAR(zn.right, L, tol);
   const auto pbn = engine.infer(90.0, 0.0);  // PB, N: H L (turn right)

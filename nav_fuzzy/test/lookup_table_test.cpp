@@ -87,7 +87,8 @@ TEST_F(LookupTableTest, WritesTheControlSurfacesAsPng) {
     for (int i = 0; i < w; ++i) {
       const auto v = table_->at(i, j);
       image.at<uint8_t>(h - 1 - j, i) = static_cast<uint8_t>(255.0 * v.left / table_->maxValue());
-      image.at<uint8_t>(h - 1 - j, w + 10 + i) = static_cast<uint8_t>(255.0 * v.right / table_->maxValue());
+      image.at<uint8_t>(h - 1 - j, w + 10 + i) =
+          static_cast<uint8_t>(255.0 * v.right / table_->maxValue());
     }
   }
   cv::Mat big;

@@ -20,7 +20,8 @@ void BM_PredictAndUpdateOneScan(benchmark::State& state) {
     for (size_t i = 0; i < scan.range_m.size(); ++i) {
       ekf.predict({0.0007, 0.0007, 0.0016, 0.45, 0.15}, 0.40, noise);
       benchmark::DoNotOptimize(ekf.correctReflector(sim.reflectors.at(scan.id[i]), scan.range_m[i],
-                                                    scan.bearing_rad[i], 0.04, 0.001, sim.mount, 1e9));
+                                                    scan.bearing_rad[i], 0.04, 0.001, sim.mount,
+                                                    1e9));
     }
   }
   state.counters["reflectors"] = static_cast<double>(scan.range_m.size());

@@ -20,7 +20,8 @@ struct ReflectorModel {
 ReflectorModel reflectorModel(const Vector5& x, const Eigen::Vector2d& m, const Mount& mount) {
   ReflectorModel out;
   const double c = std::cos(x(kTheta)), s = std::sin(x(kTheta));
-  const Eigen::Vector2d ps(x(kX) + c * mount.x_m - s * mount.y_m, x(kY) + s * mount.x_m + c * mount.y_m);
+  const Eigen::Vector2d ps(x(kX) + c * mount.x_m - s * mount.y_m,
+                           x(kY) + s * mount.x_m + c * mount.y_m);
   const Eigen::Vector2d dps_dtheta(-s * mount.x_m - c * mount.y_m, c * mount.x_m - s * mount.y_m);
   const Eigen::Vector2d d = m - ps;
   const double q = d.squaredNorm();
@@ -148,8 +149,9 @@ Correction Ekf::correctReflector(const Eigen::Vector2d& reflector, double range_
   return apply<2>(nu, model.H, R, gate_chi2);
 }
 
-Correction Ekf::correctSensorPose(const Eigen::Vector3d& sensor_pose, const Eigen::Matrix3d& covariance,
-                                  const Mount& mount, double gate_chi2) {
+Correction Ekf::correctSensorPose(const Eigen::Vector3d& sensor_pose,
+                                  const Eigen::Matrix3d& covariance, const Mount& mount,
+                                  double gate_chi2) {
   const double c = std::cos(x_(kTheta)), s = std::sin(x_(kTheta));
   Eigen::Matrix<double, 3, 5> H = Eigen::Matrix<double, 3, 5>::Zero();
   H(0, kX) = 1.0;
@@ -157,8 +159,8 @@ Correction Ekf::correctSensorPose(const Eigen::Vector3d& sensor_pose, const Eige
   H(0, kTheta) = -s * mount.x_m - c * mount.y_m;
   H(1, kTheta) = c * mount.x_m - s * mount.y_m;
   H(2, kTheta) = 1.0;
-  const Eigen::Vector3d h(x_(kX) + c * mount.x_m - s * mount.y_m, x_(kY) + s * mount.x_m + c * mount.y_m,
-                          x_(kTheta) + mount.yaw_rad);
+  const Eigen::Vector3d h(x_(kX) + c * mount.x_m - s * mount.y_m,
+                          x_(kY) + s * mount.x_m + c * mount.y_m, x_(kTheta) + mount.yaw_rad);
   Eigen::Vector3d nu = sensor_pose - h;
   nu(2) = wrapPi(nu(2));
   return apply<3>(nu, H, covariance, gate_chi2);

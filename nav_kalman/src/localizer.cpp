@@ -31,37 +31,46 @@ void LocalizerOptions::validate() const {
   check(finite(wheel_radius_m) && wheel_radius_m > 0.0, "wheel_radius_m must be > 0");
   check(finite(wheel_base_m) && wheel_base_m > 0.0, "wheel_base_m must be > 0");
   check(finite(mount.x_m) && finite(mount.y_m) && finite(mount.yaw_rad), "mount must be finite");
-  check(finite(range_sigma_fraction) && range_sigma_fraction > 0.0, "range_sigma_fraction must be > 0");
+  check(finite(range_sigma_fraction) && range_sigma_fraction > 0.0,
+        "range_sigma_fraction must be > 0");
   check(finite(range_sigma_min_m) && range_sigma_min_m > 0.0, "range_sigma_min_m must be > 0");
   check(finite(bearing_sigma_rad) && bearing_sigma_rad > 0.0, "bearing_sigma_rad must be > 0");
-  check(gate_chi2 > 0.0 && association_gate_chi2 > 0.0 && pose_gate_chi2 > 0.0, "gates must be > 0");
+  check(gate_chi2 > 0.0 && association_gate_chi2 > 0.0 && pose_gate_chi2 > 0.0,
+        "gates must be > 0");
   check(recovery_scans >= 1, "recovery_scans must be >= 1");
-  check(recovery_scans_translation >= recovery_scans, "recovery_scans_translation must be >= recovery_scans");
-  check(finite(recovery_heading_rad) && recovery_heading_rad >= 0.0, "recovery_heading_rad must be >= 0");
+  check(recovery_scans_translation >= recovery_scans,
+        "recovery_scans_translation must be >= recovery_scans");
+  check(finite(recovery_heading_rad) && recovery_heading_rad >= 0.0,
+        "recovery_heading_rad must be >= 0");
   check(triangulation_max_rms > 0.0, "triangulation_max_rms must be > 0");
   check(recovery_association_m > 0.0, "recovery_association_m must be > 0");
   check(finite(history_s) && history_s >= 0.2, "history_s must be >= 0.2");
   check(reset_sigma_xy_m > 0.0 && reset_sigma_theta_rad > 0.0, "reset sigmas must be > 0");
   for (const auto& [id, p] : reflectors) {
-    check(id >= 0 && p.allFinite(), "reflector " + std::to_string(id) + " needs id >= 0 and a finite position");
+    check(id >= 0 && p.allFinite(),
+          "reflector " + std::to_string(id) + " needs id >= 0 and a finite position");
   }
 }
 
-Localizer::Localizer(LocalizerOptions options) : options_(std::move(options)) { options_.validate(); }
+Localizer::Localizer(LocalizerOptions options) : options_(std::move(options)) {
+  options_.validate();
+}
 
 void Localizer::problem(long* counter, const std::string& text) {
   ++*counter;
   stats_.last_problem = text;
 }
 
-void Localizer::setPose(double t_s, const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance) {
+void Localizer::setPose(double t_s, const Eigen::Vector3d& pose,
+                        const Eigen::Matrix3d& covariance) {
   if (!finite(t_s) || !pose.allFinite() || !covariance.allFinite()) {
     problem(&stats_.invalid, "KALMAN_BAD_POSE: initial pose is not finite");
     return;
   }
   Event e;
   e.kind = Event::Kind::kReset;
-  e.t = wheels_.empty() ? t_s : std::clamp(t_s, wheels_.front().t_s, std::max(wheels_.back().t_s, t_s));
+  e.t = wheels_.empty() ? t_s
+                        : std::clamp(t_s, wheels_.front().t_s, std::max(wheels_.back().t_s, t_s));
   e.pose = pose;
   e.covariance = covariance;
   insertEvent(e);
@@ -90,7 +99,8 @@ void Localizer::addScan(const ReflectorScan& scan) {
   const size_t n = scan.range_m.size();
   if (n != scan.bearing_rad.size() || n != scan.id.size() || !finite(scan.stamp_s) ||
       !finite(scan.scan_time_s) || scan.scan_time_s < 0.0) {
-    problem(&stats_.invalid, "KALMAN_BAD_SCAN: range, bearing and id differ in length, or bad stamp");
+    problem(&stats_.invalid,
+            "KALMAN_BAD_SCAN: range, bearing and id differ in length, or bad stamp");
     return;
   }
   const long number = scan_count_++;
@@ -99,7 +109,8 @@ void Localizer::addScan(const ReflectorScan& scan) {
   for (size_t i = 0; i < n; ++i) {
     const double r = scan.range_m[i], b = scan.bearing_rad[i];
     if (!finite(r) || !finite(b) || r <= 0.0) {
-      problem(&stats_.invalid, "KALMAN_BAD_SCAN: reflector with a non-finite or non-positive range");
+      problem(&stats_.invalid,
+              "KALMAN_BAD_SCAN: reflector with a non-finite or non-positive range");
       continue;
     }
     Event e;
@@ -165,9 +176,10 @@ void Localizer::replayFrom(double t) {
   initialized_ = s.initialized;
   time_ = s.t;
   snapshots_.resize(k);
-  next_event_ = static_cast<size_t>(
-      std::upper_bound(events_.begin(), events_.end(), s.t, [](double v, const Event& x) { return v < x.t; }) -
-      events_.begin());
+  next_event_ =
+      static_cast<size_t>(std::upper_bound(events_.begin(), events_.end(), s.t,
+                                           [](double v, const Event& x) { return v < x.t; }) -
+                          events_.begin());
   for (size_t i = next_event_; i < events_.size(); ++i) {
     if (events_[i].kind == Event::Kind::kReflector) {
       auto it = scans_.find(events_[i].scan);
@@ -264,11 +276,13 @@ void Localizer::applyEvent(Event& e) {
         const double c = std::cos(theta), s = std::sin(theta);
         Event reset = e;
         reset.kind = Event::Kind::kReset;
-        reset.pose << e.pose(0) - (c * m.x_m - s * m.y_m), e.pose(1) - (s * m.x_m + c * m.y_m), theta;
+        reset.pose << e.pose(0) - (c * m.x_m - s * m.y_m), e.pose(1) - (s * m.x_m + c * m.y_m),
+            theta;
         applyEvent(reset);
         break;
       }
-      const Correction c = ekf_.correctSensorPose(e.pose, e.covariance, options_.mount, options_.pose_gate_chi2);
+      const Correction c =
+          ekf_.correctSensorPose(e.pose, e.covariance, options_.mount, options_.pose_gate_chi2);
       if (!e.seen) {
         e.seen = true;
         if (c.applied) {
@@ -319,7 +333,8 @@ void Localizer::applyReflector(Event& e) {
   if (id < 0) {
     const auto match = associate(e);
     if (!match) {
-      if (first) problem(&stats_.unassociated, "KALMAN_ASSOCIATION: no map reflector within the gate");
+      if (first)
+        problem(&stats_.unassociated, "KALMAN_ASSOCIATION: no map reflector within the gate");
       if (outcome != scans_.end()) ++outcome->second.failed;
       return;
     }
@@ -331,19 +346,23 @@ void Localizer::applyReflector(Event& e) {
   }
   const auto it = options_.reflectors.find(id);
   if (it == options_.reflectors.end()) {
-    if (first) problem(&stats_.unknown_id, "KALMAN_UNKNOWN_REFLECTOR: id " + std::to_string(id) + " not in the map");
+    if (first)
+      problem(&stats_.unknown_id,
+              "KALMAN_UNKNOWN_REFLECTOR: id " + std::to_string(id) + " not in the map");
     return;
   }
   const double sr = std::max(options_.range_sigma_fraction * e.range, options_.range_sigma_min_m);
-  const Correction c = ekf_.correctReflector(it->second, e.range, e.bearing, sr, options_.bearing_sigma_rad,
-                                             options_.mount, options_.gate_chi2);
+  const Correction c =
+      ekf_.correctReflector(it->second, e.range, e.bearing, sr, options_.bearing_sigma_rad,
+                            options_.mount, options_.gate_chi2);
   stats_.last_innovation_range_m = c.innovation(0);
   stats_.last_innovation_bearing_rad = c.innovation(1);
   if (c.applied) {
     if (first) ++stats_.accepted;
     if (outcome != scans_.end()) ++outcome->second.accepted;
   } else {
-    if (first) problem(&stats_.rejected_gate, "KALMAN_GATE: reflector observation outside the gate");
+    if (first)
+      problem(&stats_.rejected_gate, "KALMAN_GATE: reflector observation outside the gate");
     if (outcome != scans_.end()) ++outcome->second.failed;
   }
 }
@@ -368,8 +387,9 @@ std::vector<MatchedObservation> Localizer::observationsAt(long scan, double t_r)
     const double a = m.yaw_rad + e.bearing;
     const Eigen::Vector2d in_base_i(m.x_m + e.range * std::cos(a), m.y_m + e.range * std::sin(a));
     const double c = std::cos(rel(2)), s = std::sin(rel(2));
-    const Eigen::Vector2d in_base_r = rel.head<2>() + Eigen::Vector2d(c * in_base_i.x() - s * in_base_i.y(),
-                                                                     s * in_base_i.x() + c * in_base_i.y());
+    const Eigen::Vector2d in_base_r =
+        rel.head<2>() + Eigen::Vector2d(c * in_base_i.x() - s * in_base_i.y(),
+                                        s * in_base_i.x() + c * in_base_i.y());
     const Eigen::Vector3d in_sensor = between(Eigen::Vector3d(m.x_m, m.y_m, m.yaw_rad),
                                               Eigen::Vector3d(in_base_r.x(), in_base_r.y(), 0.0));
     MatchedObservation o;
@@ -421,8 +441,8 @@ void Localizer::checkRecovery() {
   const double t_r = outcome.last_t;
   const auto& m = options_.mount;
   const std::vector<MatchedObservation> matched = observationsAt(candidate, t_r);
-  const auto result = triangulate(matched, m, options_.range_sigma_fraction, options_.range_sigma_min_m,
-                                  options_.bearing_sigma_rad);
+  const auto result = triangulate(matched, m, options_.range_sigma_fraction,
+                                  options_.range_sigma_min_m, options_.bearing_sigma_rad);
   if (!result || result->rms_normalized > options_.triangulation_max_rms) return;
   // (6) Slip or a kidnapped robot turns the heading too; a glitch of the NAV200 data (a
   //     reflection, an offset) moves only the position. A recovery that keeps the heading
@@ -432,19 +452,22 @@ void Localizer::checkRecovery() {
     auto before = std::upper_bound(snapshots_.begin(), snapshots_.end(), t_r,
                                    [](double t, const Snapshot& s) { return t < s.t; });
     if (before != snapshots_.begin()) --before;
-    if (std::abs(wrapPi(result->pose(2) - before->x(kTheta))) < options_.recovery_heading_rad) return;
+    if (std::abs(wrapPi(result->pose(2) - before->x(kTheta))) < options_.recovery_heading_rad)
+      return;
   }
   Event reset;
   reset.kind = Event::Kind::kReset;
   reset.t = t_r;
   reset.pose = result->pose;
-  reset.covariance = Eigen::Vector3d(options_.reset_sigma_xy_m * options_.reset_sigma_xy_m,
-                                     options_.reset_sigma_xy_m * options_.reset_sigma_xy_m,
-                                     options_.reset_sigma_theta_rad * options_.reset_sigma_theta_rad)
-                         .asDiagonal();
+  reset.covariance =
+      Eigen::Vector3d(options_.reset_sigma_xy_m * options_.reset_sigma_xy_m,
+                      options_.reset_sigma_xy_m * options_.reset_sigma_xy_m,
+                      options_.reset_sigma_theta_rad * options_.reset_sigma_theta_rad)
+          .asDiagonal();
   if (initialized_) {
     std::ostringstream text;
-    text << "KALMAN_RECOVERY: re-initialised by triangulation from " << matched.size() << " reflectors";
+    text << "KALMAN_RECOVERY: re-initialised by triangulation from " << matched.size()
+         << " reflectors";
     problem(&stats_.recoveries, text.str());
   }
   insertEvent(reset);

@@ -56,10 +56,12 @@ std::optional<TriangulationResult> triangulate(const std::vector<MatchedObservat
       const double q = std::max(d.squaredNorm(), 1e-9), range = std::sqrt(q);
       const double sr = std::max(range_sigma_fraction * obs[i].range_m, range_sigma_min_m);
       r(2 * i) = (obs[i].range_m - range) / sr;
-      r(2 * i + 1) = wrapPi(obs[i].bearing_rad - (std::atan2(d.y(), d.x()) - sensor(2))) / bearing_sigma_rad;
+      r(2 * i + 1) =
+          wrapPi(obs[i].bearing_rad - (std::atan2(d.y(), d.x()) - sensor(2))) / bearing_sigma_rad;
       // d residual / d (x, y, psi): the negated model Jacobian over sigma.
       J.row(2 * i) << d.x() / range / sr, d.y() / range / sr, 0.0;
-      J.row(2 * i + 1) << -d.y() / q / bearing_sigma_rad, d.x() / q / bearing_sigma_rad, 1.0 / bearing_sigma_rad;
+      J.row(2 * i + 1) << -d.y() / q / bearing_sigma_rad, d.x() / q / bearing_sigma_rad,
+          1.0 / bearing_sigma_rad;
     }
     const Eigen::Matrix3d JtJ = J.transpose() * J;
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(JtJ);
@@ -76,14 +78,16 @@ std::optional<TriangulationResult> triangulate(const std::vector<MatchedObservat
     const double range = d.norm();
     const double sr = std::max(range_sigma_fraction * obs[i].range_m, range_sigma_min_m);
     r(2 * i) = (obs[i].range_m - range) / sr;
-    r(2 * i + 1) = wrapPi(obs[i].bearing_rad - (std::atan2(d.y(), d.x()) - sensor(2))) / bearing_sigma_rad;
+    r(2 * i + 1) =
+        wrapPi(obs[i].bearing_rad - (std::atan2(d.y(), d.x()) - sensor(2))) / bearing_sigma_rad;
   }
 
   // (3) Sensor pose to base_link pose: theta = psi - mount yaw, p = p_s - R(theta) t.
   TriangulationResult out;
   const double theta = wrapPi(sensor(2) - mount.yaw_rad);
   const double c = std::cos(theta), s = std::sin(theta);
-  out.pose << sensor(0) - (c * mount.x_m - s * mount.y_m), sensor(1) - (s * mount.x_m + c * mount.y_m), theta;
+  out.pose << sensor(0) - (c * mount.x_m - s * mount.y_m),
+      sensor(1) - (s * mount.x_m + c * mount.y_m), theta;
   out.rms_normalized = std::sqrt(r.squaredNorm() / static_cast<double>(2 * n));
   if (!out.pose.allFinite()) return std::nullopt;
   return out;

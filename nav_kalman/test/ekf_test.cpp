@@ -1,7 +1,7 @@
 #include "nav_kalman/ekf.h"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 
@@ -55,7 +55,7 @@ TEST(Ekf, ReflectorJacobianMatchesFiniteDifferences) {
     ekf.predictReflector(m, mount, 0.0, 0.0, &zp, nullptr);
     ekf.reset(minus, P);
     ekf.predictReflector(m, mount, 0.0, 0.0, &zm, nullptr);
-    const Eigen::Vector2d numeric(( zp(0) - zm(0)) / (2 * h), wrapPi(zp(1) - zm(1)) / (2 * h));
+    const Eigen::Vector2d numeric((zp(0) - zm(0)) / (2 * h), wrapPi(zp(1) - zm(1)) / (2 * h));
     EXPECT_NEAR(S(0, 0), numeric(0) * numeric(0), 1e-6) << "range, state " << i;
     EXPECT_NEAR(S(1, 1), numeric(1) * numeric(1), 1e-6) << "bearing, state " << i;
     EXPECT_NEAR(S(0, 1), numeric(0) * numeric(1), 1e-6) << "cross, state " << i;
@@ -103,7 +103,8 @@ TEST(Ekf, SensorPoseCorrectionAndPredictAhead) {
   ekf.reset(s, P);
   const Mount mount{0.1, 0.0, 0.0};
   // The sensor says it is at (1.2, 1.0): the base is at (1.1, 1.0).
-  const Correction c = ekf.correctSensorPose({1.2, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 1e-6, mount, 16.3);
+  const Correction c =
+      ekf.correctSensorPose({1.2, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 1e-6, mount, 16.3);
   ASSERT_TRUE(c.applied);
   EXPECT_NEAR(ekf.state()(kX), 1.1, 1e-3);
   const Vector5 ahead = ekf.predictAhead(0.02);

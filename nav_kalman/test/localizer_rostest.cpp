@@ -29,7 +29,8 @@ class LocalizerTest : public ::testing::Test {
     spinner_.start();
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(30.0);
     while ((js_pub_.getNumSubscribers() == 0 || scan_pub_.getNumSubscribers() == 0 ||
-            odom_pub_.getNumSubscribers() == 0) && ros::WallTime::now() < end) {
+            odom_pub_.getNumSubscribers() == 0) &&
+           ros::WallTime::now() < end) {
       ros::WallDuration(0.05).sleep();
     }
     ASSERT_GT(js_pub_.getNumSubscribers(), 0u);
@@ -81,7 +82,8 @@ TEST_F(LocalizerTest, TracksASimulatedRunAndPublishesMapToOdom) {
       last_l = tick.wheels.left_rad;
       last_r = tick.wheels.right_rad;
       const double ds = 0.5 * (dl + dr), dth = (dr - dl) / sim.wheel_base;
-      odom += Eigen::Vector3d(ds * std::cos(odom.z() + dth / 2), ds * std::sin(odom.z() + dth / 2), dth);
+      odom += Eigen::Vector3d(ds * std::cos(odom.z() + dth / 2), ds * std::sin(odom.z() + dth / 2),
+                              dth);
       nav_msgs::Odometry o;
       o.header.stamp = stamp;
       o.header.frame_id = "odom";
@@ -111,7 +113,8 @@ TEST_F(LocalizerTest, TracksASimulatedRunAndPublishesMapToOdom) {
   for (const auto& [stamp, pose] : poses_) {
     if (stamp.toSec() < t0 + 2.0 || !truth.count(stamp)) continue;
     const auto& t = truth[stamp];
-    max_err = std::max(max_err, std::hypot(pose.pose.pose.position.x - t.x(), pose.pose.pose.position.y - t.y()));
+    max_err = std::max(
+        max_err, std::hypot(pose.pose.pose.position.x - t.x(), pose.pose.pose.position.y - t.y()));
     EXPECT_EQ(pose.header.frame_id, "map");
     ++compared;
   }

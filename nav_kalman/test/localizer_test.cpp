@@ -85,7 +85,8 @@ TEST(Localizer, AssociatesUnlabelledReflectors) {
   sim.labelled = false;
   Localizer loc(optionsFor(sim));
   // Unlabelled reflectors need a first pose: rviz's 2D Pose Estimate, 10 cm off.
-  loc.setPose(0.0, sim.pose + Eigen::Vector3d(0.1, -0.05, 0.02), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal());
+  loc.setPose(0.0, sim.pose + Eigen::Vector3d(0.1, -0.05, 0.02),
+              Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal());
   const Errors e = run(sim, loc, 20.0, 2.0);
   EXPECT_LT(e.rms_m, 0.005);
   EXPECT_GT(loc.stats().accepted, 0.9 * loc.stats().observations);
@@ -148,7 +149,8 @@ TEST(Localizer, BridgesAShortGlitchOfTheNavigatorWithOdometry) {
   const double t0 = sim.t;
   const double last_bad = lastBadAfter(sim, loc, 3.0, t0, [&](SmallSim& s) {
     // Four revolutions of 0.125 s (the scan starting at t0 + 0.5 is clean again).
-    s.measurement_offset = (s.t >= t0 && s.t < t0 + 0.5 - 1e-6) ? Eigen::Vector2d(0.3, 0.0) : Eigen::Vector2d::Zero();
+    s.measurement_offset =
+        (s.t >= t0 && s.t < t0 + 0.5 - 1e-6) ? Eigen::Vector2d(0.3, 0.0) : Eigen::Vector2d::Zero();
   });
   EXPECT_LT(last_bad, 0.0) << "error over 2 cm at " << last_bad - t0 << " s";
   EXPECT_EQ(loc.stats().recoveries, 0);

@@ -17,7 +17,7 @@ namespace nav_kalman::testing {
 
 struct SmallSim {
   double wheel_radius = 0.075, wheel_base = 0.40;
-  double v = 0.45, omega = 0.15;  // body velocity
+  double v = 0.45, omega = 0.15;        // body velocity
   Eigen::Vector3d pose{1.0, 1.0, 0.3};  // true base_link in map
   double left = 0.0, right = 0.0;       // wheel angles (rad)
   double t = 0.0;

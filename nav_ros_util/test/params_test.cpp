@@ -28,8 +28,10 @@ TEST(ParamLoader, ReadsValuesAndDefaults) {
 
 TEST(ParamLoader, NamesTheOffendingKey) {
   ParamLoader p(ros::NodeHandle("~"), "TEST");
-  EXPECT_TRUE(messageHas([&] { p.number("speed_mps", 0.1, 0.0, 0.4); }, "speed_mps = 0.5 is outside"));
-  EXPECT_TRUE(messageHas([&] { p.number("missing_m", nullptr, 0.0, 1.0); }, "missing_m is required"));
+  EXPECT_TRUE(
+      messageHas([&] { p.number("speed_mps", 0.1, 0.0, 0.4); }, "speed_mps = 0.5 is outside"));
+  EXPECT_TRUE(
+      messageHas([&] { p.number("missing_m", nullptr, 0.0, 1.0); }, "missing_m is required"));
   EXPECT_TRUE(messageHas([&] { p.number("name", 0.0, 0.0, 1.0); }, "name is not a number"));
   EXPECT_TRUE(messageHas([&] { p.text("name", "", {"a", "b"}); }, "not one of the allowed"));
   EXPECT_TRUE(messageHas([&] { p.integer("count", 0, 5, 10); }, "count = 3 is outside"));

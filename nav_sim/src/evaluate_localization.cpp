@@ -1,4 +1,5 @@
-// rosrun nav_sim evaluate_localization --world W.yaml [--seeds N] [--duration S] [--speed V] [--slip SIGMA]
+// rosrun nav_sim evaluate_localization --world W.yaml [--seeds N] [--duration S] [--speed V]
+// [--slip SIGMA]
 //
 // The localization evaluation of nav_kalman (ROS-free, as fast as it can): the simulator
 // drives the robot open-loop on a circle through the room at constant speed, and the
@@ -30,13 +31,15 @@ struct Result {
 
 double wrapPi(double a) { return std::remainder(a, 2.0 * M_PI); }
 
-Result runOnce(nav_world::World world, unsigned seed, double duration, double speed, double slip, bool disturbances) {
+Result runOnce(nav_world::World world, unsigned seed, double duration, double speed, double slip,
+               bool disturbances) {
   if (!disturbances) world.disturbances.clear();
   world.obstacles.clear();  // open loop: nothing to avoid, nothing to hide reflectors
   // A circle around the room's centre, as large as the room allows.
   const auto& room = world.room;
   const double cx = 0.5 * (room.x_min_m + room.x_max_m), cy = 0.5 * (room.y_min_m + room.y_max_m);
-  const double radius = 0.5 * std::min(room.x_max_m - room.x_min_m, room.y_max_m - room.y_min_m) - world.robot.radius_m - 0.15;
+  const double radius = 0.5 * std::min(room.x_max_m - room.x_min_m, room.y_max_m - room.y_min_m) -
+                        world.robot.radius_m - 0.15;
   world.start = {cx + radius, cy, M_PI / 2};
   nav_sim::SimOptions so;
   so.seed = seed;
@@ -72,7 +75,8 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
         ++n_ekf;
         // Odometry alone.
         const double c = std::cos(start.yaw), sn = std::sin(start.yaw);
-        const double ox = start.x + c * w.odom.x - sn * w.odom.y, oy = start.y + sn * w.odom.x + c * w.odom.y;
+        const double ox = start.x + c * w.odom.x - sn * w.odom.y,
+                     oy = start.y + sn * w.odom.x + c * w.odom.y;
         const double eo = std::hypot(ox - truth.x, oy - truth.y);
         odo2 += eo * eo;
         r.odo_max = std::max(r.odo_max, eo);
@@ -86,8 +90,8 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
         const auto it = lo.reflectors.find(s.id[i]);
         if (it != lo.reflectors.end()) obs.push_back({it->second, s.range_m[i], s.bearing_rad[i]});
       }
-      const auto tri = nav_kalman::triangulate(obs, lo.mount, lo.range_sigma_fraction, lo.range_sigma_min_m,
-                                               lo.bearing_sigma_rad);
+      const auto tri = nav_kalman::triangulate(obs, lo.mount, lo.range_sigma_fraction,
+                                               lo.range_sigma_min_m, lo.bearing_sigma_rad);
       if (tri && sim.time() >= 2.0) {
         const double e = std::hypot(tri->pose(0) - truth.x, tri->pose(1) - truth.y);
         tri2 += e * e;
@@ -121,38 +125,50 @@ int main(int argc, char** argv) {
   double duration = 300.0, speed = 0.45, slip = 0.05;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--world" && i + 1 < argc) world_path = argv[++i];
-    else if (a == "--seeds" && i + 1 < argc) seeds = std::stoi(argv[++i]);
-    else if (a == "--duration" && i + 1 < argc) duration = std::stod(argv[++i]);
-    else if (a == "--speed" && i + 1 < argc) speed = std::stod(argv[++i]);
-    else if (a == "--slip" && i + 1 < argc) slip = std::stod(argv[++i]);
+    if (a == "--world" && i + 1 < argc)
+      world_path = argv[++i];
+    else if (a == "--seeds" && i + 1 < argc)
+      seeds = std::stoi(argv[++i]);
+    else if (a == "--duration" && i + 1 < argc)
+      duration = std::stod(argv[++i]);
+    else if (a == "--speed" && i + 1 < argc)
+      speed = std::stod(argv[++i]);
+    else if (a == "--slip" && i + 1 < argc)
+      slip = std::stod(argv[++i]);
     else {
-      std::cerr << "evaluate_localization: usage: --world W.yaml [--seeds N] [--duration S] [--speed V] [--slip SIGMA]"
+      std::cerr << "evaluate_localization: usage: --world W.yaml [--seeds N] [--duration S] "
+                   "[--speed V] [--slip SIGMA]"
                 << std::endl;
       return 2;
     }
   }
   try {
     using namespace nav_world;
-    const World world = loadWorld(world_path, kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors |
-                                                  kDisturbances, kGoal | kDisturbances | kObstacles);
-    std::printf("world %s, %d seeds, %.0f s each at %.2f m/s on a circle, NAV200 %.0f Hz, +-%.1f %% range, "
-                "+-%.2f deg bearing, wheel slip sigma %.3f per ms\n",
-                world_path.c_str(), seeds, duration, speed, world.nav200->rate_hz, world.nav200->range_noise_pct,
-                world.nav200->bearing_noise_deg, slip);
-    std::printf("%-6s %10s %10s %10s | %10s %10s | %10s %10s", "seed", "ekf rms mm", "ekf max mm", "head rms", "tri rms mm",
-                "tri max mm", "odo rms mm", "odo max mm");
+    const World world = loadWorld(
+        world_path,
+        kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
+        kGoal | kDisturbances | kObstacles);
+    std::printf(
+        "world %s, %d seeds, %.0f s each at %.2f m/s on a circle, NAV200 %.0f Hz, +-%.1f %% range, "
+        "+-%.2f deg bearing, wheel slip sigma %.3f per ms\n",
+        world_path.c_str(), seeds, duration, speed, world.nav200->rate_hz,
+        world.nav200->range_noise_pct, world.nav200->bearing_noise_deg, slip);
+    std::printf("%-6s %10s %10s %10s | %10s %10s | %10s %10s", "seed", "ekf rms mm", "ekf max mm",
+                "head rms", "tri rms mm", "tri max mm", "odo rms mm", "odo max mm");
     if (!world.disturbances.empty()) std::printf(" | recovery s");
     std::printf("\n");
     double sum_rms = 0, worst_max = 0, sum_head = 0, sum_tri = 0, sum_odo = 0;
     std::vector<double> worst_recovery(world.disturbances.size(), 0.0);
     for (int seed = 1; seed <= seeds; ++seed) {
-      const Result clean = runOnce(world, static_cast<unsigned>(seed), duration, speed, slip, false);
-      std::printf("%-6d %10.3f %10.3f %10.4f | %10.2f %10.2f | %10.1f %10.1f", seed, clean.ekf_rms * 1e3,
-                  clean.ekf_max * 1e3, clean.ekf_heading_rms, clean.tri_rms * 1e3, clean.tri_max * 1e3,
-                  clean.odo_rms * 1e3, clean.odo_max * 1e3);
+      const Result clean =
+          runOnce(world, static_cast<unsigned>(seed), duration, speed, slip, false);
+      std::printf("%-6d %10.3f %10.3f %10.4f | %10.2f %10.2f | %10.1f %10.1f", seed,
+                  clean.ekf_rms * 1e3, clean.ekf_max * 1e3, clean.ekf_heading_rms,
+                  clean.tri_rms * 1e3, clean.tri_max * 1e3, clean.odo_rms * 1e3,
+                  clean.odo_max * 1e3);
       if (!world.disturbances.empty()) {
-        const Result dist = runOnce(world, static_cast<unsigned>(seed), duration, speed, slip, true);
+        const Result dist =
+            runOnce(world, static_cast<unsigned>(seed), duration, speed, slip, true);
         std::printf(" |");
         for (size_t i = 0; i < dist.recovery.size(); ++i) {
           std::printf(" %.3f", dist.recovery[i]);
@@ -166,10 +182,12 @@ int main(int argc, char** argv) {
       sum_tri += clean.tri_rms;
       sum_odo += clean.odo_rms;
     }
-    std::printf("\nEKF: mean RMS %.3f mm, worst max %.3f mm, mean heading RMS %.4f deg (targets: 3 mm, 10 mm, 0.2 deg)\n",
-                sum_rms / seeds * 1e3, worst_max * 1e3, sum_head / seeds);
-    std::printf("triangulation alone: mean RMS %.2f mm; odometry alone: mean RMS %.1f mm\n", sum_tri / seeds * 1e3,
-                sum_odo / seeds * 1e3);
+    std::printf(
+        "\nEKF: mean RMS %.3f mm, worst max %.3f mm, mean heading RMS %.4f deg (targets: 3 mm, 10 "
+        "mm, 0.2 deg)\n",
+        sum_rms / seeds * 1e3, worst_max * 1e3, sum_head / seeds);
+    std::printf("triangulation alone: mean RMS %.2f mm; odometry alone: mean RMS %.1f mm\n",
+                sum_tri / seeds * 1e3, sum_odo / seeds * 1e3);
     for (size_t i = 0; i < worst_recovery.size(); ++i) {
       std::printf("disturbance %zu at %.0f s: worst recovery %.3f s (target 0.5 s, paper 2 s)\n", i,
                   world.disturbances[i].t_s, worst_recovery[i]);

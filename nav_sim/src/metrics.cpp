@@ -14,7 +14,8 @@ constexpr double kPi = 3.14159265358979323846;
 /// Truth interpolated at t (samples sorted by time); false outside their span.
 bool truthAt(const std::vector<Sample>& truth, double t, Sample* out) {
   if (truth.empty() || t < truth.front().t_s || t > truth.back().t_s) return false;
-  const auto it = std::lower_bound(truth.begin(), truth.end(), t, [](const Sample& s, double v) { return s.t_s < v; });
+  const auto it = std::lower_bound(truth.begin(), truth.end(), t,
+                                   [](const Sample& s, double v) { return s.t_s < v; });
   if (it == truth.begin()) {
     *out = *it;
     return true;
@@ -60,13 +61,15 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
     m.path_length_m += std::hypot(r.truth[i].x - r.truth[i - 1].x, r.truth[i].y - r.truth[i - 1].y);
   }
   if (!r.truth.empty() && !world.route.empty()) {
-    m.final_position_error_m = std::hypot(r.truth.back().x - world.goal().x(), r.truth.back().y - world.goal().y());
+    m.final_position_error_m =
+        std::hypot(r.truth.back().x - world.goal().x(), r.truth.back().y - world.goal().y());
   }
   // Clearance to the collision circles r_B + r_R along the true trajectory.
   m.min_clearance_m = std::numeric_limits<double>::infinity();
   for (const auto& s : r.truth) {
     for (const auto& o : world.obstacles) {
-      const double d = std::hypot(s.x - o.center_m.x(), s.y - o.center_m.y()) - (o.radius_m + world.robot.radius_m);
+      const double d = std::hypot(s.x - o.center_m.x(), s.y - o.center_m.y()) -
+                       (o.radius_m + world.robot.radius_m);
       m.min_clearance_m = std::min(m.min_clearance_m, d);
     }
   }

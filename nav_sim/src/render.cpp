@@ -19,7 +19,8 @@ struct Canvas {
   explicit Canvas(const nav_world::Room& r)
       : room(r),
         image(static_cast<int>((r.y_max_m - r.y_min_m) * kPxPerM) + 2 * kMargin,
-              static_cast<int>((r.x_max_m - r.x_min_m) * kPxPerM) + 2 * kMargin, CV_8UC3, cv::Scalar(255, 255, 255)) {}
+              static_cast<int>((r.x_max_m - r.x_min_m) * kPxPerM) + 2 * kMargin, CV_8UC3,
+              cv::Scalar(255, 255, 255)) {}
   /// map (m) to pixels, y up.
   cv::Point px(double x, double y) const {
     return {static_cast<int>(std::lround(kMargin + (x - room.x_min_m) * kPxPerM)),
@@ -33,20 +34,24 @@ void drawWorld(Canvas& c, const nav_world::World& w) {
                 cv::Scalar(0, 0, 0), 2);
   // 0.5 m grid (the paper's "dose").
   for (double x = w.room.x_min_m; x <= w.room.x_max_m + 1e-9; x += 0.5) {
-    cv::line(c.image, c.px(x, w.room.y_min_m), c.px(x, w.room.y_max_m), cv::Scalar(235, 235, 235), 1);
+    cv::line(c.image, c.px(x, w.room.y_min_m), c.px(x, w.room.y_max_m), cv::Scalar(235, 235, 235),
+             1);
   }
   for (double y = w.room.y_min_m; y <= w.room.y_max_m + 1e-9; y += 0.5) {
-    cv::line(c.image, c.px(w.room.x_min_m, y), c.px(w.room.x_max_m, y), cv::Scalar(235, 235, 235), 1);
+    cv::line(c.image, c.px(w.room.x_min_m, y), c.px(w.room.x_max_m, y), cv::Scalar(235, 235, 235),
+             1);
   }
   for (const auto& o : w.obstacles) {
     const auto center = c.px(o.center_m.x(), o.center_m.y());
-    cv::circle(c.image, center, c.len(o.radius_m + w.robot.radius_m), cv::Scalar(120, 190, 255), 1, cv::LINE_AA);
-    cv::circle(c.image, center, c.len(o.radius_m), o.known ? cv::Scalar(60, 60, 60) : cv::Scalar(40, 40, 200), cv::FILLED,
+    cv::circle(c.image, center, c.len(o.radius_m + w.robot.radius_m), cv::Scalar(120, 190, 255), 1,
                cv::LINE_AA);
+    cv::circle(c.image, center, c.len(o.radius_m),
+               o.known ? cv::Scalar(60, 60, 60) : cv::Scalar(40, 40, 200), cv::FILLED, cv::LINE_AA);
   }
   for (const auto& r : w.reflectors) {
     const auto p = c.px(r.position_m.x(), r.position_m.y());
-    cv::rectangle(c.image, p - cv::Point(5, 5), p + cv::Point(5, 5), cv::Scalar(200, 120, 0), cv::FILLED);
+    cv::rectangle(c.image, p - cv::Point(5, 5), p + cv::Point(5, 5), cv::Scalar(200, 120, 0),
+                  cv::FILLED);
     cv::putText(c.image, std::to_string(r.id), p + cv::Point(7, -7), cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 cv::Scalar(200, 120, 0), 1, cv::LINE_AA);
   }
@@ -54,8 +59,10 @@ void drawWorld(Canvas& c, const nav_world::World& w) {
 
 void drawMarkers(Canvas& c, const nav_world::World& w) {
   cv::circle(c.image, c.px(w.start.x_m, w.start.y_m), 6, cv::Scalar(0, 160, 0), 2, cv::LINE_AA);
-  const auto heading = c.px(w.start.x_m + 0.25 * std::cos(w.start.yaw_rad), w.start.y_m + 0.25 * std::sin(w.start.yaw_rad));
-  cv::arrowedLine(c.image, c.px(w.start.x_m, w.start.y_m), heading, cv::Scalar(0, 160, 0), 2, cv::LINE_AA);
+  const auto heading = c.px(w.start.x_m + 0.25 * std::cos(w.start.yaw_rad),
+                            w.start.y_m + 0.25 * std::sin(w.start.yaw_rad));
+  cv::arrowedLine(c.image, c.px(w.start.x_m, w.start.y_m), heading, cv::Scalar(0, 160, 0), 2,
+                  cv::LINE_AA);
   for (size_t i = 0; i < w.route.size(); ++i) {
     const auto p = c.px(w.route[i].x(), w.route[i].y());
     const bool goal = i + 1 == w.route.size();
@@ -74,7 +81,8 @@ void polyline(Canvas& c, const std::vector<Sample>& s, const cv::Scalar& color, 
 void legend(cv::Mat& image, int row, const std::string& text, const cv::Scalar& color) {
   const cv::Point p(10, 18 + 16 * row);
   cv::line(image, p, p + cv::Point(20, 0), color, 2);
-  cv::putText(image, text, p + cv::Point(26, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  cv::putText(image, text, p + cv::Point(26, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0),
+              1, cv::LINE_AA);
 }
 
 }  // namespace
@@ -86,7 +94,8 @@ bool writeOccupancyImage(const nav_world::World& world, const std::string& path)
   return cv::imwrite(path, c.image);
 }
 
-bool writePathImage(const nav_world::World& world, const ScenarioRecord& record, const std::string& path) {
+bool writePathImage(const nav_world::World& world, const ScenarioRecord& record,
+                    const std::string& path) {
   Canvas c(world.room);
   drawWorld(c, world);
   for (size_t i = 0; i < record.plans.size(); ++i) {
@@ -104,7 +113,8 @@ bool writePathImage(const nav_world::World& world, const ScenarioRecord& record,
   return cv::imwrite(path, c.image);
 }
 
-bool writeErrorPlot(const nav_world::World& world, const ScenarioRecord& record, const std::string& path) {
+bool writeErrorPlot(const nav_world::World& world, const ScenarioRecord& record,
+                    const std::string& path) {
   const auto errors = localizationErrors(record);
   const int w = 900, h = 360, left = 60, bottom = 40, top = 20, right = 20;
   cv::Mat image(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -113,13 +123,15 @@ bool writeErrorPlot(const nav_world::World& world, const ScenarioRecord& record,
   for (const auto& [t, e] : errors) e_max = std::max(e_max, std::min(e, 0.5));
   e_max *= 1.1;
   auto px = [&](double t, double e) {
-    return cv::Point(left + static_cast<int>((w - left - right) * t / t_max),
-                     h - bottom - static_cast<int>((h - top - bottom) * std::min(e, e_max) / e_max));
+    return cv::Point(
+        left + static_cast<int>((w - left - right) * t / t_max),
+        h - bottom - static_cast<int>((h - top - bottom) * std::min(e, e_max) / e_max));
   };
   cv::rectangle(image, px(0, 0), px(t_max, e_max), cv::Scalar(0, 0, 0), 1);
   // The paper's +-2 cm line and the disturbance instants.
   cv::line(image, px(0, 0.02), px(t_max, 0.02), cv::Scalar(0, 160, 0), 1);
-  cv::putText(image, "2 cm", px(0, 0.02) + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 160, 0), 1);
+  cv::putText(image, "2 cm", px(0, 0.02) + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+              cv::Scalar(0, 160, 0), 1);
   for (const auto& d : world.disturbances) {
     cv::line(image, px(d.t_s, 0), px(d.t_s, e_max), cv::Scalar(200, 200, 200), 1);
   }
@@ -127,8 +139,10 @@ bool writeErrorPlot(const nav_world::World& world, const ScenarioRecord& record,
   for (const auto& [t, e] : errors) pts.push_back(px(t, e));
   if (pts.size() > 1) cv::polylines(image, pts, false, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
   char label[64];
-  std::snprintf(label, sizeof(label), "position error (max axis %.3f m) vs time (%.0f s)", e_max, t_max);
-  cv::putText(image, label, cv::Point(left, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  std::snprintf(label, sizeof(label), "position error (max axis %.3f m) vs time (%.0f s)", e_max,
+                t_max);
+  cv::putText(image, label, cv::Point(left, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   return cv::imwrite(path, image);
 }
 

@@ -22,7 +22,8 @@ double wrapTwoPi(double a) {
 }
 
 /// First positive distance along the ray from p in direction u to circle (c, r), or inf.
-double rayCircle(const Eigen::Vector2d& p, const Eigen::Vector2d& u, const Eigen::Vector2d& c, double r) {
+double rayCircle(const Eigen::Vector2d& p, const Eigen::Vector2d& u, const Eigen::Vector2d& c,
+                 double r) {
   const Eigen::Vector2d f = p - c;
   const double b = f.dot(u);
   const double disc = b * b - (f.squaredNorm() - r * r);
@@ -45,12 +46,14 @@ SimOptions simOptionsFromWorld(const nav_world::World& world, SimOptions o) {
   };
   auto check = [&](const char* section, const std::vector<std::string>& keys) {
     const auto s = world.sensor_sections.find(section);
-    if (s != world.sensor_sections.end()) nav_world::checkKeys(s->second, keys, {}, section, world.source);
+    if (s != world.sensor_sections.end())
+      nav_world::checkKeys(s->second, keys, {}, section, world.source);
   };
   check("sonar", {"count", "fov_deg", "min_range", "max_range", "rate_hz", "mount_radius"});
   check("lms291", {"rate_hz", "resolution_deg", "max_range", "noise_sigma", "x"});
   check("encoders", {"rate_hz", "slip_sigma"});
-  double count = o.sonar_count, fov_deg = o.sonar_fov_rad * 180.0 / kPi, res_deg = o.lms_resolution_rad * 180.0 / kPi;
+  double count = o.sonar_count, fov_deg = o.sonar_fov_rad * 180.0 / kPi,
+         res_deg = o.lms_resolution_rad * 180.0 / kPi;
   get("sonar", "count", &count);
   get("sonar", "fov_deg", &fov_deg);
   get("sonar", "min_range", &o.sonar_min_range_m);
@@ -64,11 +67,16 @@ SimOptions simOptionsFromWorld(const nav_world::World& world, SimOptions o) {
   get("lms291", "x", &o.lms_mount_x_m);
   get("encoders", "rate_hz", &o.encoder_rate_hz);
   get("encoders", "slip_sigma", &o.slip_sigma);
-  auto fail = [&](const std::string& what) { throw nav_world::WorldError(world.source + ": sensors." + what); };
-  if (count < 1 || count > 32 || count != std::floor(count)) fail("sonar: count must be a whole number 1 .. 32");
-  if (std::abs(res_deg - 0.5) > 1e-9 && std::abs(res_deg - 1.0) > 1e-9) fail("lms291: resolution_deg must be 0.5 or 1");
+  auto fail = [&](const std::string& what) {
+    throw nav_world::WorldError(world.source + ": sensors." + what);
+  };
+  if (count < 1 || count > 32 || count != std::floor(count))
+    fail("sonar: count must be a whole number 1 .. 32");
+  if (std::abs(res_deg - 0.5) > 1e-9 && std::abs(res_deg - 1.0) > 1e-9)
+    fail("lms291: resolution_deg must be 0.5 or 1");
   res_deg = std::abs(res_deg - 0.5) <= 1e-9 ? 0.5 : 1.0;
-  if (o.encoder_rate_hz <= 0 || o.sonar_rate_hz <= 0 || o.lms_rate_hz <= 0) fail("rates must be > 0");
+  if (o.encoder_rate_hz <= 0 || o.sonar_rate_hz <= 0 || o.lms_rate_hz <= 0)
+    fail("rates must be > 0");
   o.sonar_count = static_cast<int>(count);
   o.sonar_fov_rad = fov_deg * kPi / 180.0;
   o.lms_resolution_rad = res_deg * kPi / 180.0;
@@ -77,7 +85,8 @@ SimOptions simOptionsFromWorld(const nav_world::World& world, SimOptions o) {
 
 Simulator::Simulator(const nav_world::World& world, SimOptions options)
     : world_(world), options_(options), rng_(options.seed) {
-  if (!world_.nav200) throw nav_world::WorldError(world_.source + ": sensors.nav200 is required by the simulator");
+  if (!world_.nav200)
+    throw nav_world::WorldError(world_.source + ": sensors.nav200 is required by the simulator");
   nav200_ = *world_.nav200;
   truth_ = Pose2{world_.start.x_m, world_.start.y_m, world_.start.yaw_rad};
   // Known obstacles are in the map (the planner reads them from the world file); the
@@ -125,7 +134,8 @@ void Simulator::physics(double dt) {
   truth_.y += ds * std::sin(truth_.yaw + 0.5 * dth);
   truth_.yaw = wrapPi(truth_.yaw + dth);
   // (3) Fig. 7 (b): the true pose jumps against odometry.
-  while (next_disturbance_ < world_.disturbances.size() && world_.disturbances[next_disturbance_].t_s <= t_ + dt) {
+  while (next_disturbance_ < world_.disturbances.size() &&
+         world_.disturbances[next_disturbance_].t_s <= t_ + dt) {
     const auto& d = world_.disturbances[next_disturbance_++];
     if (d.kind == nav_world::Disturbance::Kind::kPoseJump) {
       truth_.x += d.dx_m;
@@ -143,7 +153,8 @@ Eigen::Vector2d Simulator::sensorPosition(const Pose2& p) const {
 double Simulator::measurementOffset(double t) const {
   double offset = 0.0;
   for (const auto& d : world_.disturbances) {
-    if (d.kind == nav_world::Disturbance::Kind::kMeasurementOffset && t >= d.t_s && t < d.t_s + d.duration_s) {
+    if (d.kind == nav_world::Disturbance::Kind::kMeasurementOffset && t >= d.t_s &&
+        t < d.t_s + d.duration_s) {
       offset += d.offset_m;
     }
   }
@@ -163,7 +174,8 @@ bool Simulator::occluded(const Eigen::Vector2d& a, const Eigen::Vector2d& b) con
 double Simulator::castRay(const Eigen::Vector2d& from, double angle, double max_range) const {
   const Eigen::Vector2d u(std::cos(angle), std::sin(angle));
   double best = kInf;
-  for (const auto& o : world_.obstacles) best = std::min(best, rayCircle(from, u, o.center_m, o.radius_m));
+  for (const auto& o : world_.obstacles)
+    best = std::min(best, rayCircle(from, u, o.center_m, o.radius_m));
   const auto& room = world_.room;
   if (u.x() > 1e-12) best = std::min(best, (room.x_max_m - from.x()) / u.x());
   if (u.x() < -1e-12) best = std::min(best, (room.x_min_m - from.x()) / u.x());
@@ -174,7 +186,8 @@ double Simulator::castRay(const Eigen::Vector2d& from, double angle, double max_
 
 Pose2 Simulator::sonarMount(int i) const {
   const double a = -kPi / 2 + kPi * (i + 0.5) / options_.sonar_count;
-  return {options_.sonar_mount_radius_m * std::cos(a), options_.sonar_mount_radius_m * std::sin(a), a};
+  return {options_.sonar_mount_radius_m * std::cos(a), options_.sonar_mount_radius_m * std::sin(a),
+          a};
 }
 
 void Simulator::nav200Head(double t0, double t1) {
@@ -195,7 +208,8 @@ void Simulator::nav200Head(double t0, double t1) {
     const double range = d.norm();
     if (range > nav200_.max_range_m || occluded(ps, r.position_m)) continue;
     scan_.range_m.push_back(range * (1.0 + nav200_.range_noise_pct / 100.0 * unit(rng_)));
-    scan_.bearing_rad.push_back(wrapTwoPi(bearing + nav200_.bearing_noise_deg * kPi / 180.0 * unit(rng_)));
+    scan_.bearing_rad.push_back(
+        wrapTwoPi(bearing + nav200_.bearing_noise_deg * kPi / 180.0 * unit(rng_)));
     scan_.id.push_back(options_.nav200_report_ids ? r.id : -1);
   }
   if (t1 >= scan_start_t_ + period - 1e-12) {
@@ -224,10 +238,14 @@ void Simulator::sensors(double t0, double t1) {
     odom_.y += ds * std::sin(odom_.yaw + 0.5 * dth);
     odom_.yaw = wrapPi(odom_.yaw + dth);
     const bool first = next_encoder_t_ == 0.0;
-    WheelState w{t1, lt * per_tick, rt * per_tick,
+    WheelState w{t1,
+                 lt * per_tick,
+                 rt * per_tick,
                  first ? 0.0 : per_tick * (lt - left_ticks_prev_) / period,
                  first ? 0.0 : per_tick * (rt - right_ticks_prev_) / period,
-                 odom_, first ? 0.0 : ds / period, first ? 0.0 : dth / period};
+                 odom_,
+                 first ? 0.0 : ds / period,
+                 first ? 0.0 : dth / period};
     wheels_out_.push_back(w);
     left_ticks_prev_ = lt;
     right_ticks_prev_ = rt;
@@ -237,7 +255,8 @@ void Simulator::sensors(double t0, double t1) {
       if (is_sighted_[i]) continue;
       const Eigen::Vector2d d = world_.obstacles[i].center_m - Eigen::Vector2d(truth_.x, truth_.y);
       const double angle = std::abs(wrapPi(std::atan2(d.y(), d.x()) - truth_.yaw));
-      if (d.norm() - world_.obstacles[i].radius_m <= options_.sighting_range_m && angle <= kPi / 2) {
+      if (d.norm() - world_.obstacles[i].radius_m <= options_.sighting_range_m &&
+          angle <= kPi / 2) {
         is_sighted_[i] = true;
         sighted_.push_back(static_cast<int>(i));
         sightings_changed_ = true;
@@ -250,11 +269,13 @@ void Simulator::sensors(double t0, double t1) {
     const Eigen::Vector2d ps = sensorPosition(truth_);
     int visible = 0;
     for (const auto& r : world_.reflectors) {
-      if ((r.position_m - ps).norm() <= nav200_.max_range_m && !occluded(ps, r.position_m)) ++visible;
+      if ((r.position_m - ps).norm() <= nav200_.max_range_m && !occluded(ps, r.position_m))
+        ++visible;
     }
     const double offset = measurementOffset(t1);
     Nav200Pose p{t1,
-                 {ps.x() + offset + options_.nav200_pose_sigma_m * n(rng_), ps.y() + options_.nav200_pose_sigma_m * n(rng_),
+                 {ps.x() + offset + options_.nav200_pose_sigma_m * n(rng_),
+                  ps.y() + options_.nav200_pose_sigma_m * n(rng_),
                   wrapPi(truth_.yaw + nav200_.yaw_rad + options_.nav200_pose_sigma_rad * n(rng_))},
                  visible >= 3 ? visible : 0};
     poses_out_.push_back(p);
@@ -267,7 +288,8 @@ void Simulator::sensors(double t0, double t1) {
       const Eigen::Vector2d p(truth_.x + c * m.x - s * m.y, truth_.y + s * m.x + c * m.y);
       const double dir = truth_.yaw + m.yaw, half = 0.5 * options_.sonar_fov_rad;
       // Cone model: the nearest echo within the cone (walls by three rays, circles whole).
-      double range = std::min({castRay(p, dir - half, kInf), castRay(p, dir, kInf), castRay(p, dir + half, kInf)});
+      double range = std::min(
+          {castRay(p, dir - half, kInf), castRay(p, dir, kInf), castRay(p, dir + half, kInf)});
       for (const auto& o : world_.obstacles) {
         const Eigen::Vector2d d = o.center_m - p;
         const double dist = d.norm();
@@ -276,10 +298,13 @@ void Simulator::sensors(double t0, double t1) {
           continue;
         }
         const double off = std::abs(wrapPi(std::atan2(d.y(), d.x()) - dir));
-        if (off <= half + std::asin(std::min(1.0, o.radius_m / dist))) range = std::min(range, dist - o.radius_m);
+        if (off <= half + std::asin(std::min(1.0, o.radius_m / dist)))
+          range = std::min(range, dist - o.radius_m);
       }
-      if (range < options_.sonar_min_range_m) range = -kInf;
-      else if (range > options_.sonar_max_range_m) range = kInf;
+      if (range < options_.sonar_min_range_m)
+        range = -kInf;
+      else if (range > options_.sonar_max_range_m)
+        range = kInf;
       sonar_out_.push_back({t1, i, range});
     }
     next_sonar_t_ += 1.0 / options_.sonar_rate_hz;
@@ -288,13 +313,16 @@ void Simulator::sensors(double t0, double t1) {
     if (laser_on_) {
       LaserScanData scan{t1, 1.0 / options_.lms_rate_hz, {}};
       const double c = std::cos(truth_.yaw), s = std::sin(truth_.yaw);
-      const Eigen::Vector2d p(truth_.x + c * options_.lms_mount_x_m, truth_.y + s * options_.lms_mount_x_m);
+      const Eigen::Vector2d p(truth_.x + c * options_.lms_mount_x_m,
+                              truth_.y + s * options_.lms_mount_x_m);
       std::normal_distribution<double> noise(0.0, options_.lms_noise_sigma_m);
       const int beams = static_cast<int>(std::lround(kPi / options_.lms_resolution_rad)) + 1;
       scan.ranges.reserve(static_cast<size_t>(beams));
       for (int i = 0; i < beams; ++i) {
-        const double range = castRay(p, truth_.yaw - kPi / 2 + i * options_.lms_resolution_rad, options_.lms_max_range_m);
-        scan.ranges.push_back(static_cast<float>(std::isfinite(range) ? range + noise(rng_) : range));
+        const double range = castRay(p, truth_.yaw - kPi / 2 + i * options_.lms_resolution_rad,
+                                     options_.lms_max_range_m);
+        scan.ranges.push_back(
+            static_cast<float>(std::isfinite(range) ? range + noise(rng_) : range));
       }
       laser_out_.push_back(std::move(scan));
     }

@@ -23,7 +23,8 @@ TEST(Metrics, FromAHandMadeRecord) {
   ScenarioRecord r;
   // Straight from the start to the goal in 10 s; the estimate 1 mm off, 5 cm off for
   // 0.4 s after t = 5 s.
-  const double x0 = world.start.x_m, y0 = world.start.y_m, x1 = world.goal().x(), y1 = world.goal().y();
+  const double x0 = world.start.x_m, y0 = world.start.y_m, x1 = world.goal().x(),
+               y1 = world.goal().y();
   for (int i = 0; i <= 1000; ++i) {
     const double t = 0.01 * i, f = t / 10.0;
     r.truth.push_back({t, x0 + f * (x1 - x0), y0 + f * (y1 - y0), 0.0});

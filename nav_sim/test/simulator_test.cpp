@@ -9,8 +9,10 @@ namespace {
 
 nav_world::World fig9() {
   using namespace nav_world;
-  return loadWorld(std::string(NAV_WORLD_DIR) + "/fig9.yaml",
-                   kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances, kDisturbances);
+  return loadWorld(
+      std::string(NAV_WORLD_DIR) + "/fig9.yaml",
+      kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
+      kDisturbances);
 }
 
 TEST(Simulator, DrivesStraightWithinTheLimits) {
@@ -88,7 +90,8 @@ TEST(Simulator, SonarAndLaserFollowRep117) {
   sim.step(0.2);
   const auto sonar = sim.takeSonar();
   ASSERT_GE(sonar.size(), 12u);
-  for (const auto& s : sonar) EXPECT_TRUE(std::isinf(s.range_m) || (s.range_m >= 0.05 && s.range_m <= 3.0));
+  for (const auto& s : sonar)
+    EXPECT_TRUE(std::isinf(s.range_m) || (s.range_m >= 0.05 && s.range_m <= 3.0));
   const auto laser = sim.takeLaser();
   ASSERT_FALSE(laser.empty());
   EXPECT_EQ(laser.front().ranges.size(), 181u);

@@ -16,8 +16,8 @@
 
 namespace {
 
-using nav_tangent::Circle;
 using Eigen::Vector2d;
+using nav_tangent::Circle;
 
 constexpr double kRobotRadius = 0.30;
 
@@ -42,7 +42,8 @@ World makeWorld(int n, unsigned seed) {
     const Circle c{{pos(rng), pos(rng)}, rad(rng)};
     bool ok = (c.center - w.start).norm() > c.radius + kRobotRadius + 0.1 &&
               (c.center - w.goal).norm() > c.radius + kRobotRadius + 0.1;
-    for (const auto& o : w.obstacles) ok &= (o.center - c.center).norm() > o.radius + c.radius + 0.05;
+    for (const auto& o : w.obstacles)
+      ok &= (o.center - c.center).norm() > o.radius + c.radius + 0.05;
     if (ok) w.obstacles.push_back(c);
   }
   return w;

@@ -37,18 +37,18 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct Node {
   int from = -1;  ///< circle left (-1: the start)
   int from_s = 0;
-  int to = 0;     ///< circle reached (n: the goal)
+  int to = 0;  ///< circle reached (n: the goal)
   int to_s = 0;
-  bool exists = false;                       ///< the tangent exists at all
-  int8_t segment_ok = -1;                    ///< -1 not checked yet, 0 blocked, 1 clear
+  bool exists = false;                               ///< the tangent exists at all
+  int8_t segment_ok = -1;                            ///< -1 not checked yet, 0 blocked, 1 clear
   Eigen::Vector2d depart = Eigen::Vector2d::Zero();  ///< on circle `from` (or the start)
   Eigen::Vector2d arrive = Eigen::Vector2d::Zero();  ///< on circle `to` (or the goal)
-  double depart_rad = 0.0;                   ///< angle of `depart` on circle `from`
-  double arrive_rad = 0.0;                   ///< angle of `arrive` on circle `to`
+  double depart_rad = 0.0;                           ///< angle of `depart` on circle `from`
+  double arrive_rad = 0.0;                           ///< angle of `arrive` on circle `to`
   double length = 0.0;
-  double best_g = kInf;   ///< best cost pushed so far
+  double best_g = kInf;  ///< best cost pushed so far
   bool closed = false;
-  int parent = -1;        ///< node whose arrival circle this node departs from
+  int parent = -1;  ///< node whose arrival circle this node departs from
 };
 
 struct Entry {
@@ -118,7 +118,8 @@ class TangentGraphSearch {
         to_goal_(ws_.to_goal),
         open_(ws_.open) {
     ws_.reset(circles.size());
-    for (const auto& c : circles) to_goal_.push_back(std::max(0.0, (c.center - goal).norm() - c.radius));
+    for (const auto& c : circles)
+      to_goal_.push_back(std::max(0.0, (c.center - goal).norm() - c.radius));
   }
 
   PlanResult run() {

@@ -29,8 +29,8 @@ std::optional<Tangent> directedTangent(const Eigen::Vector2d& c1, double r1, int
   return Tangent{c1 - s1 * r1 * normal, c2 - s2 * r2 * normal};
 }
 
-std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> tangentPoints(
-    const Eigen::Vector2d& p, const Circle& circle) {
+std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> tangentPoints(const Eigen::Vector2d& p,
+                                                                         const Circle& circle) {
   const auto ccw = directedTangent(p, 0.0, 1, circle.center, circle.radius, 1);
   const auto cw = directedTangent(p, 0.0, 1, circle.center, circle.radius, -1);
   if (!ccw || !cw) return std::nullopt;
@@ -67,7 +67,7 @@ std::optional<AngularInterval> boundaryInside(const Circle& on, const Circle& ot
   const double d = delta.norm();
   const double r = on.radius;
   const double R = other.radius;
-  if (d + r <= R) return AngularInterval{0.0, kPi};  // `on` inside `other`
+  if (d + r <= R) return AngularInterval{0.0, kPi};   // `on` inside `other`
   if (d >= r + R || d + R <= r) return std::nullopt;  // apart, or `other` inside `on`
   // Law of cosines at on.center between the centre line and a crossing point.
   const double cos_half = (d * d + r * r - R * R) / (2.0 * d * r);

@@ -89,8 +89,8 @@ bool planLeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::vect
   for (int s : {1, -1}) {
     const auto c = corner(a, b, circles[blocking], s);
     if (!c || insideAny(*c, circles, tol)) continue;
-    options.push_back({firstBlocking(a, *c, circles, tol) < 0,
-                       (*c - a).norm() + (b - *c).norm(), *c});
+    options.push_back(
+        {firstBlocking(a, *c, circles, tol) < 0, (*c - a).norm() + (b - *c).norm(), *c});
   }
   std::sort(options.begin(), options.end(), [](const Option& x, const Option& y) {
     return x.reachable != y.reachable ? x.reachable : x.length < y.length;

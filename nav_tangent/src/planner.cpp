@@ -33,13 +33,20 @@ int containing(const Eigen::Vector2d& p, const std::vector<Circle>& circles, dou
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOk: return "TANGENT_OK";
-    case PlanStatus::kInvalidInput: return "TANGENT_INVALID_INPUT";
-    case PlanStatus::kStartInObstacle: return "TANGENT_START_IN_OBSTACLE";
-    case PlanStatus::kGoalInObstacle: return "TANGENT_GOAL_IN_OBSTACLE";
-    case PlanStatus::kUnreachable: return "TANGENT_UNREACHABLE";
-    case PlanStatus::kNoCorner: return "TANGENT_NO_CORNER";
-    case PlanStatus::kLeavesRoom: return "TANGENT_LEAVES_ROOM";
+    case PlanStatus::kOk:
+      return "TANGENT_OK";
+    case PlanStatus::kInvalidInput:
+      return "TANGENT_INVALID_INPUT";
+    case PlanStatus::kStartInObstacle:
+      return "TANGENT_START_IN_OBSTACLE";
+    case PlanStatus::kGoalInObstacle:
+      return "TANGENT_GOAL_IN_OBSTACLE";
+    case PlanStatus::kUnreachable:
+      return "TANGENT_UNREACHABLE";
+    case PlanStatus::kNoCorner:
+      return "TANGENT_NO_CORNER";
+    case PlanStatus::kLeavesRoom:
+      return "TANGENT_LEAVES_ROOM";
   }
   return "TANGENT_UNKNOWN";
 }
@@ -80,7 +87,8 @@ PlanResult Planner::plan(const Eigen::Vector2d& start, const std::vector<Eigen::
   if (route.empty()) return failure(PlanStatus::kInvalidInput, "no goal given");
   for (size_t i = 0; i < route.size(); ++i) {
     if (!finite(route[i])) {
-      return failure(PlanStatus::kInvalidInput, "route point " + std::to_string(i) + " is not finite");
+      return failure(PlanStatus::kInvalidInput,
+                     "route point " + std::to_string(i) + " is not finite");
     }
   }
   for (size_t i = 0; i < obstacles.size(); ++i) {
@@ -95,7 +103,8 @@ PlanResult Planner::plan(const Eigen::Vector2d& start, const std::vector<Eigen::
   std::vector<Circle> unique;
   for (const auto& o : obstacles) {
     bool seen = false;
-    for (const auto& u : unique) seen |= (u.center - o.center).norm() < tol && std::abs(u.radius - o.radius) < tol;
+    for (const auto& u : unique)
+      seen |= (u.center - o.center).norm() < tol && std::abs(u.radius - o.radius) < tol;
     if (!seen) unique.push_back(o);
   }
   const auto circles = inflate(unique, options_.robot_radius_m + options_.clearance_margin_m);

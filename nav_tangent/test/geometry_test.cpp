@@ -97,17 +97,17 @@ TEST(Geometry, BoundaryInsideAnotherCircle) {
   ASSERT_TRUE(i.has_value());
   EXPECT_NEAR(i->center_rad, 0.0, 1e-12);
   EXPECT_NEAR(i->half_width_rad, kPi / 3, 1e-12);
-  EXPECT_FALSE(boundaryInside(a, Circle{{3.0, 0.0}, 1.0}).has_value());      // apart
-  EXPECT_FALSE(boundaryInside(a, Circle{{0.1, 0.0}, 0.5}).has_value());      // inside a
+  EXPECT_FALSE(boundaryInside(a, Circle{{3.0, 0.0}, 1.0}).has_value());  // apart
+  EXPECT_FALSE(boundaryInside(a, Circle{{0.1, 0.0}, 0.5}).has_value());  // inside a
   EXPECT_NEAR(boundaryInside(a, Circle{{0.1, 0.0}, 2.0})->half_width_rad, kPi, 0.0);
 
   const AngularInterval around_zero{0.0, 0.5};
-  EXPECT_TRUE(arcOverlaps(-1.0, 2.0, around_zero, 1e-9));   // runs through it
-  EXPECT_FALSE(arcOverlaps(1.0, 2.0, around_zero, 1e-9));   // ccw 1 .. 3 rad
-  EXPECT_TRUE(arcOverlaps(1.0, -0.6, around_zero, 1e-9));   // cw 1 .. 0.4 rad
-  EXPECT_FALSE(arcOverlaps(1.0, -0.49, around_zero, 1e-9)); // cw 1 .. 0.51 rad
-  EXPECT_TRUE(arcOverlaps(3.0, 3.5, around_zero, 1e-9));    // wraps past 2 pi
-  EXPECT_TRUE(arcOverlaps(0.2, 0.0, around_zero, 1e-9));    // a point inside
+  EXPECT_TRUE(arcOverlaps(-1.0, 2.0, around_zero, 1e-9));    // runs through it
+  EXPECT_FALSE(arcOverlaps(1.0, 2.0, around_zero, 1e-9));    // ccw 1 .. 3 rad
+  EXPECT_TRUE(arcOverlaps(1.0, -0.6, around_zero, 1e-9));    // cw 1 .. 0.4 rad
+  EXPECT_FALSE(arcOverlaps(1.0, -0.49, around_zero, 1e-9));  // cw 1 .. 0.51 rad
+  EXPECT_TRUE(arcOverlaps(3.0, 3.5, around_zero, 1e-9));     // wraps past 2 pi
+  EXPECT_TRUE(arcOverlaps(0.2, 0.0, around_zero, 1e-9));     // a point inside
 }
 
 }  // namespace

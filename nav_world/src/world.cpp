@@ -105,8 +105,9 @@ Room readRoom(const YAML::Node& node, const std::string& where) {
 }
 
 Robot readRobot(const YAML::Node& node, const std::string& where) {
-  const std::vector<std::string> keys{"radius",          "wheel_base",      "wheel_radius",
-                                      "encoder_ticks_per_rev", "max_wheel_speed", "max_wheel_accel"};
+  const std::vector<std::string> keys{"radius",          "wheel_base",
+                                      "wheel_radius",    "encoder_ticks_per_rev",
+                                      "max_wheel_speed", "max_wheel_accel"};
   const Mapping m(node, where, keys, keys);
   Robot robot;
   robot.radius_m = m.positive("radius");
@@ -176,9 +177,8 @@ std::vector<Reflector> readReflectors(const YAML::Node& node, const std::string&
 }
 
 Nav200Config readNav200(const YAML::Node& node, const std::string& where) {
-  const std::vector<std::string> keys{"x",         "y",          "yaw",
-                                      "rate_hz",   "max_range",  "range_noise_pct",
-                                      "bearing_noise_deg"};
+  const std::vector<std::string> keys{
+      "x", "y", "yaw", "rate_hz", "max_range", "range_noise_pct", "bearing_noise_deg"};
   const Mapping m(node, where, keys, keys);
   Nav200Config c;
   c.x_m = m.number("x");

@@ -28,8 +28,8 @@ disturbances:
   - {t: 100.0, kind: measurement_offset, duration: 0.5, offset: 0.3}
 )";
 
-constexpr unsigned kAll = kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors |
-                          kDisturbances;
+constexpr unsigned kAll =
+    kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances;
 
 // Expects parseWorld to throw a WorldError whose message contains `needle`.
 void expectError(const std::string& yaml, unsigned sections, const std::string& needle) {
@@ -79,7 +79,8 @@ TEST(World, RouteIsReadInOrder) {
 }
 
 TEST(World, NamesUnknownAndMissingKeys) {
-  expectError(replace(kMinimal, "radius: 0.30,", "radiuss: 0.30,"), kRobot, "unknown key 'radiuss'");
+  expectError(replace(kMinimal, "radius: 0.30,", "radiuss: 0.30,"), kRobot,
+              "unknown key 'radiuss'");
   expectError(replace(kMinimal, "yaw: 1.64", "yawn: 1.64"), kStart, "start: unknown key 'yawn'");
   expectError(replace(kMinimal, ", max_wheel_accel: 1.0", ""), kRobot,
               "robot: missing key 'max_wheel_accel'");
@@ -89,7 +90,8 @@ TEST(World, NamesUnknownAndMissingKeys) {
 }
 
 TEST(World, MissingSectionIsNamedUnlessOptional) {
-  const std::string no_room = replace(kMinimal, "room: {x_min: 0.0, y_min: 0.0, x_max: 5.0, y_max: 5.5}", "");
+  const std::string no_room =
+      replace(kMinimal, "room: {x_min: 0.0, y_min: 0.0, x_max: 5.0, y_max: 5.5}", "");
   expectError(no_room, kRoom | kRobot, "missing section 'room'");
   const World w = parseWorld(no_room, kRoom | kRobot, kRoom);
   EXPECT_DOUBLE_EQ(w.robot.radius_m, 0.30);

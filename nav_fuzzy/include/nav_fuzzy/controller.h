@@ -22,11 +22,11 @@ class ConfigError : public std::invalid_argument {
 };
 
 struct ControllerOptions {
-  double max_wheel_speed_mps = 0.5;    ///< at the rim, > 0
-  double max_wheel_accel_mps2 = 1.0;   ///< per wheel, > 0
-  double lookahead_m = 0.15;           ///< distance along the path to the steering target
-  double goal_tolerance_m = 0.02;      ///< the goal counts as reached within this
-  double stop_distance_m = 0.002;      ///< brake to arrive this close to the goal
+  double max_wheel_speed_mps = 0.5;   ///< at the rim, > 0
+  double max_wheel_accel_mps2 = 1.0;  ///< per wheel, > 0
+  double lookahead_m = 0.15;          ///< distance along the path to the steering target
+  double goal_tolerance_m = 0.02;     ///< the goal counts as reached within this
+  double stop_distance_m = 0.002;     ///< brake to arrive this close to the goal
   /// Throws ConfigError naming the field.
   void validate() const;
 };
@@ -38,13 +38,13 @@ struct Pose2 {
 };
 
 struct Command {
-  double left_mps = 0.0;   ///< at the rim, forward positive
+  double left_mps = 0.0;  ///< at the rim, forward positive
   double right_mps = 0.0;
   bool goal_reached = false;
-  bool active = false;          ///< following a path (false: no path, or reached)
-  double theta_e_deg = 0.0;     ///< paper sign: positive = turn right
-  double d_g_m = 0.0;           ///< path length left
-  double cross_track_m = 0.0;   ///< distance from the path
+  bool active = false;         ///< following a path (false: no path, or reached)
+  double theta_e_deg = 0.0;    ///< paper sign: positive = turn right
+  double d_g_m = 0.0;          ///< path length left
+  double cross_track_m = 0.0;  ///< distance from the path
 };
 
 /// ROS heading error (target yaw minus robot yaw, counter-clockwise positive, rad) in the

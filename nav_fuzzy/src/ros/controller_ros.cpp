@@ -16,7 +16,8 @@ ControllerRosOptions ControllerRos::loadOptions(const ros::NodeHandle& private_n
   nav_ros_util::ParamLoader p(private_nh, "FUZZY_PARAM");
   ControllerRosOptions o;
   o.fll_file = p.text("fll_file", "");
-  if (o.fll_file.empty()) throw nav_ros_util::ParamError("FUZZY_PARAM: parameter fll_file is required");
+  if (o.fll_file.empty())
+    throw nav_ros_util::ParamError("FUZZY_PARAM: parameter fll_file is required");
   o.table_cells_per_piece = p.integer("table_cells_per_piece", 40, 1, 1000);
   o.controller.max_wheel_speed_mps = p.number("max_wheel_speed_mps", 0.5, 0.01, 5.0);
   o.controller.max_wheel_accel_mps2 = p.number("max_wheel_accel_mps2", 1.0, 0.01, 20.0);
@@ -48,7 +49,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
     controller_ = std::make_unique<Controller>(
         LookupTable::compile(engine, options_.table_cells_per_piece), options_.controller);
     ROS_INFO("%s: look-up table %dx%d from %s in %.2f s", kTag, controller_->table().columns(),
-             controller_->table().rows(), options_.fll_file.c_str(), (ros::WallTime::now() - t0).toSec());
+             controller_->table().rows(), options_.fll_file.c_str(),
+             (ros::WallTime::now() - t0).toSec());
   }
   wheel_pub_ = nh_.advertise<nav_stack_msgs::WheelSpeeds>("wheel_cmd", 10);
   twist_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
@@ -59,9 +61,10 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
       "pose_predicted", 10, [this](const auto& m) { onPose(*m, true); }));
   diagnostics_.setHardwareID("nav_fuzzy");
   diagnostics_.add("controller", this, &ControllerRos::diagnose);
-  timer_ = nh_.createTimer(ros::Duration(1.0 / options_.control_rate_hz), &ControllerRos::onTimer, this);
-  diagnostics_timer_ =
-      nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  timer_ =
+      nh_.createTimer(ros::Duration(1.0 / options_.control_rate_hz), &ControllerRos::onTimer, this);
+  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
+                                       [this](const ros::TimerEvent&) { diagnostics_.update(); });
 }
 
 void ControllerRos::onPlan(const nav_msgs::Path& msg) {
@@ -91,8 +94,8 @@ void ControllerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg, 
   const Pose2 pose = toPose2(msg.pose.pose);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (msg.header.frame_id != options_.map_frame || !std::isfinite(pose.x_m) || !std::isfinite(pose.y_m) ||
-        !std::isfinite(pose.yaw_rad)) {
+    if (msg.header.frame_id != options_.map_frame || !std::isfinite(pose.x_m) ||
+        !std::isfinite(pose.y_m) || !std::isfinite(pose.yaw_rad)) {
       ++rejected_inputs_;
       ROS_WARN_THROTTLE(5.0, "%s_BAD_POSE: pose in frame '%s' or not finite; ignored", kTag,
                         msg.header.frame_id.c_str());
@@ -109,7 +112,8 @@ void ControllerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg, 
   }
   // trigger "pose": one control step per filtered pose (at the odometry rate), stamped
   // with the pose's time, so the loop runs as fast as the poses come.
-  if (options_.trigger == "pose") control(msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp);
+  if (options_.trigger == "pose")
+    control(msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp);
 }
 
 void ControllerRos::onTimer(const ros::TimerEvent&) {
@@ -122,7 +126,8 @@ void ControllerRos::onTimer(const ros::TimerEvent&) {
   bool stale = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stale = controller_->hasPath() && (!pose_ || (now - pose_stamp_).toSec() > options_.pose_timeout_s);
+    stale =
+        controller_->hasPath() && (!pose_ || (now - pose_stamp_).toSec() > options_.pose_timeout_s);
   }
   if (stale) control(now);
 }
@@ -135,8 +140,9 @@ void ControllerRos::control(const ros::Time& now) {
                                                                : (now - last_step_).toSec();
     last_step_ = now;
     const bool pose_fresh = pose_ && (now - pose_stamp_).toSec() <= options_.pose_timeout_s;
-    const bool plan_fresh = options_.plan_timeout_s <= 0.0 ||
-                            (!plan_stamp_.isZero() && (now - plan_stamp_).toSec() <= options_.plan_timeout_s);
+    const bool plan_fresh =
+        options_.plan_timeout_s <= 0.0 ||
+        (!plan_stamp_.isZero() && (now - plan_stamp_).toSec() <= options_.plan_timeout_s);
     if (!controller_->hasPath()) {
       command = controller_->stop();
     } else if (!pose_fresh || !plan_fresh) {
@@ -169,8 +175,9 @@ void ControllerRos::publish(const Command& command, const ros::Time& stamp) {
 void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   std::lock_guard<std::mutex> lock(mutex_);
   const bool stale = state_.find("stale") != std::string::npos;
-  status.summary(stale ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK,
-                 state_);
+  status.summary(
+      stale ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK,
+      state_);
   status.add("theta_e_deg", last_command_.theta_e_deg);
   status.add("d_g_m", last_command_.d_g_m);
   status.add("cross_track_m", last_command_.cross_track_m);

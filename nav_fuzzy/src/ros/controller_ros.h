@@ -22,9 +22,9 @@ struct ControllerRosOptions {
   std::string fll_file;
   int table_cells_per_piece = 40;
   double wheel_base_m = 0.40;
-  double control_rate_hz = 50.0;        ///< timer trigger; also the staleness check rate
-  std::string trigger = "pose";         ///< "pose": a step per /pose message; "timer": at control_rate_hz
-  double pose_timeout_s = 0.5;            ///< no fresh pose for longer: stop
+  double control_rate_hz = 50.0;  ///< timer trigger; also the staleness check rate
+  std::string trigger = "pose";   ///< "pose": a step per /pose message; "timer": at control_rate_hz
+  double pose_timeout_s = 0.5;    ///< no fresh pose for longer: stop
   double predicted_pose_timeout_s = 0.2;  ///< steer on /pose_predicted while this fresh
   double plan_timeout_s = 0.0;            ///< 0: a plan does not expire
   std::string map_frame = "map";

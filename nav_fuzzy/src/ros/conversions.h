@@ -1,10 +1,10 @@
 // Conversions between ROS messages and the controller core's plain types.
 #pragma once
 
-#include <Eigen/Core>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
+#include <Eigen/Core>
 
 #include <vector>
 

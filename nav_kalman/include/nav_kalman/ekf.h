@@ -24,26 +24,26 @@ struct Mount {
 
 /// Wheel odometry between two instants, and the wheel velocities at the second one.
 struct OdometryIncrement {
-  double left_m = 0.0;    ///< rim distance of the left wheel, forward positive
+  double left_m = 0.0;  ///< rim distance of the left wheel, forward positive
   double right_m = 0.0;
   double dt_s = 0.0;
-  double v_mps = 0.0;     ///< body velocity at the end of the interval
+  double v_mps = 0.0;  ///< body velocity at the end of the interval
   double omega_radps = 0.0;
 };
 
 struct NoiseModel {
-  double wheel_m2_per_m = 1e-6;      ///< wheel distance variance per metre travelled
-  double wheel_m2 = 1e-10;           ///< and per step, for numerical health
-  double slip_xy_m2_per_s = 1e-6;    ///< random walk of the position (unmodelled slip)
+  double wheel_m2_per_m = 1e-6;    ///< wheel distance variance per metre travelled
+  double wheel_m2 = 1e-10;         ///< and per step, for numerical health
+  double slip_xy_m2_per_s = 1e-6;  ///< random walk of the position (unmodelled slip)
   double slip_theta_rad2_per_s = 1e-6;
-  double velocity_m2ps2 = 1e-4;      ///< variance of v from the wheel velocities
+  double velocity_m2ps2 = 1e-4;  ///< variance of v from the wheel velocities
   double omega_rad2ps2 = 1e-3;
 };
 
 /// Result of one correction.
 struct Correction {
   bool applied = false;
-  double mahalanobis2 = 0.0;  ///< nu' S^-1 nu of the innovation
+  double mahalanobis2 = 0.0;                             ///< nu' S^-1 nu of the innovation
   Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  ///< (range m, bearing rad) or pose
 };
 
@@ -72,8 +72,9 @@ class Ekf {
 
   /// (3) Correct with the NAV200's own pose (x, y, heading of nav200_link in map) and its
   /// covariance.
-  Correction correctSensorPose(const Eigen::Vector3d& sensor_pose, const Eigen::Matrix3d& covariance,
-                               const Mount& mount, double gate_chi2);
+  Correction correctSensorPose(const Eigen::Vector3d& sensor_pose,
+                               const Eigen::Matrix3d& covariance, const Mount& mount,
+                               double gate_chi2);
 
   /// The one-step prediction s(k+1|k) dt_s ahead at the current velocity (the paper's
   /// estimate of the next step, used for steering). Covariance not propagated.

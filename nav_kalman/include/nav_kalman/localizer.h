@@ -31,8 +31,8 @@ class ConfigError : public std::invalid_argument {
 struct LocalizerOptions {
   double wheel_radius_m = 0.075;
   double wheel_base_m = 0.40;
-  Mount mount;                                   ///< nav200_link in base_link
-  std::map<int, Eigen::Vector2d> reflectors;     ///< id -> map position (m)
+  Mount mount;                                     ///< nav200_link in base_link
+  std::map<int, Eigen::Vector2d> reflectors;       ///< id -> map position (m)
   double range_sigma_fraction = 0.03 / 1.7320508;  ///< sigma of range / range (+-3 % uniform)
   double range_sigma_min_m = 0.002;
   double bearing_sigma_rad = 0.1 * 3.14159265358979 / 180.0;
@@ -44,11 +44,11 @@ struct LocalizerOptions {
   /// ... when the triangulated heading agrees with the estimate within
   /// recovery_heading_rad (a position-only disagreement: likely a glitch of the data).
   int recovery_scans_translation = 5;
-  double recovery_heading_rad = 0.05;   ///< about 3 deg
-  double triangulation_max_rms = 4.0;   ///< accept a triangulation whose normalized RMS is below
-  double recovery_association_m = 0.75; ///< unlabelled reflectors, recovery: nearest within this
-  double history_s = 2.0;               ///< how far back a late measurement may reach
-  double reset_sigma_xy_m = 0.05;       ///< covariance after a (re)initialisation
+  double recovery_heading_rad = 0.05;    ///< about 3 deg
+  double triangulation_max_rms = 4.0;    ///< accept a triangulation whose normalized RMS is below
+  double recovery_association_m = 0.75;  ///< unlabelled reflectors, recovery: nearest within this
+  double history_s = 2.0;                ///< how far back a late measurement may reach
+  double reset_sigma_xy_m = 0.05;        ///< covariance after a (re)initialisation
   double reset_sigma_theta_rad = 0.035;
   /// Throws ConfigError naming the field.
   void validate() const;
@@ -79,19 +79,19 @@ struct SensorPose {
 struct LocalizerStats {
   long wheel_samples = 0;
   long scans = 0;
-  long observations = 0;       ///< reflector observations applied at least once
-  long accepted = 0;           ///< ... and accepted when last applied
-  long rejected_gate = 0;      ///< innovation outside the chi-square gate
-  long unknown_id = 0;         ///< labelled with an id not in the map
-  long unassociated = 0;       ///< unlabelled, no map reflector within the gate
-  long ambiguous = 0;          ///< unlabelled, several map reflectors within the gate
+  long observations = 0;   ///< reflector observations applied at least once
+  long accepted = 0;       ///< ... and accepted when last applied
+  long rejected_gate = 0;  ///< innovation outside the chi-square gate
+  long unknown_id = 0;     ///< labelled with an id not in the map
+  long unassociated = 0;   ///< unlabelled, no map reflector within the gate
+  long ambiguous = 0;      ///< unlabelled, several map reflectors within the gate
   long poses_accepted = 0, poses_rejected = 0;
-  long stale = 0;              ///< older than the history
-  long out_of_order = 0;       ///< wheel samples going back in time
-  long invalid = 0;            ///< NaN/Inf or malformed input
-  long recoveries = 0;         ///< re-initialisations by triangulation
+  long stale = 0;         ///< older than the history
+  long out_of_order = 0;  ///< wheel samples going back in time
+  long invalid = 0;       ///< NaN/Inf or malformed input
+  long recoveries = 0;    ///< re-initialisations by triangulation
   double last_innovation_range_m = 0.0, last_innovation_bearing_rad = 0.0;
-  std::string last_problem;    ///< tagged text of the last rejected input
+  std::string last_problem;  ///< tagged text of the last rejected input
 };
 
 class Localizer {
@@ -108,7 +108,7 @@ class Localizer {
   void addSensorPose(const SensorPose& pose);
 
   bool initialized() const { return initialized_; }
-  double time() const { return time_; }   ///< time of the current estimate
+  double time() const { return time_; }  ///< time of the current estimate
   const Ekf& ekf() const { return ekf_; }
   Vector5 predictAhead(double dt_s) const { return ekf_.predictAhead(dt_s); }
   const LocalizerStats& stats() const { return stats_; }

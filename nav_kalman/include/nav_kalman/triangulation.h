@@ -15,12 +15,12 @@ namespace nav_kalman {
 struct MatchedObservation {
   Eigen::Vector2d reflector;  ///< map position (m)
   double range_m = 0.0;
-  double bearing_rad = 0.0;   ///< counter-clockwise in nav200_link
+  double bearing_rad = 0.0;  ///< counter-clockwise in nav200_link
 };
 
 struct TriangulationResult {
-  Eigen::Vector3d pose;          ///< base_link in map: x, y (m), yaw (rad)
-  double rms_normalized = 0.0;   ///< RMS of the residuals in units of their sigmas
+  Eigen::Vector3d pose;         ///< base_link in map: x, y (m), yaw (rad)
+  double rms_normalized = 0.0;  ///< RMS of the residuals in units of their sigmas
 };
 
 /// Weighted least squares (Gauss-Newton) over the ranges and bearings of >= 3

@@ -4,8 +4,8 @@
 
 namespace nav_kalman {
 
-std::optional<WheelSample> toWheelSample(const sensor_msgs::JointState& msg, const std::string& left,
-                                         const std::string& right) {
+std::optional<WheelSample> toWheelSample(const sensor_msgs::JointState& msg,
+                                         const std::string& left, const std::string& right) {
   int li = -1, ri = -1;
   for (size_t i = 0; i < msg.name.size(); ++i) {
     if (msg.name[i] == left) li = static_cast<int>(i);
@@ -67,12 +67,14 @@ geometry_msgs::PoseWithCovarianceStamped toMsg(const Vector5& state, const Matri
   m.pose.pose.orientation.w = std::cos(state(kTheta) / 2.0);
   const int idx[3] = {0, 1, 5};
   for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) m.pose.covariance[static_cast<size_t>(6 * idx[r] + idx[k])] = covariance(r, k);
+    for (int k = 0; k < 3; ++k)
+      m.pose.covariance[static_cast<size_t>(6 * idx[r] + idx[k])] = covariance(r, k);
   }
   return m;
 }
 
-geometry_msgs::TransformStamped mapToOdom(const Eigen::Vector3d& map_base, const geometry_msgs::Pose& odom_base,
+geometry_msgs::TransformStamped mapToOdom(const Eigen::Vector3d& map_base,
+                                          const geometry_msgs::Pose& odom_base,
                                           const ros::Time& stamp, const std::string& map_frame,
                                           const std::string& odom_frame) {
   const Eigen::Vector3d ob = toPose3(odom_base);

@@ -16,8 +16,8 @@ namespace nav_kalman {
 
 /// The two wheel joints of a JointState (names as given); nullopt when either is missing
 /// or has no position/velocity. Stamp from the header.
-std::optional<WheelSample> toWheelSample(const sensor_msgs::JointState& msg, const std::string& left,
-                                         const std::string& right);
+std::optional<WheelSample> toWheelSample(const sensor_msgs::JointState& msg,
+                                         const std::string& left, const std::string& right);
 
 ReflectorScan toScan(const nav_stack_msgs::ReflectorScan& msg);
 
@@ -35,7 +35,8 @@ geometry_msgs::PoseWithCovarianceStamped toMsg(const Vector5& state, const Matri
 
 /// map->odom such that map->odom->base_link equals the filtered map->base_link:
 /// T_map_odom = T_map_base * inverse(T_odom_base).
-geometry_msgs::TransformStamped mapToOdom(const Eigen::Vector3d& map_base, const geometry_msgs::Pose& odom_base,
+geometry_msgs::TransformStamped mapToOdom(const Eigen::Vector3d& map_base,
+                                          const geometry_msgs::Pose& odom_base,
                                           const ros::Time& stamp, const std::string& map_frame,
                                           const std::string& odom_frame);
 

@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
     nav_kalman::LocalizerPipeline pipeline(nav_kalman::optionsFromWorld(world));
     rosbag::Bag input(in, rosbag::bagmode::Read);
     rosbag::Bag output(out, rosbag::bagmode::Write);
-    const std::vector<std::string> topics{"/joint_states", "/nav200/reflectors", "/nav200/pose", "/initialpose"};
+    const std::vector<std::string> topics{"/joint_states", "/nav200/reflectors", "/nav200/pose",
+                                          "/initialpose"};
     rosbag::View view(input, rosbag::TopicQuery(topics));
     long poses = 0;
     for (const rosbag::MessageInstance& m : view) {
@@ -53,16 +54,18 @@ int main(int argc, char** argv) {
       } else if (m.getTopic() == "/nav200/reflectors") {
         if (const auto msg = m.instantiate<nav_stack_msgs::ReflectorScan>()) pipeline.onScan(*msg);
       } else if (m.getTopic() == "/nav200/pose") {
-        if (const auto msg = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) pipeline.onNav200Pose(*msg);
+        if (const auto msg = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>())
+          pipeline.onNav200Pose(*msg);
       } else if (m.getTopic() == "/initialpose") {
-        if (const auto msg = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) pipeline.onInitialPose(*msg);
+        if (const auto msg = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>())
+          pipeline.onInitialPose(*msg);
       }
     }
     output.close();
     const auto& s = pipeline.localizer().stats();
-    std::cerr << "localize_bag: " << poses << " poses written; " << s.scans << " scans, " << s.accepted << "/"
-              << s.observations << " reflector observations accepted, " << s.recoveries << " recoveries"
-              << std::endl;
+    std::cerr << "localize_bag: " << poses << " poses written; " << s.scans << " scans, "
+              << s.accepted << "/" << s.observations << " reflector observations accepted, "
+              << s.recoveries << " recoveries" << std::endl;
     return poses > 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "localize_bag: KALMAN_BAG: " << e.what() << std::endl;

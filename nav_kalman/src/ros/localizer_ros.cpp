@@ -25,26 +25,30 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   predicted_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose_predicted", 2000);
   subs_.push_back(nh_.subscribe("joint_states", 100, &LocalizerRos::onJointState, this));
   subs_.push_back(nh_.subscribe("odom", 100, &LocalizerRos::onOdom, this));
-  subs_.push_back(nh_.subscribe<nav_stack_msgs::ReflectorScan>("nav200/reflectors", 20, [this](const auto& m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pipeline_->onScan(*m);
-  }));
-  subs_.push_back(nh_.subscribe<geometry_msgs::PoseWithCovarianceStamped>("nav200/pose", 20, [this](const auto& m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pipeline_->onNav200Pose(*m);
-  }));
-  subs_.push_back(nh_.subscribe<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, [this](const auto& m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ROS_INFO("%s: initial pose (%.3f, %.3f) from /initialpose", kTag, m->pose.pose.position.x,
-             m->pose.pose.position.y);
-    pipeline_->onInitialPose(*m);
-  }));
+  subs_.push_back(
+      nh_.subscribe<nav_stack_msgs::ReflectorScan>("nav200/reflectors", 20, [this](const auto& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pipeline_->onScan(*m);
+      }));
+  subs_.push_back(nh_.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      "nav200/pose", 20, [this](const auto& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pipeline_->onNav200Pose(*m);
+      }));
+  subs_.push_back(nh_.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      "initialpose", 1, [this](const auto& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ROS_INFO("%s: initial pose (%.3f, %.3f) from /initialpose", kTag, m->pose.pose.position.x,
+                 m->pose.pose.position.y);
+        pipeline_->onInitialPose(*m);
+      }));
   diagnostics_.setHardwareID("nav_kalman");
   diagnostics_.add("localizer", this, &LocalizerRos::diagnose);
-  diagnostics_timer_ =
-      nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
+                                       [this](const ros::TimerEvent&) { diagnostics_.update(); });
   ROS_INFO("%s: localizer up: %zu reflectors, NAV200 at (%.3f, %.3f, %.3f) in base_link", kTag,
-           o.localizer.reflectors.size(), o.localizer.mount.x_m, o.localizer.mount.y_m, o.localizer.mount.yaw_rad);
+           o.localizer.reflectors.size(), o.localizer.mount.x_m, o.localizer.mount.y_m,
+           o.localizer.mount.yaw_rad);
 }
 
 void LocalizerRos::onJointState(const sensor_msgs::JointState& msg) {
@@ -84,7 +88,8 @@ void LocalizerRos::publishTransformIfMatched(const ros::Time& stamp) {
   const auto o = odom_by_stamp_.find(stamp);
   if (f == filtered_by_stamp_.end() || o == odom_by_stamp_.end()) return;
   const auto& opt = pipeline_->options();
-  tf_broadcaster_.sendTransform(mapToOdom(f->second, o->second, stamp, opt.map_frame, opt.odom_frame));
+  tf_broadcaster_.sendTransform(
+      mapToOdom(f->second, o->second, stamp, opt.map_frame, opt.odom_frame));
   last_tf_stamp_ = stamp;
 }
 
@@ -93,11 +98,13 @@ void LocalizerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   const auto& loc = pipeline_->localizer();
   const auto& s = loc.stats();
   if (!loc.initialized()) {
-    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "not initialised: waiting for 3 reflectors or /initialpose");
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   "not initialised: waiting for 3 reflectors or /initialpose");
   } else {
     const auto& P = loc.ekf().covariance();
     const double sigma = std::sqrt(std::max(P(0, 0), P(1, 1)));
-    status.summary(sigma < 0.05 ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN,
+    status.summary(sigma < 0.05 ? diagnostic_msgs::DiagnosticStatus::OK
+                                : diagnostic_msgs::DiagnosticStatus::WARN,
                    sigma < 0.05 ? "localized" : "position uncertain");
     status.add("sigma_xy_m", sigma);
     status.add("sigma_theta_deg", std::sqrt(P(2, 2)) * 180.0 / M_PI);

@@ -39,8 +39,8 @@ class LocalizerRos {
   // several manager threads).
   std::mutex mutex_;
   std::unique_ptr<LocalizerPipeline> pipeline_;
-  std::map<ros::Time, Eigen::Vector3d> filtered_by_stamp_;   ///< map->base_link per stamp
-  std::map<ros::Time, geometry_msgs::Pose> odom_by_stamp_;   ///< odom->base_link per stamp
+  std::map<ros::Time, Eigen::Vector3d> filtered_by_stamp_;  ///< map->base_link per stamp
+  std::map<ros::Time, geometry_msgs::Pose> odom_by_stamp_;  ///< odom->base_link per stamp
   ros::Time last_tf_stamp_;
 };
 

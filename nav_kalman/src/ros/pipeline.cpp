@@ -20,11 +20,13 @@ PipelineOptions optionsFromWorld(const std::string& world_file) {
   return o;
 }
 
-PipelineOptions loadOptions(const ros::NodeHandle& private_nh, const std::vector<std::string>& also_allowed) {
+PipelineOptions loadOptions(const ros::NodeHandle& private_nh,
+                            const std::vector<std::string>& also_allowed) {
   nav_ros_util::ParamLoader p(private_nh, "KALMAN_PARAM");
   for (const auto& key : also_allowed) p.allow(key);
   const std::string world_file = p.text("world_file", "");
-  if (world_file.empty()) throw nav_ros_util::ParamError("KALMAN_PARAM: parameter world_file is required");
+  if (world_file.empty())
+    throw nav_ros_util::ParamError("KALMAN_PARAM: parameter world_file is required");
   PipelineOptions o = optionsFromWorld(world_file);
   auto& l = o.localizer;
   auto& n = l.noise;
@@ -32,10 +34,12 @@ PipelineOptions loadOptions(const ros::NodeHandle& private_nh, const std::vector
   l.association_gate_chi2 = p.number("association_gate_chi2", l.association_gate_chi2, 0.1, 1000.0);
   l.pose_gate_chi2 = p.number("pose_gate_chi2", l.pose_gate_chi2, 0.1, 1000.0);
   l.recovery_scans = p.integer("recovery_scans", l.recovery_scans, 1, 100);
-  l.recovery_scans_translation = p.integer("recovery_scans_translation", l.recovery_scans_translation, 1, 100);
+  l.recovery_scans_translation =
+      p.integer("recovery_scans_translation", l.recovery_scans_translation, 1, 100);
   l.recovery_heading_rad = p.number("recovery_heading_rad", l.recovery_heading_rad, 0.0, 3.2);
   l.triangulation_max_rms = p.number("triangulation_max_rms", l.triangulation_max_rms, 0.1, 100.0);
-  l.recovery_association_m = p.number("recovery_association_m", l.recovery_association_m, 0.01, 10.0);
+  l.recovery_association_m =
+      p.number("recovery_association_m", l.recovery_association_m, 0.01, 10.0);
   l.history_s = p.number("history_s", l.history_s, 0.2, 30.0);
   l.reset_sigma_xy_m = p.number("reset_sigma_xy_m", l.reset_sigma_xy_m, 1e-4, 10.0);
   l.reset_sigma_theta_rad = p.number("reset_sigma_theta_rad", l.reset_sigma_theta_rad, 1e-5, 3.2);
@@ -48,7 +52,8 @@ PipelineOptions loadOptions(const ros::NodeHandle& private_nh, const std::vector
   o.left_joint = p.text("left_joint", o.left_joint);
   o.right_joint = p.text("right_joint", o.right_joint);
   o.prediction_horizon_s = p.number("prediction_horizon_s", o.prediction_horizon_s, 0.0, 1.0);
-  o.nav200_pose_mode = p.text("nav200_pose_mode", o.nav200_pose_mode, {"always", "fallback", "never"});
+  o.nav200_pose_mode =
+      p.text("nav200_pose_mode", o.nav200_pose_mode, {"always", "fallback", "never"});
   o.fallback_after_s = p.number("fallback_after_s", o.fallback_after_s, 0.0, 60.0);
   p.rejectUnknown();
   try {
@@ -67,25 +72,28 @@ void LocalizerPipeline::reject(const std::string& text) {
   last_problem_ = text;
 }
 
-std::optional<LocalizerPipeline::Output> LocalizerPipeline::onJointState(const sensor_msgs::JointState& msg) {
+std::optional<LocalizerPipeline::Output> LocalizerPipeline::onJointState(
+    const sensor_msgs::JointState& msg) {
   const auto sample = toWheelSample(msg, options_.left_joint, options_.right_joint);
   if (!sample) {
-    reject("KALMAN_BAD_ODOM: /joint_states lacks " + options_.left_joint + " or " + options_.right_joint +
-           " with position and velocity");
+    reject("KALMAN_BAD_ODOM: /joint_states lacks " + options_.left_joint + " or " +
+           options_.right_joint + " with position and velocity");
     return std::nullopt;
   }
   if (!localizer_.addWheels(*sample) || !localizer_.initialized()) return std::nullopt;
   Output out;
   const auto& ekf = localizer_.ekf();
   out.pose = toMsg(ekf.state(), ekf.covariance(), msg.header.stamp, options_.map_frame);
-  out.predicted = toMsg(localizer_.predictAhead(options_.prediction_horizon_s), ekf.covariance(),
-                        msg.header.stamp + ros::Duration(options_.prediction_horizon_s), options_.map_frame);
+  out.predicted =
+      toMsg(localizer_.predictAhead(options_.prediction_horizon_s), ekf.covariance(),
+            msg.header.stamp + ros::Duration(options_.prediction_horizon_s), options_.map_frame);
   return out;
 }
 
 void LocalizerPipeline::onScan(const nav_stack_msgs::ReflectorScan& msg) {
   if (msg.header.frame_id != "nav200_link") {
-    reject("KALMAN_BAD_SCAN: reflector scan in frame '" + msg.header.frame_id + "', expected nav200_link");
+    reject("KALMAN_BAD_SCAN: reflector scan in frame '" + msg.header.frame_id +
+           "', expected nav200_link");
     return;
   }
   last_scan_s_ = msg.header.stamp.toSec();
@@ -100,21 +108,25 @@ void LocalizerPipeline::onNav200Pose(const geometry_msgs::PoseWithCovarianceStam
     return;
   }
   const double t = msg.header.stamp.toSec();
-  if (options_.nav200_pose_mode == "fallback" && t - last_scan_s_ < options_.fallback_after_s) return;
+  if (options_.nav200_pose_mode == "fallback" && t - last_scan_s_ < options_.fallback_after_s)
+    return;
   localizer_.addSensorPose(toSensorPose(msg));
 }
 
 void LocalizerPipeline::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
   if (msg.header.frame_id != options_.map_frame) {
-    reject("KALMAN_BAD_POSE: initial pose in frame '" + msg.header.frame_id + "', expected " + options_.map_frame);
+    reject("KALMAN_BAD_POSE: initial pose in frame '" + msg.header.frame_id + "', expected " +
+           options_.map_frame);
     return;
   }
   Eigen::Matrix3d cov = toCovariance3(msg.pose.covariance);
   // rviz sends a fixed covariance; a zero or broken one gets the reset covariance.
   if (!(cov.determinant() > 0.0) || !cov.allFinite()) {
     const auto& l = options_.localizer;
-    cov = Eigen::Vector3d(l.reset_sigma_xy_m * l.reset_sigma_xy_m, l.reset_sigma_xy_m * l.reset_sigma_xy_m,
-                          l.reset_sigma_theta_rad * l.reset_sigma_theta_rad).asDiagonal();
+    cov = Eigen::Vector3d(l.reset_sigma_xy_m * l.reset_sigma_xy_m,
+                          l.reset_sigma_xy_m * l.reset_sigma_xy_m,
+                          l.reset_sigma_theta_rad * l.reset_sigma_theta_rad)
+              .asDiagonal();
   }
   const double t = msg.header.stamp.isZero() ? localizer_.time() : msg.header.stamp.toSec();
   localizer_.setPose(t, toPose3(msg.pose.pose), cov);

@@ -36,7 +36,8 @@ PipelineOptions optionsFromWorld(const std::string& world_file);
 /// The same, then every other parameter of the node's private namespace (strict: unknown
 /// or out-of-range keys throw nav_ros_util::ParamError naming them; `also_allowed` are
 /// keys the caller reads itself).
-PipelineOptions loadOptions(const ros::NodeHandle& private_nh, const std::vector<std::string>& also_allowed = {});
+PipelineOptions loadOptions(const ros::NodeHandle& private_nh,
+                            const std::vector<std::string>& also_allowed = {});
 
 class LocalizerPipeline {
  public:

@@ -2,8 +2,8 @@
 // trajectories. ROS-free.
 #pragma once
 
-#include <Eigen/Core>
 #include <nav_world/world.h>
+#include <Eigen/Core>
 
 #include <string>
 #include <vector>
@@ -16,8 +16,8 @@ struct Sample {
 };
 
 struct ScenarioRecord {
-  std::vector<Sample> truth;      ///< /ground_truth
-  std::vector<Sample> estimate;   ///< /pose, at the same stamps as truth where possible
+  std::vector<Sample> truth;     ///< /ground_truth
+  std::vector<Sample> estimate;  ///< /pose, at the same stamps as truth where possible
   std::vector<std::vector<Eigen::Vector2d>> plans;  ///< every /plan, in order
   std::vector<double> plan_times_s;
   double planned_length_m = 0.0;  ///< length of the first plan
@@ -29,16 +29,16 @@ struct ScenarioRecord {
 
 struct Metrics {
   bool reached = false;
-  double time_to_goal_s = 0.0;       ///< from the first plan to the stop at the goal
-  double path_length_m = 0.0;        ///< driven (true trajectory)
-  double planned_length_m = 0.0;     ///< the first plan
+  double time_to_goal_s = 0.0;    ///< from the first plan to the stop at the goal
+  double path_length_m = 0.0;     ///< driven (true trajectory)
+  double planned_length_m = 0.0;  ///< the first plan
   double final_position_error_m = 0.0;
-  double min_clearance_m = 0.0;      ///< to the inflated obstacles (r_B + r_R); < 0: contact
+  double min_clearance_m = 0.0;  ///< to the inflated obstacles (r_B + r_R); < 0: contact
   double loc_rms_m = 0.0, loc_max_m = 0.0, heading_rms_deg = 0.0;  ///< after the first 2 s
-  std::vector<double> recovery_s;    ///< one per disturbance
+  std::vector<double> recovery_s;                                  ///< one per disturbance
   double real_time_factor = 0.0;
   int replans = 0;
-  double time_ratio = 0.0;           ///< time_to_goal / (planned length / max wheel speed)
+  double time_ratio = 0.0;  ///< time_to_goal / (planned length / max wheel speed)
 };
 
 /// Localization errors are taken at the estimate's stamps against the truth interpolated

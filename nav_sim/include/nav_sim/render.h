@@ -15,7 +15,9 @@ namespace nav_sim {
 
 /// Each writes one PNG; returns false when the file cannot be written.
 bool writeOccupancyImage(const nav_world::World& world, const std::string& path);
-bool writePathImage(const nav_world::World& world, const ScenarioRecord& record, const std::string& path);
-bool writeErrorPlot(const nav_world::World& world, const ScenarioRecord& record, const std::string& path);
+bool writePathImage(const nav_world::World& world, const ScenarioRecord& record,
+                    const std::string& path);
+bool writeErrorPlot(const nav_world::World& world, const ScenarioRecord& record,
+                    const std::string& path);
 
 }  // namespace nav_sim

@@ -9,8 +9,8 @@
 // REP 103 (counter-clockwise positive); bearings in [0, 2 pi).
 #pragma once
 
-#include <Eigen/Core>
 #include <nav_world/world.h>
+#include <Eigen/Core>
 
 #include <random>
 #include <string>
@@ -20,17 +20,17 @@
 namespace nav_sim {
 
 struct SimOptions {
-  double physics_dt_s = 0.001;        ///< integration step
-  double encoder_rate_hz = 100.0;     ///< /joint_states, /odom
-  double slip_sigma = 0.0;            ///< relative sigma of ground vs wheel motion per step
+  double physics_dt_s = 0.001;     ///< integration step
+  double encoder_rate_hz = 100.0;  ///< /joint_states, /odom
+  double slip_sigma = 0.0;         ///< relative sigma of ground vs wheel motion per step
   unsigned seed = 1;
   // NAV200 (the world's sensors.nav200 gives rate, range, noise and mount)
-  bool nav200_report_ids = true;      ///< landmark mode labels reflectors (else id = -1)
-  double nav200_pose_sigma_m = 0.005; ///< positioning mode pose noise
+  bool nav200_report_ids = true;       ///< landmark mode labels reflectors (else id = -1)
+  double nav200_pose_sigma_m = 0.005;  ///< positioning mode pose noise
   double nav200_pose_sigma_rad = 0.002;
   // Ultrasonic ring over the front 180 deg
   int sonar_count = 12;
-  double sonar_fov_rad = 0.5;         ///< full cone angle of each transducer
+  double sonar_fov_rad = 0.5;  ///< full cone angle of each transducer
   double sonar_min_range_m = 0.05;
   double sonar_max_range_m = 3.0;
   double sonar_rate_hz = 10.0;
@@ -65,7 +65,7 @@ struct WheelState {
 };
 
 struct Nav200Scan {
-  double stamp_s;       ///< head at bearing 0
+  double stamp_s;  ///< head at bearing 0
   double scan_time_s;
   std::vector<double> range_m, bearing_rad;
   std::vector<int> id;
@@ -73,18 +73,18 @@ struct Nav200Scan {
 
 struct Nav200Pose {
   double t_s;
-  Pose2 sensor;     ///< nav200_link in map
-  int quality;      ///< reflectors visible (0: invalid)
+  Pose2 sensor;  ///< nav200_link in map
+  int quality;   ///< reflectors visible (0: invalid)
 };
 
 struct SonarReading {
   double t_s;
   int index;
-  double range_m;   ///< REP 117: +inf nothing within max range, -inf too close
+  double range_m;  ///< REP 117: +inf nothing within max range, -inf too close
 };
 
 struct LaserScanData {
-  double t_s;       ///< end of the scan
+  double t_s;  ///< end of the scan
   double scan_time_s;
   std::vector<float> ranges;  ///< REP 117; beam i at -pi/2 + i * resolution
 };
@@ -134,7 +134,7 @@ class Simulator {
   std::mt19937_64 rng_;
   double t_ = 0.0;
   Pose2 truth_;
-  double left_ = 0, right_ = 0;            ///< wheel rim speeds now
+  double left_ = 0, right_ = 0;  ///< wheel rim speeds now
   double target_left_ = 0, target_right_ = 0;
   double left_angle_ = 0, right_angle_ = 0;  ///< true wheel angles
   long left_ticks_prev_ = 0, right_ticks_prev_ = 0;

@@ -34,8 +34,10 @@ class Monitor {
       throw nav_ros_util::ParamError("SCENARIO_PARAM: world_file and out_dir are required");
     }
     using namespace nav_world;
-    world_ = loadWorld(world_file_, kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
-                       kDisturbances | kSensors);
+    world_ = loadWorld(
+        world_file_,
+        kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
+        kDisturbances | kSensors);
     nav_sim::writeOccupancyImage(world_, out_dir_ + "/occupancy.png");
     subs_.push_back(nh.subscribe("ground_truth", 1000, &Monitor::onTruth, this));
     subs_.push_back(nh.subscribe("pose", 1000, &Monitor::onPose, this));
@@ -56,11 +58,12 @@ class Monitor {
     // The route's waypoints are passed in order (within waypoint_radius_m); the goal only
     // counts after all of them (a route may end where it began).
     while (next_waypoint_ + 1 < world_.route.size() &&
-           std::hypot(p.position.x - world_.route[next_waypoint_].x(), p.position.y - world_.route[next_waypoint_].y()) <=
-               waypoint_radius_m_) {
+           std::hypot(p.position.x - world_.route[next_waypoint_].x(),
+                      p.position.y - world_.route[next_waypoint_].y()) <= waypoint_radius_m_) {
       ++next_waypoint_;
     }
-    const double to_goal = std::hypot(p.position.x - world_.goal().x(), p.position.y - world_.goal().y());
+    const double to_goal =
+        std::hypot(p.position.x - world_.goal().x(), p.position.y - world_.goal().y());
     // Reached: stopped (for 0.2 s) within the tolerance of the goal.
     if (next_waypoint_ + 1 == world_.route.size() && to_goal <= goal_tolerance_m_ &&
         std::abs(msg.twist.twist.linear.x) < 1e-3) {
@@ -76,7 +79,8 @@ class Monitor {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
     const auto& p = msg.pose.pose;
-    record_.estimate.push_back({msg.header.stamp.toSec(), p.position.x, p.position.y, yawOf(p.orientation)});
+    record_.estimate.push_back(
+        {msg.header.stamp.toSec(), p.position.x, p.position.y, yawOf(p.orientation)});
   }
 
   void onPlan(const nav_msgs::Path& msg) {
@@ -103,9 +107,11 @@ class Monitor {
     std::ofstream(out_dir_ + "/metrics.json") << nav_sim::toJson(m);
     nav_sim::writePathImage(world_, record_, out_dir_ + "/path.png");
     nav_sim::writeErrorPlot(world_, record_, out_dir_ + "/localization_error.png");
-    ROS_INFO("SCENARIO: %s at %.2f s, final error %.4f m, loc rms %.4f m, real-time factor %.1f; wrote %s",
-             reached ? "reached" : "NOT reached", t, m.final_position_error_m, m.loc_rms_m, m.real_time_factor,
-             out_dir_.c_str());
+    ROS_INFO(
+        "SCENARIO: %s at %.2f s, final error %.4f m, loc rms %.4f m, real-time factor %.1f; wrote "
+        "%s",
+        reached ? "reached" : "NOT reached", t, m.final_position_error_m, m.loc_rms_m,
+        m.real_time_factor, out_dir_.c_str());
     ros::shutdown();
   }
 

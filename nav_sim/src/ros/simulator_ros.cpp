@@ -30,7 +30,8 @@ geometry_msgs::Quaternion yawQuaternion(double yaw) {
 SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_(nh) {
   nav_ros_util::ParamLoader p(private_nh, "SIM_PARAM");
   const std::string world_file = p.text("world_file", "");
-  if (world_file.empty()) throw nav_ros_util::ParamError("SIM_PARAM: parameter world_file is required");
+  if (world_file.empty())
+    throw nav_ros_util::ParamError("SIM_PARAM: parameter world_file is required");
   SimOptions o;
   o.seed = static_cast<unsigned>(p.integer("seed", 1, 0, 1 << 30));
   o.nav200_report_ids = p.boolean("nav200_report_ids", true);
@@ -47,8 +48,10 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_
   start_subscribers_ = p.integer("start_subscribers", 1, 0, 100);
   p.rejectUnknown();
   using namespace nav_world;
-  const World world = loadWorld(world_file, kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors |
-                                                kDisturbances, kGoal | kDisturbances);
+  const World world = loadWorld(
+      world_file,
+      kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
+      kGoal | kDisturbances);
   sim_ = std::make_unique<Simulator>(world, simOptionsFromWorld(world, o));
   sim_->enableLaser(laser);
 
@@ -65,9 +68,10 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_
   publishWorldMarkers(world);
   subs_.push_back(nh_.subscribe("wheel_cmd", 10, &SimulatorRos::onWheelCmd, this));
   subs_.push_back(nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this));
-  ROS_INFO("%s: %s, %zu obstacles, %zu reflectors, real-time factor %s", kTag, world_file.c_str(),
-           world.obstacles.size(), world.reflectors.size(),
-           real_time_factor_ > 0 ? std::to_string(real_time_factor_).c_str() : "as fast as possible");
+  ROS_INFO(
+      "%s: %s, %zu obstacles, %zu reflectors, real-time factor %s", kTag, world_file.c_str(),
+      world.obstacles.size(), world.reflectors.size(),
+      real_time_factor_ > 0 ? std::to_string(real_time_factor_).c_str() : "as fast as possible");
   thread_ = std::thread([this] { run(); });
 }
 
@@ -88,8 +92,11 @@ void SimulatorRos::publishWorldMarkers(const nav_world::World& world) {
   walls.scale.x = 0.03;
   walls.color.a = 1.0;
   const auto& r = world.room;
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-           {r.x_min_m, r.y_min_m}, {r.x_max_m, r.y_min_m}, {r.x_max_m, r.y_max_m}, {r.x_min_m, r.y_max_m}, {r.x_min_m, r.y_min_m}}) {
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{r.x_min_m, r.y_min_m},
+                                                                   {r.x_max_m, r.y_min_m},
+                                                                   {r.x_max_m, r.y_max_m},
+                                                                   {r.x_min_m, r.y_max_m},
+                                                                   {r.x_min_m, r.y_min_m}}) {
     geometry_msgs::Point p;
     p.x = x;
     p.y = y;
@@ -149,7 +156,8 @@ void SimulatorRos::run() {
     ros::WallDuration(0.01).sleep();
   }
   if (subs_[0].getNumPublishers() == 0) {
-    ROS_WARN("%s: nobody publishes /wheel_cmd after %.0f s; starting the clock anyway", kTag, start_timeout_wall_s_);
+    ROS_WARN("%s: nobody publishes /wheel_cmd after %.0f s; starting the clock anyway", kTag,
+             start_timeout_wall_s_);
   }
   ros::WallDuration(0.2).sleep();  // let the connections settle
   const ros::WallTime wall_start = ros::WallTime::now();
@@ -159,8 +167,10 @@ void SimulatorRos::run() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       // A base stops when commands stop (as a real motor controller's watchdog does).
-      if (sim_->time() - cmd_t_ > command_timeout_s_) sim_->command(0.0, 0.0);
-      else sim_->command(cmd_left_, cmd_right_);
+      if (sim_->time() - cmd_t_ > command_timeout_s_)
+        sim_->command(0.0, 0.0);
+      else
+        sim_->command(cmd_left_, cmd_right_);
     }
     sim_->step(clock_step_s_);
     sim_time_ = sim_->time();
@@ -256,10 +266,12 @@ void SimulatorRos::publishOutputs() {
     msg.pose.pose.position.x = pose.sensor.x;
     msg.pose.pose.position.y = pose.sensor.y;
     msg.pose.pose.orientation = yawQuaternion(pose.sensor.yaw);
-    const double sxy = sim_->options().nav200_pose_sigma_m, sth = sim_->options().nav200_pose_sigma_rad;
+    const double sxy = sim_->options().nav200_pose_sigma_m,
+                 sth = sim_->options().nav200_pose_sigma_rad;
     msg.pose.covariance[0] = msg.pose.covariance[7] = sxy * sxy;
     msg.pose.covariance[35] = sth * sth;
-    msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] = 1e6;  // z, roll, pitch unknown
+    msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] =
+        1e6;  // z, roll, pitch unknown
     nav200_pose_pub_.publish(msg);
   }
   for (const auto& s : sim_->takeSonar()) {
@@ -280,7 +292,8 @@ void SimulatorRos::publishOutputs() {
     scan.header.frame_id = "laser_link";
     scan.angle_min = static_cast<float>(-M_PI / 2);
     scan.angle_increment = static_cast<float>(sim_->options().lms_resolution_rad);
-    scan.angle_max = static_cast<float>(scan.angle_min + scan.angle_increment * (l.ranges.size() - 1));
+    scan.angle_max =
+        static_cast<float>(scan.angle_min + scan.angle_increment * (l.ranges.size() - 1));
     scan.scan_time = static_cast<float>(l.scan_time_s);
     scan.time_increment = static_cast<float>(l.scan_time_s / 2.0 / l.ranges.size());
     scan.range_min = 0.1f;

@@ -31,18 +31,20 @@ class SimulatorRos {
 
   ros::NodeHandle nh_;
   std::unique_ptr<Simulator> sim_;
-  double real_time_factor_ = 1.0;   ///< 0: as fast as the stack keeps up
+  double real_time_factor_ = 1.0;  ///< 0: as fast as the stack keeps up
   double clock_step_s_ = 0.01;
   double clock_publish_period_s_ = 0.01;  ///< /clock at most this often (sim time)
   double command_timeout_s_ = 0.5;
-  double sync_period_s_ = 0.02;     ///< wait for a command each period (0: never)
+  double sync_period_s_ = 0.02;  ///< wait for a command each period (0: never)
   double sync_timeout_wall_s_ = 0.2;
   double start_timeout_wall_s_ = 30.0;
   double idle_real_time_factor_ = 5.0;
-  int start_subscribers_ = 1;  ///< subscribers of /joint_states and the NAV200 to wait for (a recorder too)  ///< lock-step mode before a controller engages  ///< wait this long for the stack before starting the clock
+  int start_subscribers_ = 1;  ///< subscribers of /joint_states and the NAV200 to wait for (a
+                               ///< recorder too)  ///< lock-step mode before a controller engages
+                               ///< ///< wait this long for the stack before starting the clock
   std::string odom_frame_ = "odom", base_frame_ = "base_link", map_frame_ = "map";
-  ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_, nav200_pose_pub_,
-      sonar_pub_, obstacles_pub_, world_pub_;
+  ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_,
+      nav200_pose_pub_, sonar_pub_, obstacles_pub_, world_pub_;
   std::vector<ros::Subscriber> subs_;
   tf2_ros::TransformBroadcaster tf_;
 
@@ -51,7 +53,7 @@ class SimulatorRos {
   double cmd_left_ = 0.0, cmd_right_ = 0.0, cmd_t_ = -1e9;
   double last_cmd_stamp_ = -1e9;
   std::condition_variable command_arrived_;  ///< wakes the lock-step wait
-  std::atomic<double> sim_time_{0.0};  ///< for the subscriber threads
+  std::atomic<double> sim_time_{0.0};        ///< for the subscriber threads
   std::atomic<bool> running_{true};
   std::thread thread_;
 };

@@ -50,8 +50,8 @@ std::optional<Tangent> directedTangent(const Eigen::Vector2d& c1, double r1, int
 
 /// Both tangent points on `circle` seen from point p (paper eq. 10), [0] arriving
 /// counter-clockwise and [1] clockwise; nullopt when p is strictly inside.
-std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> tangentPoints(
-    const Eigen::Vector2d& p, const Circle& circle);
+std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> tangentPoints(const Eigen::Vector2d& p,
+                                                                         const Circle& circle);
 
 /// Distance from point p to the segment ab (paper eq. 8 for the infinite line).
 double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,

@@ -59,13 +59,13 @@ class ConfigError : public std::invalid_argument {
 
 struct PlannerOptions {
   Method method = Method::kExact;
-  double robot_radius_m = 0.30;      ///< r_R, > 0
-  double clearance_margin_m = 0.0;   ///< added to every collision circle, >= 0
-  double tolerance_m = 1e-9;         ///< geometric tolerance of the clearance tests, > 0
+  double robot_radius_m = 0.30;     ///< r_R, > 0
+  double clearance_margin_m = 0.0;  ///< added to every collision circle, >= 0
+  double tolerance_m = 1e-9;        ///< geometric tolerance of the clearance tests, > 0
   /// A start at most this deep inside a collision circle (tracking error near a
   /// boundary) is moved radially onto the boundary before planning; deeper is an error.
   double start_inside_tolerance_m = 0.0;
-  int paper_max_corners = 64;        ///< paper method: give up after this many corners
+  int paper_max_corners = 64;  ///< paper method: give up after this many corners
   /// Room bounds, when given: the path must stay robot_radius_m inside them.
   std::optional<std::array<double, 4>> room_xmin_ymin_xmax_ymax;
   /// Throws ConfigError naming the field.

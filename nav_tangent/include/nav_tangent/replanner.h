@@ -16,7 +16,8 @@ class Replanner {
   explicit Replanner(const PlannerOptions& options) : planner_(options) {}
 
   /// A new goal (route; the last point is the goal) from the robot's position.
-  const PlanResult& setRoute(const Eigen::Vector2d& robot, const std::vector<Eigen::Vector2d>& route);
+  const PlanResult& setRoute(const Eigen::Vector2d& robot,
+                             const std::vector<Eigen::Vector2d>& route);
 
   /// The robot moved: progress along the plan is tracked (monotonically).
   void updateRobot(const Eigen::Vector2d& robot);

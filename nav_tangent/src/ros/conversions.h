@@ -1,11 +1,11 @@
 // Conversions between ROS messages and the planner core's plain types.
 #pragma once
 
-#include <Eigen/Core>
 #include <geometry_msgs/Point.h>
 #include <geometry_msgs/Pose.h>
 #include <nav_msgs/Path.h>
 #include <nav_stack_msgs/CircleObstacleArray.h>
+#include <Eigen/Core>
 
 #include <string>
 #include <vector>

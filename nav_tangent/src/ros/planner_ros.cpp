@@ -56,7 +56,8 @@ PlannerRosOptions PlannerRos::loadOptions(const ros::NodeHandle& private_nh) {
   p.rejectUnknown();
   if (!o.world_file.empty()) {
     using namespace nav_world;
-    const World w = loadWorld(o.world_file, kRoom | kObstacles | kGoal | kStart, kRoom | kGoal | kStart);
+    const World w =
+        loadWorld(o.world_file, kRoom | kObstacles | kGoal | kStart, kRoom | kGoal | kStart);
     for (const auto& ob : w.obstacles) {
       if (ob.known) o.known_obstacles.push_back(Circle{ob.center_m, ob.radius_m});
     }
@@ -89,8 +90,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
   subs_.push_back(nh_.subscribe("obstacles", 10, &PlannerRos::onObstacles, this));
   diagnostics_.setHardwareID("nav_tangent");
   diagnostics_.add("planner", this, &PlannerRos::diagnose);
-  diagnostics_timer_ =
-      nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
+                                       [this](const ros::TimerEvent&) { diagnostics_.update(); });
   ROS_INFO("%s: planner up (%s method, robot radius %.3f m, %zu known obstacles)", kTag,
            options_.planner.method == Method::kExact ? "exact" : "paper",
            options_.planner.robot_radius_m, options_.known_obstacles.size());
@@ -278,7 +279,8 @@ void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto& r = replanner_.result();
   if (plans_ == 0) {
-    status.summary(diagnostic_msgs::DiagnosticStatus::OK, robot_ ? "waiting for a goal" : "waiting for a pose");
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                   robot_ ? "waiting for a goal" : "waiting for a pose");
   } else if (r.ok()) {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "following a plan");
   } else {

@@ -27,9 +27,9 @@ struct PlannerRosOptions {
   std::string map_frame = "map";
   double path_spacing_m = 0.02;
   double transform_timeout_s = 0.2;
-  std::string world_file;          ///< optional: known obstacles and room from the world
-  bool route_from_world = false;   ///< plan the world's route once the first pose arrives
-  std::vector<Circle> known_obstacles;     ///< from world_file (raw)
+  std::string world_file;               ///< optional: known obstacles and room from the world
+  bool route_from_world = false;        ///< plan the world's route once the first pose arrives
+  std::vector<Circle> known_obstacles;  ///< from world_file (raw)
   std::vector<Eigen::Vector2d> world_route;
 };
 
@@ -64,7 +64,7 @@ class PlannerRos {
   std::mutex mutex_;
   Replanner replanner_;
   std::optional<Eigen::Vector2d> robot_;
-  ros::Time pose_stamp_;  ///< of the latest pose
+  ros::Time pose_stamp_;                        ///< of the latest pose
   std::vector<Eigen::Vector2d> pending_route_;  ///< a goal that came before any pose
   std::vector<Circle> sensed_obstacles_;
   bool world_route_started_ = false;

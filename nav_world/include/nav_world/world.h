@@ -36,8 +36,8 @@ struct Room {
 };
 
 struct Robot {
-  double radius_m = 0.0;             ///< safety radius r_R of the paper
-  double wheel_base_m = 0.0;         ///< distance between the wheel contact points
+  double radius_m = 0.0;      ///< safety radius r_R of the paper
+  double wheel_base_m = 0.0;  ///< distance between the wheel contact points
   double wheel_radius_m = 0.0;
   int encoder_ticks_per_rev = 0;
   double max_wheel_speed_mps = 0.0;  ///< at the rim
