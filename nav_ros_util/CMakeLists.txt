@@ -1,9 +1,9 @@
 cmake_minimum_required(VERSION 3.10)
 project(nav_ros_util)
 
-find_package(catkin REQUIRED COMPONENTS nodelet roscpp)
+find_package(catkin REQUIRED COMPONENTS geometry_msgs nodelet roscpp)
 
-catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS nodelet roscpp)
+catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS geometry_msgs nodelet roscpp)
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 

@@ -11,6 +11,7 @@
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>geometry_msgs</depend>
   <depend>nodelet</depend>
   <depend>roscpp</depend>
 

@@ -1,22 +1,19 @@
 #include "conversions.h"
 
+#include <nav_ros_util/ros/yaw.h>
 #include <cmath>
 
 namespace nav_fuzzy {
 
 Pose2 toPose2(const geometry_msgs::Pose& pose) {
-  const auto& q = pose.orientation;
-  // yaw of a quaternion (Z-Y-X convention), as tf2::getYaw.
-  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-  return Pose2{pose.position.x, pose.position.y, yaw};
+  return Pose2{pose.position.x, pose.position.y, nav_ros_util::yawOf(pose.orientation)};
 }
 
 geometry_msgs::Pose toMsg(const Pose2& pose) {
   geometry_msgs::Pose m;
   m.position.x = pose.x_m;
   m.position.y = pose.y_m;
-  m.orientation.z = std::sin(pose.yaw_rad / 2.0);
-  m.orientation.w = std::cos(pose.yaw_rad / 2.0);
+  m.orientation = nav_ros_util::yawToQuaternion(pose.yaw_rad);
   return m;
 }
 

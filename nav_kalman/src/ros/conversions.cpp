@@ -1,5 +1,6 @@
 #include "conversions.h"
 
+#include <nav_ros_util/ros/yaw.h>
 #include <cmath>
 
 namespace nav_kalman {
@@ -33,9 +34,7 @@ ReflectorScan toScan(const nav_stack_msgs::ReflectorScan& msg) {
 }
 
 Eigen::Vector3d toPose3(const geometry_msgs::Pose& pose) {
-  const auto& q = pose.orientation;
-  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-  return {pose.position.x, pose.position.y, yaw};
+  return {pose.position.x, pose.position.y, nav_ros_util::yawOf(pose.orientation)};
 }
 
 Eigen::Matrix3d toCovariance3(const boost::array<double, 36>& c) {
@@ -63,8 +62,7 @@ geometry_msgs::PoseWithCovarianceStamped toMsg(const Vector5& state, const Matri
   m.header.frame_id = frame;
   m.pose.pose.position.x = state(kX);
   m.pose.pose.position.y = state(kY);
-  m.pose.pose.orientation.z = std::sin(state(kTheta) / 2.0);
-  m.pose.pose.orientation.w = std::cos(state(kTheta) / 2.0);
+  m.pose.pose.orientation = nav_ros_util::yawToQuaternion(state(kTheta));
   const int idx[3] = {0, 1, 5};
   for (int r = 0; r < 3; ++r) {
     for (int k = 0; k < 3; ++k)
@@ -88,8 +86,7 @@ geometry_msgs::TransformStamped mapToOdom(const Eigen::Vector3d& map_base,
   t.child_frame_id = odom_frame;
   t.transform.translation.x = map_base(0) - (c * ob(0) - s * ob(1));
   t.transform.translation.y = map_base(1) - (s * ob(0) + c * ob(1));
-  t.transform.rotation.z = std::sin(yaw / 2.0);
-  t.transform.rotation.w = std::cos(yaw / 2.0);
+  t.transform.rotation = nav_ros_util::yawToQuaternion(yaw);
   return t;
 }
 

@@ -5,6 +5,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <nav_ros_util/ros/params.h>
+#include <nav_ros_util/ros/yaw.h>
 #include <ros/ros.h>
 
 #include <cmath>
@@ -15,10 +16,6 @@
 #include "nav_sim/render.h"
 
 namespace {
-
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
 
 class Monitor {
  public:
@@ -54,7 +51,7 @@ class Monitor {
       sim_start_ = t;
     }
     const auto& p = msg.pose.pose;
-    record_.truth.push_back({t, p.position.x, p.position.y, yawOf(p.orientation)});
+    record_.truth.push_back({t, p.position.x, p.position.y, nav_ros_util::yawOf(p.orientation)});
     // The route's waypoints are passed in order (within waypoint_radius_m); the goal only
     // counts after all of them (a route may end where it began).
     while (next_waypoint_ + 1 < world_.route.size() &&
@@ -80,7 +77,7 @@ class Monitor {
     if (done_) return;
     const auto& p = msg.pose.pose;
     record_.estimate.push_back(
-        {msg.header.stamp.toSec(), p.position.x, p.position.y, yawOf(p.orientation)});
+        {msg.header.stamp.toSec(), p.position.x, p.position.y, nav_ros_util::yawOf(p.orientation)});
   }
 
   void onPlan(const nav_msgs::Path& msg) {

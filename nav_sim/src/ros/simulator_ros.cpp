@@ -3,6 +3,7 @@
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_ros_util/ros/params.h>
+#include <nav_ros_util/ros/yaw.h>
 #include <nav_stack_msgs/CircleObstacleArray.h>
 #include <nav_stack_msgs/ReflectorScan.h>
 #include <rosgraph_msgs/Clock.h>
@@ -17,13 +18,6 @@ namespace nav_sim {
 namespace {
 
 constexpr char kTag[] = "SIM";
-
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(yaw / 2.0);
-  q.w = std::cos(yaw / 2.0);
-  return q;
-}
 
 }  // namespace
 
@@ -226,7 +220,7 @@ void SimulatorRos::publishOutputs() {
     odom.child_frame_id = base_frame_;
     odom.pose.pose.position.x = w.odom.x;
     odom.pose.pose.position.y = w.odom.y;
-    odom.pose.pose.orientation = yawQuaternion(w.odom.yaw);
+    odom.pose.pose.orientation = nav_ros_util::yawToQuaternion(w.odom.yaw);
     odom.twist.twist.linear.x = w.v_mps;
     odom.twist.twist.angular.z = w.omega_radps;
     odom_pub_.publish(odom);
@@ -244,7 +238,7 @@ void SimulatorRos::publishOutputs() {
     const Pose2& p = sim_->truth();
     truth.pose.pose.position.x = p.x;
     truth.pose.pose.position.y = p.y;
-    truth.pose.pose.orientation = yawQuaternion(p.yaw);
+    truth.pose.pose.orientation = nav_ros_util::yawToQuaternion(p.yaw);
     truth.twist.twist.linear.x = sim_->trueSpeed();
     truth_pub_.publish(truth);
   }
@@ -265,7 +259,7 @@ void SimulatorRos::publishOutputs() {
     msg.header.frame_id = map_frame_;
     msg.pose.pose.position.x = pose.sensor.x;
     msg.pose.pose.position.y = pose.sensor.y;
-    msg.pose.pose.orientation = yawQuaternion(pose.sensor.yaw);
+    msg.pose.pose.orientation = nav_ros_util::yawToQuaternion(pose.sensor.yaw);
     const double sxy = sim_->options().nav200_pose_sigma_m,
                  sth = sim_->options().nav200_pose_sigma_rad;
     msg.pose.covariance[0] = msg.pose.covariance[7] = sxy * sxy;

@@ -1,5 +1,6 @@
 #include "conversions.h"
 
+#include <nav_ros_util/ros/yaw.h>
 #include <cmath>
 
 namespace nav_tangent {
@@ -49,8 +50,7 @@ nav_msgs::Path toMsg(const Path& path, double spacing_m, const std::string& fram
     auto& pose = msg.poses[i];
     pose.header.frame_id = frame_id;
     pose.pose.position = toMsg(points[i]);
-    pose.pose.orientation.z = std::sin(yaw / 2.0);
-    pose.pose.orientation.w = std::cos(yaw / 2.0);
+    pose.pose.orientation = nav_ros_util::yawToQuaternion(yaw);
   }
   return msg;
 }
