@@ -73,6 +73,23 @@ else()
   endif()
 endif()
 
+# Compiler gates for the stack's own code (README, "Quality gates"). They are set here,
+# before the packages are added, so they reach every target of the workspace and nothing
+# else: ROS, Eigen and OpenCV headers come from system include folders, where GCC and
+# clang do not warn, and generated message headers are included as SYSTEM by each package.
+option(NAV_WERROR "Treat compiler warnings in the stack's own code as errors" OFF)
+set(NAV_SANITIZE "" CACHE STRING
+    "Build with sanitizers: empty, 'address,undefined' or 'thread'")
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+if(NAV_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(NAV_SANITIZE)
+  add_compile_options(-fsanitize=${NAV_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${NAV_SANITIZE})
+endif()
+
 catkin_workspace()
 
 # catkin_lint -W2 over every package of the workspace, as a ctest test. It runs with

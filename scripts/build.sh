@@ -31,6 +31,7 @@ cmake -S "${repo}" -B "${build_dir}" \
   -DCATKIN_DEVEL_PREFIX="${build_dir}/devel" \
   -DPYTHON_EXECUTABLE=/usr/bin/python3 \
   -DCATKIN_ENABLE_TESTING=ON \
+  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
   "${extra_args[@]}"
 cmake --build "${build_dir}" -- -j"${jobs}"
 cmake --build "${build_dir}" --target tests -- -j"${jobs}"

@@ -1,25 +1,40 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is missing, builds, and runs every test
-# (gtests, Python tests, rostests, catkin_lint) through ctest. Exits non-zero on any
-# build or test failure.
+# The README's test command, and what .ci/run calls: every quality gate, in order, each
+# timed. Installs what is missing itself (scripts/install_deps.sh).
+#
+#   scripts/test.sh                   all stages
+#   scripts/test.sh tests lint        only these stages, in the order given
+#
+# Stages:
+#   tests  build with -Werror (build/) and run the whole ctest suite    scripts/ctest.sh
+#   lint   clang-format --dry-run --Werror, clang-tidy on our sources   scripts/lint.sh
+#   asan   AddressSanitizer + UBSan build (build-asan/), whole suite    scripts/sanitize.sh address
+#   tsan   ThreadSanitizer build (build-tsan/), the gtests              scripts/sanitize.sh thread
+# Stops at the first failing stage.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build_dir="${BUILD_DIR:-${repo}/build}"
+stages=("$@")
+((${#stages[@]} > 0)) || stages=(tests lint asan tsan)
 
 "${repo}/scripts/install_deps.sh"
-"${repo}/scripts/build.sh"
 
-export PATH="/usr/bin:/bin:${PATH}"
-# Loopback master (each rostest starts its own on a free port); logs stay in the build.
-export ROS_MASTER_URI="http://127.0.0.1:11311"
-export ROS_IP=127.0.0.1
-export ROS_HOME="${build_dir}/ros_home"
-export PYTHONUNBUFFERED=1
-set +u
-# shellcheck disable=SC1091
-source "${build_dir}/devel/setup.bash"
-set -u
-
-cd "${build_dir}"
-ctest --output-on-failure -j"${JOBS:-2}" "$@"
+summary=()
+for stage in "${stages[@]}"; do
+  start=${SECONDS}
+  echo "===== [test.sh] stage ${stage}"
+  case "${stage}" in
+    tests) "${repo}/scripts/ctest.sh" ;;
+    lint) "${repo}/scripts/lint.sh" ;;
+    asan) "${repo}/scripts/sanitize.sh" address ;;
+    tsan) "${repo}/scripts/sanitize.sh" thread ;;
+    *)
+      echo "test.sh: unknown stage '${stage}' (tests, lint, asan, tsan)" >&2
+      exit 2
+      ;;
+  esac
+  summary+=("$(printf '%-6s %4d s' "${stage}" $((SECONDS - start)))")
+  echo "===== [test.sh] stage ${stage} passed in $((SECONDS - start)) s"
+done
+echo "===== [test.sh] all stages passed:"
+printf '  %s\n' "${summary[@]}"

@@ -25,7 +25,7 @@ std::vector<Vector2d> sampled(const std::vector<Vector2d>& corners, double step)
   for (size_t i = 1; i < corners.size(); ++i) {
     const Vector2d d = corners[i] - corners[i - 1];
     const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / step)));
-    for (int k = 1; k <= n; ++k) out.push_back(corners[i - 1] + d * k / n);
+    for (int k = 1; k <= n; ++k) out.emplace_back(corners[i - 1] + d * k / n);
   }
   return out;
 }
@@ -37,7 +37,7 @@ std::vector<Vector2d> lineArcLine() {
   const Vector2d c(1.0, 0.53);
   for (int i = 1; i <= 83; ++i) {
     const double a = -M_PI / 2 + (M_PI / 2) * i / 83.0;
-    pts.push_back(c + 0.53 * Vector2d(std::cos(a), std::sin(a)));
+    pts.emplace_back(c + 0.53 * Vector2d(std::cos(a), std::sin(a)));
   }
   for (int i = 1; i <= 100; ++i) pts.emplace_back(1.53, 0.53 + 0.01 * i);
   return pts;

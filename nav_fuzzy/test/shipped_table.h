@@ -15,8 +15,8 @@ inline FuzzyEngine& shippedEngine() {
 }
 
 inline const LookupTable& shippedTable() {
-  static const LookupTable table = LookupTable::compile(shippedEngine(), 40);
-  return table;
+  static const LookupTable kTable = LookupTable::compile(shippedEngine(), 40);
+  return kTable;
 }
 
 }  // namespace nav_fuzzy::testing

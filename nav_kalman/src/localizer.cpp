@@ -370,17 +370,17 @@ void Localizer::applyReflector(Event& e) {
 std::vector<MatchedObservation> Localizer::observationsAt(long scan, double t_r) const {
   std::vector<MatchedObservation> matched;
   const auto& m = options_.mount;
-  auto odomPose = [&](double t) {
+  auto odom_pose = [&](double t) {
     double l, r, vl, vr;
     wheelsAt(t, &l, &r, &vl, &vr);
     return Eigen::Vector2d(l, r);
   };
-  const Eigen::Vector2d wheels_r = odomPose(t_r);
+  const Eigen::Vector2d wheels_r = odom_pose(t_r);
   const Vector5 current = ekf_.state();
   for (const auto& e : events_) {
     if (e.kind != Event::Kind::kReflector || e.scan != scan) continue;
     // Base pose at t_i relative to t_r from the wheels (one midpoint step, backwards).
-    const Eigen::Vector2d d = options_.wheel_radius_m * (odomPose(e.t) - wheels_r);
+    const Eigen::Vector2d d = options_.wheel_radius_m * (odom_pose(e.t) - wheels_r);
     const double ds = 0.5 * (d(0) + d(1)), dth = (d(1) - d(0)) / options_.wheel_base_m;
     const Eigen::Vector3d rel(ds * std::cos(0.5 * dth), ds * std::sin(0.5 * dth), dth);
     // The reflector in base_link at t_r, then as range/bearing from the sensor at t_r.

@@ -77,7 +77,7 @@ TEST(Localizer, InitialisesByTriangulationAndTracks) {
   EXPECT_LT(e.max_m, 0.015);
   EXPECT_LT(e.heading_rms_deg, 0.3);
   EXPECT_EQ(loc.stats().recoveries, 0);
-  EXPECT_GT(loc.stats().accepted, 0.95 * loc.stats().observations);
+  EXPECT_GT(loc.stats().accepted, 0.95 * static_cast<double>(loc.stats().observations));
 }
 
 TEST(Localizer, AssociatesUnlabelledReflectors) {
@@ -89,7 +89,7 @@ TEST(Localizer, AssociatesUnlabelledReflectors) {
               Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal());
   const Errors e = run(sim, loc, 20.0, 2.0);
   EXPECT_LT(e.rms_m, 0.005);
-  EXPECT_GT(loc.stats().accepted, 0.9 * loc.stats().observations);
+  EXPECT_GT(loc.stats().accepted, 0.9 * static_cast<double>(loc.stats().observations));
   EXPECT_EQ(loc.stats().unknown_id, 0);
 }
 

@@ -103,10 +103,10 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
     sim.takeSonar();
     sim.takeLaser();
   }
-  r.ekf_rms = std::sqrt(ekf2 / std::max(1L, n_ekf));
-  r.ekf_heading_rms = std::sqrt(head2 / std::max(1L, n_ekf));
-  r.odo_rms = std::sqrt(odo2 / std::max(1L, n_ekf));
-  r.tri_rms = std::sqrt(tri2 / std::max(1L, n_tri));
+  r.ekf_rms = std::sqrt(ekf2 / static_cast<double>(std::max(1L, n_ekf)));
+  r.ekf_heading_rms = std::sqrt(head2 / static_cast<double>(std::max(1L, n_ekf)));
+  r.odo_rms = std::sqrt(odo2 / static_cast<double>(std::max(1L, n_ekf)));
+  r.tri_rms = std::sqrt(tri2 / static_cast<double>(std::max(1L, n_tri)));
   for (const auto& d : world.disturbances) {
     double last_bad = -1;
     for (const auto& [t, e] : errors) {

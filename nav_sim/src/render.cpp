@@ -136,6 +136,7 @@ bool writeErrorPlot(const nav_world::World& world, const ScenarioRecord& record,
     cv::line(image, px(d.t_s, 0), px(d.t_s, e_max), cv::Scalar(200, 200, 200), 1);
   }
   std::vector<cv::Point> pts;
+  pts.reserve(errors.size());
   for (const auto& [t, e] : errors) pts.push_back(px(t, e));
   if (pts.size() > 1) cv::polylines(image, pts, false, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
   char label[64];

@@ -67,10 +67,10 @@ double gridAStar(const World& w, double cell_m) {
       }
     }
   }
-  auto cellOf = [&](const Vector2d& p) {
+  auto cell_of = [&](const Vector2d& p) {
     return static_cast<int>(p.y() / cell_m) * n + static_cast<int>(p.x() / cell_m);
   };
-  const int start = cellOf(w.start), goal = cellOf(w.goal);
+  const int start = cell_of(w.start), goal = cell_of(w.goal);
   const int gx = goal % n, gy = goal / n;
   auto h = [&](int c) {
     const int dx = std::abs(c % n - gx), dy = std::abs(c / n - gy);
@@ -78,7 +78,7 @@ double gridAStar(const World& w, double cell_m) {
   };
   std::vector<double> g(static_cast<size_t>(n) * n, INFINITY);
   using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   g[start] = 0.0;
   open.push({h(start), start});
   while (!open.empty()) {

@@ -126,7 +126,7 @@ class TangentGraphSearch {
     // (1) The start: every tangent from it and the direct segment to the goal.
     expand(-1, 0.0);
     while (!open_.empty()) {
-      std::pop_heap(open_.begin(), open_.end(), std::greater<Entry>());
+      std::pop_heap(open_.begin(), open_.end(), std::greater<>());
       const Entry e = open_.back();
       open_.pop_back();
       if (e.node < 0) {
@@ -152,9 +152,9 @@ class TangentGraphSearch {
   /// The slot of node (from, from_s, to, to_s): one row per departure (circle and
   /// orientation, or the start), allocated when that departure is first expanded.
   int& slotOf(int from, int from_s, int to, int to_s) {
-    auto& row = node_of_key_[static_cast<size_t>(2 * (from + 1) + (from_s > 0 ? 1 : 0))];
-    if (row.empty()) row.assign(static_cast<size_t>(2 * (n_ + 1)), -1);
-    return row[static_cast<size_t>(2 * to + (to_s > 0 ? 1 : 0))];
+    auto& row = node_of_key_[2 * static_cast<size_t>(from + 1) + (from_s > 0 ? 1U : 0U)];
+    if (row.empty()) row.assign(2 * static_cast<size_t>(n_ + 1), -1);
+    return row[2 * static_cast<size_t>(to) + (to_s > 0 ? 1U : 0U)];
   }
 
   int nodeFor(int from, int from_s, int to, int to_s) {
@@ -194,7 +194,7 @@ class TangentGraphSearch {
 
   void pushEntry(const Entry& e) {
     open_.push_back(e);
-    std::push_heap(open_.begin(), open_.end(), std::greater<Entry>());
+    std::push_heap(open_.begin(), open_.end(), std::greater<>());
   }
 
   void push(int node, int parent, double g) {

@@ -49,7 +49,7 @@ std::optional<Eigen::Vector2d> corner(const Eigen::Vector2d& r, const Eigen::Vec
   const Eigen::Vector2d u = in->to - in->from;
   const Eigen::Vector2d v = out->to - out->from;
   if (u.norm() <= 0.0 || v.norm() <= 0.0) return std::nullopt;
-  const auto x = intersect(in->from, u, out->from, v);
+  auto x = intersect(in->from, u, out->from, v);
   if (!x) return std::nullopt;
   // Beyond the arrival point along the first tangent, before the departure on the second.
   if ((*x - in->to).dot(u) < -1e-12 || (*x - out->from).dot(v) > 1e-12) return std::nullopt;

@@ -77,7 +77,7 @@ std::vector<Circle> inflate(const std::vector<Circle>& obstacles, double by_m) {
   return out;
 }
 
-Planner::Planner(PlannerOptions options) : options_(std::move(options)) { options_.validate(); }
+Planner::Planner(const PlannerOptions& options) : options_(options) { options_.validate(); }
 
 PlanResult Planner::plan(const Eigen::Vector2d& start, const std::vector<Eigen::Vector2d>& route,
                          const std::vector<Circle>& obstacles) const {

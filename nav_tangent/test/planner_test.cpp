@@ -51,16 +51,17 @@ TEST(ExactPlanner, StraightWhenNothingBlocks) {
 }
 
 TEST(ExactPlanner, OneCircleClosedForm) {
-  // L = sqrt(dR^2 - r^2) + sqrt(dG^2 - r^2) + r dphi, dphi = angle RCG - acos(r/dR) - acos(r/dG).
+  // L = sqrt(d_r^2 - r^2) + sqrt(d_g^2 - r^2) + r dphi,
+  // dphi = angle RCG - acos(r/d_r) - acos(r/d_g).
   const Circle c{{0.0, 0.0}, 1.0};
   for (const auto& [R, G] : std::vector<std::pair<Vector2d, Vector2d>>{
            {{-3.0, 0.2}, {2.5, -0.1}}, {{-2.0, -1.5}, {1.2, 2.0}}, {{0.0, -1.0}, {0.0, 4.0}}}) {
-    const double dR = (R - c.center).norm();
-    const double dG = (G - c.center).norm();
+    const double d_r = (R - c.center).norm();
+    const double d_g = (G - c.center).norm();
     const double angle = std::acos((R - c.center).normalized().dot((G - c.center).normalized()));
-    const double dphi = angle - std::acos(c.radius / dR) - std::acos(c.radius / dG);
+    const double dphi = angle - std::acos(c.radius / d_r) - std::acos(c.radius / d_g);
     ASSERT_GT(dphi, 0.0);
-    const double expected = std::sqrt(dR * dR - 1.0) + std::sqrt(dG * dG - 1.0) + dphi;
+    const double expected = std::sqrt(d_r * d_r - 1.0) + std::sqrt(d_g * d_g - 1.0) + dphi;
     const auto r = planExact(R, G, {c}, 1e-9);
     ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_NEAR(r.path.length(), expected, 1e-9);
@@ -97,6 +98,7 @@ TEST(ExactPlanner, MatchesSlowReferenceOnRandomWorlds) {
   int unreachable = 0;
   for (int world = 0; world < 40; ++world) {
     std::vector<Circle> circles;
+    circles.reserve(6);
     for (int i = 0; i < 6; ++i) circles.push_back(Circle{{pos(rng), pos(rng)}, rad(rng)});
     const Vector2d start(pos(rng), pos(rng)), goal(pos(rng), pos(rng));
     bool inside = false;
@@ -140,7 +142,7 @@ TEST(ExactPlanner, OverlappingCirclesActAsOneObstacle) {
   EXPECT_GE(r.path.length(), slow * (1.0 - 2e-4));
 }
 
-TEST(ExactPlanner, EnclosedGoalIsUnreachable) {
+TEST(ExactPlanner, Enclosed_goalIsUnreachable) {
   // Eight overlapping circles in a ring around the goal.
   std::vector<Circle> ring;
   for (int k = 0; k < 8; ++k) {

@@ -28,7 +28,7 @@ TEST(Replanner, BlockingObstacleReplansFromTheRobot) {
   Replanner rp(defaults());
   ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());
   rp.updateRobot({1.0, 0.0});
-  EXPECT_NEAR(rp.progress_m(), 1.0, 1e-12);
+  EXPECT_NEAR(rp.progress(), 1.0, 1e-12);
   const std::vector<Circle> obstacles{{{2.5, 0.1}, 0.2}};
   EXPECT_TRUE(rp.setObstacles(obstacles));
   ASSERT_TRUE(rp.hasPlan());
@@ -36,7 +36,7 @@ TEST(Replanner, BlockingObstacleReplansFromTheRobot) {
   // The new plan starts at the robot and clears the new obstacle.
   EXPECT_NEAR((rp.result().path.start() - Vector2d(1.0, 0.0)).norm(), 0.0, 1e-12);
   EXPECT_GE(rp.result().path.clearance(inflate(obstacles, 0.30)), -1e-9);
-  EXPECT_NEAR(rp.progress_m(), 0.0, 1e-12);
+  EXPECT_NEAR(rp.progress(), 0.0, 1e-12);
 }
 
 TEST(Replanner, ObstacleBehindTheRobotDoesNotReplan) {

@@ -7,7 +7,7 @@
 namespace nav_world {
 namespace {
 
-const char* kMinimal = R"(
+constexpr char kMinimal[] = R"(
 room: {x_min: 0.0, y_min: 0.0, x_max: 5.0, y_max: 5.5}
 robot: {radius: 0.30, wheel_base: 0.40, wheel_radius: 0.075,
         encoder_ticks_per_rev: 2048, max_wheel_speed: 0.5, max_wheel_accel: 1.0}

@@ -69,7 +69,7 @@ class Controller {
 
   const LookupTable& table() const { return table_; }
   const ControllerOptions& options() const { return options_; }
-  double progress_m() const { return progress_m_; }
+  double progress() const { return progress_m_; }
 
  private:
   /// The point at arc length s (beyond the end: on along the last segment's direction).

@@ -41,7 +41,7 @@ ControllerRosOptions ControllerRos::loadOptions(const ros::NodeHandle& private_n
   return o;
 }
 
-ControllerRos::ControllerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
+ControllerRos::ControllerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
     : options_(loadOptions(private_nh)), nh_(nh), diagnostics_(nh, private_nh) {
   {
     FuzzyEngine engine(options_.fll_file);  // throws FllError naming the problem

@@ -35,7 +35,7 @@ class ControllerRos {
  public:
   /// Reads and validates the parameters (throws naming the problem), compiles the
   /// look-up table from the FLL, subscribes and starts the control timer.
-  ControllerRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  ControllerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
 
  private:
   static ControllerRosOptions loadOptions(const ros::NodeHandle& private_nh);

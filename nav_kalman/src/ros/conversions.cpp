@@ -39,10 +39,10 @@ Eigen::Vector3d toPose3(const geometry_msgs::Pose& pose) {
 
 Eigen::Matrix3d toCovariance3(const boost::array<double, 36>& c) {
   // Rows/columns 0 (x), 1 (y), 5 (yaw) of the 6x6 (x, y, z, roll, pitch, yaw).
-  const int idx[3] = {0, 1, 5};
+  const size_t idx[3] = {0, 1, 5};
   Eigen::Matrix3d out;
   for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) out(r, k) = c[static_cast<size_t>(6 * idx[r] + idx[k])];
+    for (int k = 0; k < 3; ++k) out(r, k) = c[6 * idx[r] + idx[k]];
   }
   return out;
 }
@@ -63,10 +63,9 @@ geometry_msgs::PoseWithCovarianceStamped toMsg(const Vector5& state, const Matri
   m.pose.pose.position.x = state(kX);
   m.pose.pose.position.y = state(kY);
   m.pose.pose.orientation = nav_ros_util::yawToQuaternion(state(kTheta));
-  const int idx[3] = {0, 1, 5};
+  const size_t idx[3] = {0, 1, 5};
   for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k)
-      m.pose.covariance[static_cast<size_t>(6 * idx[r] + idx[k])] = covariance(r, k);
+    for (int k = 0; k < 3; ++k) m.pose.covariance[6 * idx[r] + idx[k]] = covariance(r, k);
   }
   return m;
 }

@@ -15,7 +15,7 @@ void keepNewest(Map* m) {
 }
 }  // namespace
 
-LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
+LocalizerRos::LocalizerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
     : nh_(nh), diagnostics_(nh, private_nh) {
   // publish_tf is the node's own; loadOptions reads (and checks) all the others.
   publish_tf_ = nav_ros_util::ParamLoader(private_nh, "KALMAN_PARAM").boolean("publish_tf", true);

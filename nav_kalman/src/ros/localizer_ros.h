@@ -19,7 +19,7 @@ namespace nav_kalman {
 class LocalizerRos {
  public:
   /// Reads the parameters (throws naming a bad one), subscribes and advertises.
-  LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  LocalizerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
 
  private:
   void onJointState(const sensor_msgs::JointState& msg);

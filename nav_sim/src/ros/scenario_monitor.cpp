@@ -19,7 +19,7 @@ namespace {
 
 class Monitor {
  public:
-  Monitor(ros::NodeHandle nh, ros::NodeHandle pnh) {
+  Monitor(ros::NodeHandle nh, const ros::NodeHandle& pnh) {
     nav_ros_util::ParamLoader p(pnh, "SCENARIO_PARAM");
     world_file_ = p.text("world_file", "");
     out_dir_ = p.text("out_dir", "");

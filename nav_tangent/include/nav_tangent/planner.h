@@ -85,7 +85,7 @@ PlanResult planPaper(const Eigen::Vector2d& start, const Eigen::Vector2d& goal,
 
 class Planner {
  public:
-  explicit Planner(PlannerOptions options);  ///< validates the options
+  explicit Planner(const PlannerOptions& options);  ///< validates the options
   const PlannerOptions& options() const { return options_; }
 
   /// Plans from `start` through every point of `route` in order (the last is the goal),

@@ -29,7 +29,7 @@ class Replanner {
   bool hasPlan() const { return has_route_ && result_.ok(); }
   const PlanResult& result() const { return result_; }
   /// Arc length reached along the current plan.
-  double progress_m() const { return progress_m_; }
+  double progress() const { return progress_m_; }
   /// Route points not yet reached (the last is the goal).
   std::vector<Eigen::Vector2d> remainingRoute() const;
   const std::vector<Circle>& obstacles() const { return obstacles_; }

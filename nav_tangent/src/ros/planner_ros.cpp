@@ -75,7 +75,7 @@ PlannerRosOptions PlannerRos::loadOptions(const ros::NodeHandle& private_nh) {
   return o;
 }
 
-PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle private_nh)
+PlannerRos::PlannerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
     : options_(loadOptions(private_nh)),
       nh_(nh),
       tf_listener_(tf_buffer_),
@@ -291,7 +291,7 @@ void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   status.add("replans", replanner_.replans());
   status.add("obstacles", replanner_.obstacles().size());
   status.add("path_length_m", r.ok() ? r.path.length() : 0.0);
-  status.add("progress_m", replanner_.progress_m());
+  status.add("progress_m", replanner_.progress());
   status.add("last_plan_ms", last_plan_ms_);
   status.add("rejected_inputs", rejected_inputs_);
 }

@@ -37,7 +37,7 @@ class PlannerRos {
  public:
   /// Reads parameters from private_nh (throws nav_ros_util::ParamError or
   /// nav_world::WorldError naming the problem), then subscribes and advertises.
-  PlannerRos(ros::NodeHandle nh, ros::NodeHandle private_nh);
+  PlannerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
 
  private:
   static PlannerRosOptions loadOptions(const ros::NodeHandle& private_nh);

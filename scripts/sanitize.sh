@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# Sanitizer gates (README, "Quality gates"): builds the workspace with sanitizers in a
+# folder of its own and runs the test suite there through scripts/ctest.sh.
+#
+#   scripts/sanitize.sh            AddressSanitizer + UndefinedBehaviorSanitizer, every test
+#   scripts/sanitize.sh thread     ThreadSanitizer, the gtests (see tsan.supp for why not more)
+#   scripts/sanitize.sh address -R planner   extra arguments go to ctest
+#
+# Reports are written to files (log_path) rather than stderr, because some processes'
+# exit codes are not looked at by their parents: a nodelet manager stopped by roslaunch
+# at the end of a rostest, a binary run by a Python test that only checks its output.
+# Any report file fails the run, whatever ctest said. The nodelet manager is not built by
+# us, so the runtime is preloaded into it (NAV_MANAGER_PREFIX, nav_sim/launch/manager.launch).
+set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+mode="${1:-address}"
+shift || true
+
+case "${mode}" in
+  address)
+    sanitize="address,undefined"
+    build_dir="${BUILD_DIR:-${repo}/build-asan}"
+    preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
+    ctest_args=("$@")
+    ;;
+  thread)
+    sanitize="thread"
+    build_dir="${BUILD_DIR:-${repo}/build-tsan}"
+    preload="$(gcc -print-file-name=libtsan.so)"
+    # The gtests: the stack's own code without a ROS master. The rostests, scenario runs
+    # and the hardware-in-the-loop test are not run under TSan: Debian's ROS libraries
+    # are not built with it and drown the run in reports from inside them (the reasons,
+    # measured, are in scripts/sanitizers/tsan.supp). The nodelets' threads are covered by
+    # the ASan + UBSan stage.
+    ctest_args=(-R "${NAV_TSAN_TESTS:-_gtest_}" "$@")
+    ;;
+  *)
+    echo "sanitize.sh: unknown mode '${mode}' (address or thread)" >&2
+    exit 2
+    ;;
+esac
+
+
+reports="${build_dir}/sanitizer-reports"
+rm -rf "${reports}"
+mkdir -p "${reports}"
+supp="${repo}/scripts/sanitizers"
+
+export BUILD_DIR="${build_dir}"
+export NAV_CMAKE_ARGS="-DNAV_SANITIZE=${sanitize} -DNAV_WERROR=ON ${NAV_CMAKE_ARGS:-}"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:log_path=${reports}/asan"
+export LSAN_OPTIONS="suppressions=${supp}/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=${reports}/ubsan"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=${supp}/tsan.supp:log_path=${reports}/tsan"
+export NAV_MANAGER_PREFIX="env LD_PRELOAD=${preload}"
+
+# Canary: a program with a known bug, built with the same flags and run with the same
+# options, must leave a report where the check below looks. A gate that cannot see a bug
+# is worse than none.
+canary="${reports}/canary"
+if [[ "${mode}" == address ]]; then
+  printf '%s\n' '#include <cstdio>' \
+    'int main(int argc, char**) { int* p = new int[4]; p[0] = argc; p = nullptr;' \
+    '  std::printf("%d\\n", argc); return 0; }' > "${canary}.cpp"
+else
+  printf '%s\n' '#include <thread>' 'int shared = 0;' \
+    'int main() { std::thread t([] { ++shared; }); ++shared; t.join(); return shared; }' \
+    > "${canary}.cpp"
+fi
+g++ -std=c++17 -g -fsanitize="${sanitize}" -fno-omit-frame-pointer "${canary}.cpp" \
+  -o "${canary}" -pthread
+"${canary}" > /dev/null 2>&1 || true
+shopt -s nullglob
+canary_reports=("${reports}"/{asan,ubsan,tsan}.*)
+if ((${#canary_reports[@]} == 0)); then
+  echo "[sanitize] ${mode}: the canary's bug left no report in ${reports}: gate broken" >&2
+  exit 1
+fi
+rm -f "${canary}" "${canary}.cpp" "${canary_reports[@]}"
+echo "[sanitize] ${mode}: canary reported, as it must"
+
+status=0
+"${repo}/scripts/ctest.sh" "${ctest_args[@]}" || status=$?
+
+found=("${reports}"/*)
+if ((${#found[@]} > 0)); then
+  for f in "${found[@]}"; do
+    echo "===== sanitizer report ${f}"
+    cat "${f}"
+  done
+  echo "[sanitize] ${mode}: ${#found[@]} report(s) above" >&2
+  exit 1
+fi
+if ((status != 0)); then
+  echo "[sanitize] ${mode}: tests failed (exit ${status})" >&2
+  exit "${status}"
+fi
+echo "[sanitize] ${mode}: no reports, all tests passed"
