@@ -116,9 +116,15 @@ void Simulator::step(double dt_s) {
 
 void Simulator::physics(double dt) {
   // (1) Wheel speeds follow the command within the acceleration limit.
-  const double max_step = world_.robot.max_wheel_accel_mps2 * dt;
-  left_ += std::clamp(target_left_ - left_, -max_step, max_step);
-  right_ += std::clamp(target_right_ - right_, -max_step, max_step);
+  //     (Hardware in the loop: the command is the emulated motor's true speed.)
+  if (options_.wheels_follow_command) {
+    left_ = target_left_;
+    right_ = target_right_;
+  } else {
+    const double max_step = world_.robot.max_wheel_accel_mps2 * dt;
+    left_ += std::clamp(target_left_ - left_, -max_step, max_step);
+    right_ += std::clamp(target_right_ - right_, -max_step, max_step);
+  }
   const double r = world_.robot.wheel_radius_m, b = world_.robot.wheel_base_m;
   left_angle_ += left_ * dt / r;
   right_angle_ += right_ * dt / r;
@@ -239,10 +245,10 @@ void Simulator::sensors(double t0, double t1) {
     odom_.yaw = wrapPi(odom_.yaw + dth);
     const bool first = next_encoder_t_ == 0.0;
     WheelState w{t1,
-                 lt * per_tick,
-                 rt * per_tick,
-                 first ? 0.0 : per_tick * (lt - left_ticks_prev_) / period,
-                 first ? 0.0 : per_tick * (rt - right_ticks_prev_) / period,
+                 static_cast<double>(lt) * per_tick,
+                 static_cast<double>(rt) * per_tick,
+                 first ? 0.0 : per_tick * static_cast<double>(lt - left_ticks_prev_) / period,
+                 first ? 0.0 : per_tick * static_cast<double>(rt - right_ticks_prev_) / period,
                  odom_,
                  first ? 0.0 : ds / period,
                  first ? 0.0 : dth / period};

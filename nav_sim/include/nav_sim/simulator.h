@@ -44,6 +44,9 @@ struct SimOptions {
   // Obstacles become known when this close to the robot (front half): the oracle
   // stand-in for obstacle detection (ultrasonic/LMS291 detection is a separate issue).
   double sighting_range_m = 1.0;
+  // Hardware in the loop: the commands are the true rim speeds of emulated motors (which
+  // have their own dynamics), applied as they are, without the acceleration limit.
+  bool wheels_follow_command = false;
 };
 
 /// `base` with the simulator's own keys of sensors.sonar (count, fov_deg, min_range,

@@ -21,7 +21,7 @@ constexpr char kTag[] = "SIM";
 
 }  // namespace
 
-SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_(nh) {
+SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) : nh_(nh) {
   nav_ros_util::ParamLoader p(private_nh, "SIM_PARAM");
   const std::string world_file = p.text("world_file", "");
   if (world_file.empty())
@@ -40,6 +40,10 @@ SimulatorRos::SimulatorRos(ros::NodeHandle nh, ros::NodeHandle private_nh) : nh_
   start_timeout_wall_s_ = p.number("start_timeout_wall_s", 30.0, 0.0, 600.0);
   idle_real_time_factor_ = p.number("idle_real_time_factor", 5.0, 0.1, 1000.0);
   start_subscribers_ = p.integer("start_subscribers", 1, 0, 100);
+  // Hardware in the loop (nav_drivers/launch/hil.launch): wheel_cmd carries the emulated
+  // motors' true speeds, and the base (odom -> base_link) is the LCM bridge's, not ours.
+  o.wheels_follow_command = p.boolean("hardware_in_the_loop", false);
+  publish_odom_tf_ = !o.wheels_follow_command;
   p.rejectUnknown();
   using namespace nav_world;
   const World world = loadWorld(
@@ -230,7 +234,7 @@ void SimulatorRos::publishOutputs() {
     t.transform.translation.x = w.odom.x;
     t.transform.translation.y = w.odom.y;
     t.transform.rotation = odom.pose.pose.orientation;
-    tf_.sendTransform(t);
+    if (publish_odom_tf_) tf_.sendTransform(t);
     nav_msgs::Odometry truth;
     truth.header.stamp = stamp;
     truth.header.frame_id = map_frame_;
@@ -286,10 +290,11 @@ void SimulatorRos::publishOutputs() {
     scan.header.frame_id = "laser_link";
     scan.angle_min = static_cast<float>(-M_PI / 2);
     scan.angle_increment = static_cast<float>(sim_->options().lms_resolution_rad);
-    scan.angle_max =
-        static_cast<float>(scan.angle_min + scan.angle_increment * (l.ranges.size() - 1));
+    scan.angle_max = static_cast<float>(
+        scan.angle_min + scan.angle_increment * static_cast<float>(l.ranges.size() - 1));
     scan.scan_time = static_cast<float>(l.scan_time_s);
-    scan.time_increment = static_cast<float>(l.scan_time_s / 2.0 / l.ranges.size());
+    scan.time_increment =
+        static_cast<float>(l.scan_time_s / 2.0 / static_cast<double>(l.ranges.size()));
     scan.range_min = 0.1f;
     scan.range_max = static_cast<float>(sim_->options().lms_max_range_m);
     scan.ranges = l.ranges;

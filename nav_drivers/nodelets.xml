@@ -1,0 +1,17 @@
+<library path="lib/libnav_drivers_nodelet">
+  <class name="nav_drivers/LcmBridgeNodelet" type="nav_drivers::LcmBridgeNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      LCM bridge to the motor/PWM microcontroller and the ultrasonic board: /wheel_cmd or
+      /cmd_vel to PWM motor commands (feed-forward + PI on encoder speed), encoders to
+      /joint_states, /odom and odom->base_link, sonar to /sonar, status to diagnostics.
+    </description>
+  </class>
+  <class name="nav_drivers/SimLinkNodelet" type="nav_drivers::SimLinkNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      Hardware-in-the-loop glue: the microcontroller emulator's true wheel speeds drive
+      nav_sim's robot, and nav_sim's ultrasonic ranges feed the emulated ultrasonic board.
+    </description>
+  </class>
+</library>

@@ -1,0 +1,79 @@
+#include "conversions.h"
+
+#include <nav_ros_util/ros/yaw.h>
+#include <nav_drivers/nav_lcm/mcu_status_t.hpp>
+
+#include <cstdio>
+
+namespace nav_drivers {
+
+sensor_msgs::JointState toJointState(const OdometryState& s, const ros::Time& stamp) {
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  js.name = {"left_wheel_joint", "right_wheel_joint"};
+  js.position = {s.left_rad, s.right_rad};
+  js.velocity = {s.left_radps, s.right_radps};
+  return js;
+}
+
+nav_msgs::Odometry toOdometry(const OdometryState& s, const ros::Time& stamp,
+                              const std::string& odom_frame, const std::string& base_frame) {
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = odom_frame;
+  o.child_frame_id = base_frame;
+  o.pose.pose.position.x = s.x_m;
+  o.pose.pose.position.y = s.y_m;
+  o.pose.pose.orientation = nav_ros_util::yawToQuaternion(s.yaw_rad);
+  o.twist.twist.linear.x = s.v_mps;
+  o.twist.twist.angular.z = s.omega_radps;
+  return o;
+}
+
+geometry_msgs::TransformStamped toTransform(const nav_msgs::Odometry& odom) {
+  geometry_msgs::TransformStamped t;
+  t.header = odom.header;
+  t.child_frame_id = odom.child_frame_id;
+  t.transform.translation.x = odom.pose.pose.position.x;
+  t.transform.translation.y = odom.pose.pose.position.y;
+  t.transform.translation.z = odom.pose.pose.position.z;
+  t.transform.rotation = odom.pose.pose.orientation;
+  return t;
+}
+
+sensor_msgs::Range toRange(double range_m, const ros::Time& stamp, const std::string& frame,
+                           double fov_rad, double min_m, double max_m) {
+  sensor_msgs::Range r;
+  r.header.stamp = stamp;
+  r.header.frame_id = frame;
+  r.radiation_type = sensor_msgs::Range::ULTRASOUND;
+  r.field_of_view = static_cast<float>(fov_rad);
+  r.min_range = static_cast<float>(min_m);
+  r.max_range = static_cast<float>(max_m);
+  r.range = static_cast<float>(range_m);
+  return r;
+}
+
+std::string describeFaults(int flags) {
+  using S = nav_lcm::mcu_status_t;
+  std::string out;
+  auto add = [&out](const char* what) {
+    if (!out.empty()) out += ", ";
+    out += what;
+  };
+  if (flags & S::FAULT_OVERCURRENT_LEFT) add("overcurrent left");
+  if (flags & S::FAULT_OVERCURRENT_RIGHT) add("overcurrent right");
+  if (flags & S::FAULT_UNDERVOLTAGE) add("undervoltage");
+  if (flags & S::FAULT_BAD_COMMAND) add("bad command");
+  const int known = S::FAULT_OVERCURRENT_LEFT | S::FAULT_OVERCURRENT_RIGHT | S::FAULT_UNDERVOLTAGE |
+                    S::FAULT_BAD_COMMAND;
+  if (flags & ~known) {
+    char unknown[40];
+    std::snprintf(unknown, sizeof(unknown), "unknown bits 0x%x",
+                  static_cast<unsigned>(flags & ~known));
+    add(unknown);
+  }
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace nav_drivers

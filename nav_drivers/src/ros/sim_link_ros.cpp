@@ -1,0 +1,96 @@
+#include "sim_link_ros.h"
+
+#include <nav_drivers/lcm_packets.h>
+#include <nav_ros_util/ros/params.h>
+#include <nav_stack_msgs/WheelSpeeds.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace nav_drivers {
+namespace {
+
+constexpr char kTag[] = "SIMLINK";
+
+/// Transducer index from "sonar_<i>_link"; -1 when the frame is not of that form.
+int sonarIndex(const std::string& frame) {
+  const std::string prefix = "sonar_", suffix = "_link";
+  if (frame.size() <= prefix.size() + suffix.size() || frame.compare(0, prefix.size(), prefix) ||
+      frame.compare(frame.size() - suffix.size(), suffix.size(), suffix)) {
+    return -1;
+  }
+  const std::string digits =
+      frame.substr(prefix.size(), frame.size() - prefix.size() - suffix.size());
+  if (digits.empty() || digits.size() > 3 ||
+      digits.find_first_not_of("0123456789") != std::string::npos) {
+    return -1;
+  }
+  return std::stoi(digits);
+}
+
+}  // namespace
+
+SimLinkRos::SimLinkRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh) : nh_(nh) {
+  nav_ros_util::ParamLoader p(private_nh, "SIMLINK_PARAM");
+  const std::string url = p.text("lcm_url", "udpm://239.255.76.67:7667?ttl=0");
+  wheels_channel_ = p.text("sim_wheels_channel", Channels{}.sim_wheels);
+  sonar_channel_ = p.text("sim_sonar_channel", Channels{}.sim_sonar);
+  sonar_count_ = p.integer("sonar_count", 12, 1, kMaxSonarCount);
+  p.rejectUnknown();
+  sweep_.assign(static_cast<size_t>(sonar_count_), std::numeric_limits<double>::infinity());
+  seen_.assign(static_cast<size_t>(sonar_count_), false);
+  lcm_ = std::make_unique<lcm::LCM>(url);
+  if (!lcm_->good()) throw std::runtime_error("SIMLINK_LCM: cannot open LCM URL '" + url + "'");
+  lcm_->subscribe(wheels_channel_, &SimLinkRos::onRawWheels, this);
+  wheel_pub_ = nh_.advertise<nav_stack_msgs::WheelSpeeds>("sim/wheel_truth", 100);
+  sonar_sub_ = nh_.subscribe("sim/sonar", 100, &SimLinkRos::onSonar, this);
+  lcm_thread_ = std::thread([this] {
+    while (running_) lcm_->handleTimeout(50);
+  });
+  ROS_INFO("%s: %s <-> sim/wheel_truth, sim/sonar -> %s", kTag, wheels_channel_.c_str(),
+           sonar_channel_.c_str());
+}
+
+SimLinkRos::~SimLinkRos() {
+  running_ = false;
+  if (lcm_thread_.joinable()) lcm_thread_.join();
+}
+
+void SimLinkRos::onRawWheels(const lcm::ReceiveBuffer* rbuf, const std::string& /*channel*/) {
+  const auto decoded = decodeSimWheels(rbuf->data, static_cast<size_t>(rbuf->data_size));
+  if (const auto* e = std::get_if<PacketError>(&decoded)) {
+    ROS_WARN_THROTTLE(2.0, "%s: %s packet on %s dropped", tag(*e), kTag, wheels_channel_.c_str());
+    return;
+  }
+  const auto& w = std::get<SimWheels>(decoded);
+  nav_stack_msgs::WheelSpeeds msg;
+  msg.header.stamp = ros::Time::now();
+  msg.left = w.left_mps;
+  msg.right = w.right_mps;
+  wheel_pub_.publish(msg);
+}
+
+void SimLinkRos::onSonar(const sensor_msgs::Range& msg) {
+  const int i = sonarIndex(msg.header.frame_id);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (i < 0 || i >= sonar_count_ || std::isnan(msg.range)) {
+    if (++bad_ % 100 == 1) {
+      ROS_WARN("%s_BAD_SONAR: reading from '%s' ignored", kTag, msg.header.frame_id.c_str());
+    }
+    return;
+  }
+  sweep_[static_cast<size_t>(i)] = msg.range;
+  seen_[static_cast<size_t>(i)] = true;
+  // The simulator sends a whole ring at one instant: the last transducer closes the sweep.
+  if (i != sonar_count_ - 1) return;
+  SonarSweep s;
+  s.t_s =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  s.seq = sweep_seq_++;
+  s.range_m = sweep_;
+  const auto packet = toLcm(s);
+  lcm_->publish(sonar_channel_, &packet);
+  seen_.assign(seen_.size(), false);
+}
+
+}  // namespace nav_drivers

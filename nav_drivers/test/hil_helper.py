@@ -1,0 +1,237 @@
+#!/usr/bin/env python3
+"""Runs inside a private network namespace (test_hil.py starts it with `unshare -n`), so
+that LCM's UDP multicast between the processes never leaves this test:
+
+  hil_helper.py watchdog OUT   bridge + emulator; the bridge's process is killed (SIGKILL)
+                               while the wheels turn; when did the emulator brake?
+  hil_helper.py route OUT      Fig. 8 through the real bridge with 30 % packet loss each
+                               way, the link logged with lcm-logger; then the log replayed
+                               into a listen-only bridge (file:// URL): same /odom?
+
+Writes OUT/result.json with the measurements; test_hil.py asserts on them."""
+import json
+import math
+import os
+import signal
+import socket
+import struct
+import subprocess
+import sys
+import time
+
+URL = 'udpm://239.255.76.67:7667?ttl=0'
+HERE = os.path.dirname(os.path.abspath(__file__))
+WORLD = os.path.join(HERE, '..', '..', 'nav_world', 'worlds', 'fig8.yaml')
+WHEEL_RADIUS = 0.075
+TICKS_PER_REV = 2048
+
+
+def network_up():
+    subprocess.check_call(['ip', 'link', 'set', 'lo', 'up'])
+    subprocess.check_call(['ip', 'route', 'add', '224.0.0.0/4', 'dev', 'lo'])
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(('127.0.0.1', 0))
+        return s.getsockname()[1]
+
+
+def ros_env(port):
+    env = dict(os.environ)
+    env['ROS_MASTER_URI'] = 'http://127.0.0.1:%d' % port
+    env['ROS_IP'] = '127.0.0.1'
+    return env
+
+
+def stop(proc, sig=signal.SIGINT, timeout=20):
+    if proc.poll() is None:
+        proc.send_signal(sig)
+        try:
+            proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
+def read_lcm_log(path):
+    """(utime, channel, data) of every event of an LCM event log (big-endian: sync word,
+    event number, timestamp, channel length, data length, channel, data)."""
+    events = []
+    with open(path, 'rb') as f:
+        blob = f.read()
+    pos = 0
+    while pos + 28 <= len(blob):
+        sync, _, utime, clen, dlen = struct.unpack_from('>IqqII', blob, pos)
+        if sync != 0xEDA1DA01:
+            raise ValueError('bad sync word at byte %d' % pos)
+        pos += 28
+        channel = blob[pos:pos + clen].decode()
+        pos += clen
+        events.append((utime, channel, blob[pos:pos + dlen]))
+        pos += dlen
+    return events
+
+
+def encoder_samples(events):
+    """(t, left ticks, right ticks) of NAV_ENCODERS packets: hash, utime, seq, left, right."""
+    out = []
+    for _, channel, data in events:
+        if channel == 'NAV_ENCODERS' and len(data) == 28:
+            _, utime, _, left, right = struct.unpack('>qqiii', data)
+            out.append((utime * 1e-6, left, right))
+    return out
+
+
+def status_samples(events):
+    """(t, watchdog_tripped, last_seq) of NAV_MCU_STATUS packets."""
+    out = []
+    for _, channel, data in events:
+        if channel == 'NAV_MCU_STATUS' and len(data) == 37:
+            _, utime, last_seq, tripped, _, _, _, _ = struct.unpack('>qqibifii', data)
+            out.append((utime * 1e-6, tripped, last_seq))
+    return out
+
+
+def rim_speeds(samples):
+    """(t, left m/s, right m/s) between consecutive encoder samples."""
+    k = 2 * math.pi * WHEEL_RADIUS / TICKS_PER_REV
+    return [(b[0], (b[1] - a[1]) * k / (b[0] - a[0]), (b[2] - a[2]) * k / (b[0] - a[0]))
+            for a, b in zip(samples, samples[1:]) if b[0] > a[0]]
+
+
+def watchdog(out):
+    port = free_port()
+    env = ros_env(port)
+    log = os.path.join(out, 'watchdog.lcmlog')
+    procs = []
+    try:
+        procs.append(subprocess.Popen(['lcm-logger', '--lcm-url=' + URL, '--force', '--quiet', log]))
+        procs.append(subprocess.Popen(['rosrun', 'nav_drivers', 'mcu_emulator', '--lcm-url', URL,
+                                       '--watchdog-s', '0.3'], env=env,
+                                      stdout=open(os.path.join(out, 'emulator.log'), 'w'),
+                                      stderr=subprocess.STDOUT))
+        launch = subprocess.Popen(['roslaunch', '-p', str(port), 'nav_drivers', 'bridge_only.launch',
+                                   'world:=' + WORLD, 'lcm_url:=' + URL], env=env,
+                                  stdout=open(os.path.join(out, 'roslaunch.log'), 'w'),
+                                  stderr=subprocess.STDOUT)
+        procs.append(launch)
+        time.sleep(8)  # master, manager, bridge
+        procs.append(subprocess.Popen(['rostopic', 'pub', '-r', '50', '/wheel_cmd',
+                                       'nav_stack_msgs/WheelSpeeds', '{left: 0.3, right: 0.3}'],
+                                      env=env, stdout=subprocess.DEVNULL))
+        time.sleep(4)  # up to speed
+        pid = int(subprocess.check_output(['pgrep', '-f', '__name:=nav_manager']).split()[0])
+        t_kill = time.time()
+        os.kill(pid, signal.SIGKILL)  # the bridge dies without last words
+        time.sleep(2)
+    finally:
+        for p in reversed(procs):
+            stop(p)
+    events = read_lcm_log(log)
+    speeds = rim_speeds(encoder_samples(events))
+    before = [max(l, r) for t, l, r in speeds if t_kill - 1.0 <= t < t_kill]
+    after = [(t, max(abs(l), abs(r))) for t, l, r in speeds if t >= t_kill]
+    # First instant after which both wheels stay below 5 mm/s.
+    t_stop = None
+    for i, (t, v) in enumerate(after):
+        if all(w < 0.005 for _, w in after[i:]):
+            t_stop = t
+            break
+    trips = [t for t, tripped, _ in status_samples(events) if t >= t_kill and tripped]
+    result = {
+        'speed_before_kill_mps': min(before) if before else None,
+        'stopped_after_s': None if t_stop is None else t_stop - t_kill,
+        'watchdog_tripped_after_s': trips[0] - t_kill if trips else None,
+        'encoder_packets': len(speeds) + 1,
+    }
+    return result
+
+
+def bag_odometry(path):
+    import rosbag  # Debian's python3-rosbag
+    poses = []
+    with rosbag.Bag(path) as bag:
+        for _, m, _ in bag.read_messages(topics=['/odom']):
+            q = m.pose.pose.orientation
+            poses.append((m.pose.pose.position.x, m.pose.pose.position.y,
+                          2 * math.atan2(q.z, q.w)))
+    return poses
+
+
+def route(out):
+    live_dir = os.path.join(out, 'live')
+    os.makedirs(live_dir, exist_ok=True)
+    r = subprocess.run(['rosrun', 'nav_sim', 'run_scenario', '--world', WORLD, '--out', live_dir,
+                        '--launch', 'nav_drivers/hil_scenario.launch', '--record',
+                        '--real-time-factor', '1', '--timeout', '200', '--wall-timeout', '400',
+                        '--arg', 'loss:=0.3', '--arg', 'lcm_log:=true'],
+                       capture_output=True, text=True, timeout=600)
+    result = {'run_scenario_exit': r.returncode, 'run_scenario_stderr': r.stderr[-2000:]}
+    if r.returncode != 0:
+        return result
+    with open(os.path.join(live_dir, 'metrics.json')) as f:
+        result['metrics'] = json.load(f)
+    with open(os.path.join(live_dir, 'roslaunch.log'), errors='replace') as f:
+        result['latency'] = [line.strip() for line in f if 'BRIDGE_LATENCY' in line]
+    # Replay: the logged link into a listen-only bridge, four times real time; rosbag
+    # record is subscribed before the bridge loads (the load waits 8 s).
+    log = os.path.join(live_dir, 'link.lcmlog')
+    events = read_lcm_log(log)
+    result['logged_packets'] = {ch: sum(1 for _, c, _ in events if c == ch)
+                                for ch in sorted({c for _, c, _ in events})}
+    port = free_port()
+    env = ros_env(port)
+    replay_bag = os.path.join(out, 'replay.bag')
+    launch = subprocess.Popen(['roslaunch', '-p', str(port), 'nav_drivers', 'bridge_only.launch',
+                               'world:=' + WORLD, 'lcm_url:=file://%s?speed=4' % log,
+                               'max_packet_age_s:=0', 'send_commands:=false',
+                               'launch_prefix:=bash -c "sleep 8; exec \\"$0\\" \\"$@\\""'],
+                              env=env, stdout=open(os.path.join(out, 'replay_roslaunch.log'), 'w'),
+                              stderr=subprocess.STDOUT)
+    time.sleep(2)
+    recorder = subprocess.Popen(['rosbag', 'record', '-O', replay_bag, '/odom'], env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    duration = (events[-1][0] - events[0][0]) * 1e-6 if events else 0.0
+    time.sleep(8 + duration / 4 + 5)
+    stop(recorder)
+    stop(launch)
+    live = bag_odometry(os.path.join(live_dir, 'run.bag'))
+    replay = bag_odometry(replay_bag)
+    result['live_odom'] = len(live)
+    result['replay_odom'] = len(replay)
+    # Align on the first pose that has moved (poses at rest repeat) of whichever bag
+    # started later (a subscriber misses what was published before it connected).
+    offset = None
+    for first, second, sign in ((live, replay, 1), (replay, live, -1)):
+        anchor = next((i for i, p in enumerate(first) if abs(p[0]) > 1e-3), None)
+        if anchor is None:
+            continue
+        j = next((j for j, p in enumerate(second) if p == first[anchor]), None)
+        if j is not None:
+            offset = sign * (j - anchor)
+            break
+    result['offset'] = offset
+    if offset is not None:
+        pairs = [(live[i], replay[i + offset]) for i in range(len(live))
+                 if 0 <= i + offset < len(replay)]
+        result['compared'] = len(pairs)
+        result['max_difference_m'] = max(
+            (math.hypot(a[0] - b[0], a[1] - b[1]) for a, b in pairs), default=None)
+        result['final_live'] = live[-1]
+        result['final_replay'] = replay[-1]
+    return result
+
+
+def main():
+    mode, out = sys.argv[1], sys.argv[2]
+    os.makedirs(out, exist_ok=True)
+    network_up()
+    result = {'watchdog': watchdog, 'route': route}[mode](out)
+    with open(os.path.join(out, 'result.json'), 'w') as f:
+        json.dump(result, f, indent=2)
+    print(json.dumps(result, indent=2))
+
+
+if __name__ == '__main__':
+    main()
