@@ -52,12 +52,15 @@ target_compile_options(${PROJECT_NAME}_lcm_c PRIVATE -w)
 target_include_directories(${PROJECT_NAME}_lcm_c SYSTEM PUBLIC ${LCM_C_DIR})
 add_dependencies(${PROJECT_NAME}_lcm_c ${PROJECT_NAME}_lcm_gen)
 
-# ROS-free core: packets and translators, odometry, wheel control, the bridge logic.
+# ROS-free core: packets and translators, odometry, wheel control, the bridge logic, the
+# NAV200 and LMS2xx serial protocols (their libFuzzer targets: scripts/fuzz.sh).
 add_library(${PROJECT_NAME}
   src/base_bridge.cpp
   src/encoder_odometry.cpp
   src/latency_stats.cpp
   src/lcm_packets.cpp
+  src/lms2xx_protocol.cpp
+  src/nav200_protocol.cpp
   src/wheel_controller.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
@@ -96,7 +99,8 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/lcm_logger DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name base_bridge encoder_odometry latency_stats lcm_packets wheel_controller)
+  foreach(name base_bridge encoder_odometry latency_stats lcm_packets lms2xx_protocol
+      nav200_protocol wheel_controller)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()

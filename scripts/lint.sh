@@ -24,8 +24,15 @@ if [[ ! -f "${build_dir}/compile_commands.json" ]]; then
   echo "[lint] no ${build_dir}/compile_commands.json: building first"
   BUILD_DIR="${build_dir}" "${repo}/scripts/build.sh"
 fi
-# Every translation unit of ours in the build (tests, benchmarks and tools too).
-mapfile -t units < <(git ls-files -- 'nav_*/*.cpp' | sed "s|^|${repo}/|")
+# Every translation unit of ours that the build compiles (tests, benchmarks and tools
+# too; the libFuzzer targets are clang-only and built by scripts/fuzz.sh, not here).
+mapfile -t units < <(git ls-files -- 'nav_*/*.cpp' | sed "s|^|${repo}/|" |
+  /usr/bin/python3 -c '
+import json, sys
+known = {e["file"] for e in json.load(open(sys.argv[1]))}
+for line in sys.stdin:
+    if line.strip() in known:
+        print(line.strip())' "${build_dir}/compile_commands.json")
 echo "[lint] clang-tidy: ${#units[@]} translation units, -j${JOBS:-2}"
 log="${build_dir}/clang-tidy.log"
 status=0

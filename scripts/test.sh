@@ -10,12 +10,13 @@
 #   lint   clang-format --dry-run --Werror, clang-tidy on our sources   scripts/lint.sh
 #   asan   AddressSanitizer + UBSan build (build-asan/), whole suite    scripts/sanitize.sh address
 #   tsan   ThreadSanitizer build (build-tsan/), the gtests              scripts/sanitize.sh thread
+#   fuzz   libFuzzer on the NAV200 and LMS2xx parsers, 60 s each         scripts/fuzz.sh
 # Stops at the first failing stage.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 stages=("$@")
-((${#stages[@]} > 0)) || stages=(tests lint asan tsan)
+((${#stages[@]} > 0)) || stages=(tests lint asan tsan fuzz)
 
 "${repo}/scripts/install_deps.sh"
 
@@ -28,8 +29,9 @@ for stage in "${stages[@]}"; do
     lint) "${repo}/scripts/lint.sh" ;;
     asan) "${repo}/scripts/sanitize.sh" address ;;
     tsan) "${repo}/scripts/sanitize.sh" thread ;;
+    fuzz) "${repo}/scripts/fuzz.sh" ;;
     *)
-      echo "test.sh: unknown stage '${stage}' (tests, lint, asan, tsan)" >&2
+      echo "test.sh: unknown stage '${stage}' (tests, lint, asan, tsan, fuzz)" >&2
       exit 2
       ;;
   esac

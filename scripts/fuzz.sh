@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Stage "fuzz" of scripts/test.sh: the libFuzzer targets of the serial protocol parsers
+# (nav_drivers/fuzz/), built with clang (-fsanitize=fuzzer,address,undefined) straight from
+# the ROS-free sources, each run for FUZZ_SECONDS (default 60) from a seed corpus of valid
+# telegrams. Any crash, sanitizer report, hang (-timeout) or memory blow-up (-rss_limit_mb)
+# fails the stage; the reproducer is left in build-fuzz/.
+set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="${FUZZ_DIR:-${repo}/build-fuzz}"
+seconds="${FUZZ_SECONDS:-60}"
+mkdir -p "${out}"
+cd "${out}"
+
+flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=all -I "${repo}/nav_drivers/include")
+for name in nav200 lms2xx; do
+  clang++ "${flags[@]}" "${repo}/nav_drivers/fuzz/${name}_parser_fuzzer.cpp" \
+    "${repo}/nav_drivers/src/${name}_protocol.cpp" -o "${name}_fuzzer"
+done
+
+# Seeds: whole valid telegrams (published LMS2xx requests and replies; NAV200 requests
+# and a position reply), so the fuzzer starts inside the grammar.
+mkdir -p seeds/nav200 seeds/lms2xx
+printf '\x02\x05PP\x07' > seeds/nav200/position_request
+printf '\x02\x11PP\xe8\x03\x00\x00\xfe\xff\xff\xff\x00\x40\x50\x05\xec' > seeds/nav200/position_reply
+printf '\x02\x00\x02\x00\x20\x24\x34\x08' > seeds/lms2xx/continuous
+printf '\x06\x02\x80\x03\x00\xa0\x00\x10\x16\x0a' > seeds/lms2xx/mode_ack
+
+status=0
+for name in nav200 lms2xx; do
+  mkdir -p "corpus/${name}"
+  echo "[fuzz] ${name}: ${seconds} s"
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    "./${name}_fuzzer" -max_total_time="${seconds}" -timeout=5 -rss_limit_mb=2048 \
+    -print_final_stats=1 "corpus/${name}" "seeds/${name}" > "${name}.log" 2>&1 || status=$?
+  grep -E "stat::number_of_executed_units|Done|ERROR|SUMMARY" "${name}.log" || true
+  if ((status != 0)); then
+    tail -60 "${name}.log"
+    echo "[fuzz] ${name}: FAILED (exit ${status}); reproducer: $(ls -t crash-* leak-* timeout-* oom-* 2>/dev/null | head -1)" >&2
+    exit 1
+  fi
+done
+echo "[fuzz] both parsers: no crash, hang or sanitizer report"
