@@ -2,8 +2,8 @@ cmake_minimum_required(VERSION 3.10)
 project(nav_drivers C CXX)
 
 set(CATKIN_DEPS
-  diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet
-  pluginlib roscpp sensor_msgs tf2_ros)
+  diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_sim nav_stack_msgs nav_world
+  nodelet pluginlib roscpp sensor_msgs tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 # LCM ships no CMake config (../shared/ROS_ON_DEBIAN.md, item 3).
 find_package(PkgConfig REQUIRED)
@@ -61,6 +61,7 @@ add_library(${PROJECT_NAME}
   src/lcm_packets.cpp
   src/lms2xx_protocol.cpp
   src/nav200_protocol.cpp
+  src/serial_port.cpp
   src/wheel_controller.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
@@ -74,11 +75,20 @@ add_executable(mcu_emulator emulator/mcu_emulator.c)
 target_link_libraries(mcu_emulator ${PROJECT_NAME}_mcu_model ${PROJECT_NAME}_lcm_c
   ${LCM_LIBRARIES} m)
 
-# ROS side: the bridge and the hardware-in-the-loop link nodelets.
+# The NAV200 / LMS291 emulator on a pseudo-terminal, fed by nav_sim's simulator.
+add_executable(sick_emulator emulator/sick_emulator.cpp)
+target_link_libraries(sick_emulator ${PROJECT_NAME} ${nav_sim_LIBRARIES} ${nav_world_LIBRARIES}
+  util)
+
+# ROS side: the bridge, the hardware-in-the-loop link and the serial driver nodelets.
 add_library(${PROJECT_NAME}_nodelet
   src/ros/conversions.cpp
   src/ros/lcm_bridge_nodelet.cpp
   src/ros/lcm_bridge_ros.cpp
+  src/ros/lms291_driver_nodelet.cpp
+  src/ros/lms291_driver_ros.cpp
+  src/ros/nav200_driver_nodelet.cpp
+  src/ros/nav200_driver_ros.cpp
   src/ros/sim_link_nodelet.cpp
   src/ros/sim_link_ros.cpp
 )
@@ -87,7 +97,7 @@ target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES
 add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS mcu_emulator ${PROJECT_NAME} ${PROJECT_NAME}_lcm_c ${PROJECT_NAME}_mcu_model
-                ${PROJECT_NAME}_nodelet
+                ${PROJECT_NAME}_nodelet sick_emulator
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -96,7 +106,8 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES ${lcm_cpp_headers} DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION}/nav_lcm)
 install(DIRECTORY config launch lcm DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS scripts/lcm_logger DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/lcm_logger test/serial_driver_check.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name base_bridge encoder_odometry latency_stats lcm_packets lms2xx_protocol
@@ -116,6 +127,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_conversions_test ${PROJECT_NAME} ${catkin_LIBRARIES}
     GTest::gtest_main)
   add_dependencies(${PROJECT_NAME}_conversions_test ${catkin_EXPORTED_TARGETS})
+  # The serial drivers against the emulators over pseudo-terminals, with faults.
+  find_package(rostest REQUIRED)
+  add_rostest(test/nav200_driver.test DEPENDENCIES ${PROJECT_NAME}_nodelet sick_emulator)
+  add_rostest(test/lms291_driver.test DEPENDENCIES ${PROJECT_NAME}_nodelet sick_emulator)
   # Cross-process tests over real LCM UDP, each in a private network namespace.
   catkin_add_nosetests(test/test_hil.py TIMEOUT 900
     DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator)

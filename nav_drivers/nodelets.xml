@@ -14,4 +14,17 @@
       nav_sim's robot, and nav_sim's ultrasonic ranges feed the emulated ultrasonic board.
     </description>
   </class>
+  <class name="nav_drivers/Nav200DriverNodelet" type="nav_drivers::Nav200DriverNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      SICK NAV200 on a serial port, positioning mode: reflector table from the world file,
+      Pv requests with the odometry speed, /nav200/pose with a covariance from quality.
+    </description>
+  </class>
+  <class name="nav_drivers/Lms291DriverNodelet" type="nav_drivers::Lms291DriverNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      SICK LMS291 on a serial port: baud switch, continuous output, /scan.
+    </description>
+  </class>
 </library>

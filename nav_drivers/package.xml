@@ -18,6 +18,7 @@
   <depend>lcm</depend>
   <depend>nav_msgs</depend>
   <depend>nav_ros_util</depend>
+  <depend>nav_sim</depend>
   <depend>nav_stack_msgs</depend>
   <depend>nav_world</depend>
   <depend>nodelet</depend>
@@ -28,10 +29,11 @@
 
   <exec_depend>nav_fuzzy</exec_depend>
   <exec_depend>nav_kalman</exec_depend>
-  <exec_depend>nav_sim</exec_depend>
   <exec_depend>nav_tangent</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
 
+  <test_depend>rospy</test_depend>
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 
   <export>

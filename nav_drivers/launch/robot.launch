@@ -1,8 +1,8 @@
 <!-- The real robot: the LCM bridge to the motor microcontroller and the ultrasonic board,
      the EKF localizer, the Tangent planner and the fuzzy controller in one nodelet manager,
-     wall-clock time. Mirrors nav_sim/launch/sim.launch, with the bridge in the simulator's
-     place. The NAV200 and LMS291 serial drivers join here when they land (issue 8); until
-     then /nav200/* must come from elsewhere (a bag, or the simulator's HIL launch). -->
+     the SICK NAV200 and LMS291 serial drivers, wall-clock time. Mirrors
+     nav_sim/launch/sim.launch, with the bridge and the drivers in the simulator's place.
+     Parameters: config/bridge.yaml, config/nav200.yaml, config/lms291.yaml. -->
 <launch>
   <arg name="world" doc="nav_world file: room, reflector map, robot geometry, route"/>
   <arg name="manager" default="nav_manager"/>
@@ -10,6 +10,9 @@
   <arg name="method" default="exact" doc="planner: exact | paper"/>
   <arg name="route_from_world" default="true" doc="plan the world's route once localized"/>
   <arg name="num_worker_threads" default="4"/>
+  <arg name="nav200_port" default="/dev/ttyS0"/>
+  <arg name="lms291_port" default="/dev/ttyS1"/>
+  <arg name="lms291" default="true" doc="false: no laser scanner"/>
 
   <param name="/use_sim_time" value="false"/>
   <param name="robot_description" textfile="$(find nav_sim)/urdf/robot.urdf"/>
@@ -23,6 +26,17 @@
     <arg name="world_file" value="$(arg world)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
+  <node pkg="nodelet" type="nodelet" name="nav200"
+        args="load nav_drivers/Nav200DriverNodelet $(arg manager)" output="screen">
+    <rosparam file="$(find nav_drivers)/config/nav200.yaml" command="load"/>
+    <param name="port" value="$(arg nav200_port)"/>
+    <param name="world_file" value="$(arg world)"/>
+  </node>
+  <node if="$(arg lms291)" pkg="nodelet" type="nodelet" name="lms291"
+        args="load nav_drivers/Lms291DriverNodelet $(arg manager)" output="screen">
+    <rosparam file="$(find nav_drivers)/config/lms291.yaml" command="load"/>
+    <param name="port" value="$(arg lms291_port)"/>
+  </node>
   <include file="$(find nav_kalman)/launch/localizer.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world_file" value="$(arg world)"/>
@@ -33,6 +47,8 @@
     <arg name="route_from_world" value="$(arg route_from_world)"/>
   </include>
   <param name="planner/method" value="$(arg method)"/>
+  <!-- The NAV200 driver runs the positioning mode: the localizer uses its poses. -->
+  <param name="localizer/nav200_pose_mode" value="always"/>
   <include file="$(find nav_fuzzy)/launch/controller.launch">
     <arg name="manager" value="$(arg manager)"/>
   </include>
