@@ -18,6 +18,7 @@ TEST(Nav200Protocol, RequestsByHand) {
   EXPECT_EQ(encode(standbyRequest()), (Bytes{0x02, 0x05, 'S', 'A', 0x02 ^ 0x05 ^ 'S' ^ 'A'}));
   EXPECT_EQ(encode(positioningModeRequest()),
             (Bytes{0x02, 0x05, 'P', 'A', 0x02 ^ 0x05 ^ 'P' ^ 'A'}));
+  EXPECT_EQ(encode(downloadModeRequest()), (Bytes{0x02, 0x05, 'D', 'A', 0x02 ^ 0x05 ^ 'D' ^ 'A'}));
   // Pv with vx = 0.3 m/s (300 = 2C 01), vy = -0.1 m/s (-100 = 9C FF)
   const Bytes pv = encode(positionWithSpeedRequest(0.3, -0.1));
   const Bytes head{0x02, 0x09, 'P', 'v', 0x2C, 0x01, 0x9C, 0xFF};

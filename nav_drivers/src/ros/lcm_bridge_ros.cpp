@@ -109,6 +109,8 @@ LcmBridgeRos::LcmBridgeRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
 }
 
 LcmBridgeRos::~LcmBridgeRos() {
+  // Timers first: their callbacks use members (updater_, bridge_) destroyed before them.
+  diag_timer_.stop();
   control_timer_.stop();
   {
     std::lock_guard<std::mutex> lock(mutex_);
