@@ -4,6 +4,7 @@
 // also through an in-process LCM (memq://) publish + handle.
 #include <benchmark/benchmark.h>
 #include <nav_drivers/base_bridge.h>
+#include <nav_drivers/lcm_raw.h>
 #include <lcm/lcm-cpp.hpp>
 
 namespace {
@@ -38,7 +39,7 @@ void BM_ControlToMotorPacket(benchmark::State& state) {
 BENCHMARK(BM_ControlToMotorPacket);
 
 struct Sink {
-  void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& /*channel*/) {
+  void onRaw(const lcm_recv_buf_t* rbuf, const char* /*channel*/) {
     benchmark::DoNotOptimize(
         bridge->onEncoderPacket(t, rbuf->data, static_cast<size_t>(rbuf->data_size)));
   }
@@ -52,7 +53,7 @@ void BM_MemqEncoderRoundTrip(benchmark::State& state) {
   o.max_packet_age_s = 0.0;
   BaseBridge bridge(o);
   Sink sink{&bridge, 1000.0};
-  lcm.subscribe("NAV_ENCODERS", &Sink::onRaw, &sink);
+  nav_drivers::subscribeRaw<Sink, &Sink::onRaw>(lcm, "NAV_ENCODERS", &sink);
   int32_t seq = 0;
   for (auto _ : state) {
     sink.t += 0.01;

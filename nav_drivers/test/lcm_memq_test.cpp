@@ -1,6 +1,7 @@
 // Each translator through a real LCM instance (memq://, in process): encode with the
 // generated C++ type, publish, receive the raw bytes, decode with the checked decoders.
 #include "nav_drivers/lcm_packets.h"
+#include "nav_drivers/lcm_raw.h"
 
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
@@ -18,9 +19,9 @@ class Memq : public ::testing::Test {
   Memq() : lcm_("memq://") {}
   void SetUp() override {
     ASSERT_TRUE(lcm_.good());
-    lcm_.subscribe(".*", &Memq::onRaw, this);
+    subscribeRaw<Memq, &Memq::onRaw>(lcm_, ".*", this);
   }
-  void onRaw(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  void onRaw(const lcm_recv_buf_t* rbuf, const char* channel) {
     const auto* b = static_cast<const uint8_t*>(rbuf->data);
     received_.emplace_back(channel, std::vector<uint8_t>(b, b + rbuf->data_size));
   }

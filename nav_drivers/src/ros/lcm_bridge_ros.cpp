@@ -2,6 +2,7 @@
 
 #include "conversions.h"
 
+#include <nav_drivers/lcm_raw.h>
 #include <nav_ros_util/ros/params.h>
 #include <nav_world/world.h>
 
@@ -83,7 +84,7 @@ LcmBridgeRos::LcmBridgeRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   if (!lcm_->good()) throw std::runtime_error("BRIDGE_LCM: cannot open LCM URL '" + url + "'");
   // Raw subscriptions: the bridge decodes (and counts) every packet itself.
   for (const auto* channel : {&channels_.encoders, &channels_.sonar, &channels_.status}) {
-    lcm_->subscribe(*channel, &LcmBridgeRos::onRawPacket, this);
+    subscribeRaw<LcmBridgeRos, &LcmBridgeRos::onRawPacket>(*lcm_, *channel, this);
   }
 
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
@@ -149,7 +150,8 @@ void LcmBridgeRos::logDrop(const std::string& channel, const std::string& tag) {
                     channel.c_str());
 }
 
-void LcmBridgeRos::onRawPacket(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+void LcmBridgeRos::onRawPacket(const lcm_recv_buf_t* rbuf, const char* channel_name) {
+  const std::string channel(channel_name);
   const double now = wallNow();
   const ros::Time stamp = ros::Time::now();
   const auto size = static_cast<size_t>(rbuf->data_size);

@@ -37,7 +37,7 @@ class LcmBridgeRos {
   void onCmdVel(const geometry_msgs::Twist& msg);
   void onControlTimer(const ros::WallTimerEvent& e);
   void lcmLoop();
-  void onRawPacket(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void onRawPacket(const lcm_recv_buf_t* rbuf, const char* channel_name);
   void publishOdometry(const ros::Time& stamp);  ///< mutex_ held
   void publishSonar(const ros::Time& stamp);     ///< mutex_ held
   void logDrop(const std::string& channel, const std::string& tag);

@@ -1,6 +1,7 @@
 #include "sim_link_ros.h"
 
 #include <nav_drivers/lcm_packets.h>
+#include <nav_drivers/lcm_raw.h>
 #include <nav_ros_util/ros/params.h>
 #include <nav_stack_msgs/WheelSpeeds.h>
 
@@ -41,7 +42,7 @@ SimLinkRos::SimLinkRos(const ros::NodeHandle& nh, const ros::NodeHandle& private
   seen_.assign(static_cast<size_t>(sonar_count_), false);
   lcm_ = std::make_unique<lcm::LCM>(url);
   if (!lcm_->good()) throw std::runtime_error("SIMLINK_LCM: cannot open LCM URL '" + url + "'");
-  lcm_->subscribe(wheels_channel_, &SimLinkRos::onRawWheels, this);
+  subscribeRaw<SimLinkRos, &SimLinkRos::onRawWheels>(*lcm_, wheels_channel_, this);
   wheel_pub_ = nh_.advertise<nav_stack_msgs::WheelSpeeds>("sim/wheel_truth", 100);
   sonar_sub_ = nh_.subscribe("sim/sonar", 100, &SimLinkRos::onSonar, this);
   lcm_thread_ = std::thread([this] {
@@ -56,7 +57,7 @@ SimLinkRos::~SimLinkRos() {
   if (lcm_thread_.joinable()) lcm_thread_.join();
 }
 
-void SimLinkRos::onRawWheels(const lcm::ReceiveBuffer* rbuf, const std::string& /*channel*/) {
+void SimLinkRos::onRawWheels(const lcm_recv_buf_t* rbuf, const char* /*channel*/) {
   const auto decoded = decodeSimWheels(rbuf->data, static_cast<size_t>(rbuf->data_size));
   if (const auto* e = std::get_if<PacketError>(&decoded)) {
     ROS_WARN_THROTTLE(2.0, "%s: %s packet on %s dropped", tag(*e), kTag, wheels_channel_.c_str());

@@ -30,7 +30,7 @@ class SimLinkRos {
 
  private:
   void onSonar(const sensor_msgs::Range& msg);
-  void onRawWheels(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void onRawWheels(const lcm_recv_buf_t* rbuf, const char* channel);
 
   ros::NodeHandle nh_;
   std::unique_ptr<lcm::LCM> lcm_;
