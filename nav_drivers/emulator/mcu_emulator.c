@@ -195,6 +195,8 @@ int main(int argc, char** argv) {
   const char* url = 0;
   const char* why = 0;
   double duration = 0.0, value = 0.0;
+  nav_lcm_motor_command_t_subscription_t* cmd_sub = 0;
+  lcm_subscription_t* sonar_sub = 0;
   int opt, i;
   memset(&e, 0, sizeof(e));
   e.seed = 1;
@@ -281,8 +283,8 @@ int main(int argc, char** argv) {
             url ? url : "(default)");
     return 1;
   }
-  nav_lcm_motor_command_t_subscribe(e.lcm, "NAV_MOTOR_CMD", on_command, &e);
-  if (e.sim) lcm_subscribe(e.lcm, "NAV_SIM_SONAR", on_sim_sonar_raw, &e);
+  cmd_sub = nav_lcm_motor_command_t_subscribe(e.lcm, "NAV_MOTOR_CMD", on_command, &e);
+  if (e.sim) sonar_sub = lcm_subscribe(e.lcm, "NAV_SIM_SONAR", on_sim_sonar_raw, &e);
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   setvbuf(stdout, 0, _IOLBF, 0);
@@ -332,6 +334,9 @@ int main(int argc, char** argv) {
       "rejected, %ld bad packets, %ld sim sonar sweeps\n",
       e.rx_commands, e.rx_dropped_by_loss, (long)e.mcu.commands_applied,
       (long)e.mcu.commands_rejected, e.rx_bad_packets, e.rx_sim_sonar);
+  /* the generated subscribe allocates its wrapper: give it back (LeakSanitizer) */
+  nav_lcm_motor_command_t_unsubscribe(e.lcm, cmd_sub);
+  if (sonar_sub) lcm_unsubscribe(e.lcm, sonar_sub);
   lcm_destroy(e.lcm);
   return 0;
 }
