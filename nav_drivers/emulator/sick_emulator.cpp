@@ -112,6 +112,31 @@ class Pty {
   int master_ = -1, slave_ = -1;
 };
 
+/// --vanish-at / --vanish-for: the port closes once at `at_s` and a new pty comes back
+/// under the same link `for_s` later.
+class VanishSchedule {
+ public:
+  enum class Event { kNone, kGone, kBack };
+  explicit VanishSchedule(const Options& o) : at_s_(o.vanish_at_s), for_s_(o.vanish_for_s) {}
+  Event update(double t, Pty& pty) {
+    if (at_s_ >= 0.0 && !vanished_ && t >= at_s_) {
+      pty.close();
+      vanished_ = true;
+      std::printf("sick_emulator: port gone for %.1f s\n", for_s_);
+      return Event::kGone;
+    }
+    if (vanished_ && !pty.isOpen() && t >= at_s_ + for_s_) {
+      pty.open();
+      return Event::kBack;
+    }
+    return Event::kNone;
+  }
+
+ private:
+  double at_s_, for_s_;
+  bool vanished_ = false;
+};
+
 /// Applies the configured faults to one telegram's bytes.
 class FaultInjector {
  public:
@@ -185,19 +210,10 @@ int runNav200(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector
   long requests = 0;
   const double start = now();
   double sim_t = 0.0;
-  bool vanished = false;
+  VanishSchedule vanish(o);
   while (!g_stop && (o.duration_s <= 0.0 || now() - start < o.duration_s)) {
     const double t = now() - start;
-    // The port vanishing and coming back.
-    if (o.vanish_at_s >= 0.0 && !vanished && t >= o.vanish_at_s) {
-      pty.close();
-      vanished = true;
-      std::printf("sick_emulator: port gone for %.1f s\n", o.vanish_for_s);
-    }
-    if (vanished && pty.isOpen() == false && t >= o.vanish_at_s + o.vanish_for_s) {
-      pty.open();
-      parser = n::Parser{};
-    }
+    if (vanish.update(t, pty) == VanishSchedule::Event::kBack) parser = n::Parser{};
     // The world moves on in real time.
     if (t - sim_t > 0.0) {
       sim.step(t - sim_t);
@@ -236,18 +252,14 @@ int runLms(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& f
   std::vector<float> latest;
   const double start = now();
   double sim_t = 0.0;
-  bool vanished = false;
+  VanishSchedule vanish(o);
   while (!g_stop && (o.duration_s <= 0.0 || now() - start < o.duration_s)) {
     const double t = now() - start;
-    if (o.vanish_at_s >= 0.0 && !vanished && t >= o.vanish_at_s) {
-      pty.close();
-      vanished = true;
+    const auto event = vanish.update(t, pty);
+    if (event == VanishSchedule::Event::kGone) {
       streaming = false;  // a power-cycled sensor starts over: 9600 baud, no output
       baud = 9600;
-      std::printf("sick_emulator: port gone for %.1f s\n", o.vanish_for_s);
-    }
-    if (vanished && !pty.isOpen() && t >= o.vanish_at_s + o.vanish_for_s) {
-      pty.open();
+    } else if (event == VanishSchedule::Event::kBack) {
       parser = l::Parser{};
     }
     if (t - sim_t > 0.0) {
