@@ -2,8 +2,9 @@ cmake_minimum_required(VERSION 3.10)
 project(nav_tangent)
 
 set(CATKIN_DEPS
-  diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet
-  pluginlib roscpp tf2 tf2_geometry_msgs tf2_ros visualization_msgs)
+  diagnostic_updater geometry_msgs message_filters nav_msgs nav_ros_util nav_stack_msgs
+  nav_world nodelet pluginlib roscpp sensor_msgs tf2 tf2_geometry_msgs tf2_ros
+  visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -15,7 +16,7 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
-# ROS-free core: geometry, exact and paper planners, replanning, JSON.
+# ROS-free core: geometry, exact and paper planners, replanning, obstacle detection, JSON.
 # The core includes and links nav_world only (no ROS headers are included by it, though
 # catkin's include path is shared by the whole package).
 include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -24,6 +25,7 @@ add_library(${PROJECT_NAME}
   src/exact_planner.cpp
   src/geometry.cpp
   src/json.cpp
+  src/obstacle_detector.cpp
   src/paper_planner.cpp
   src/path.cpp
   src/planner.cpp
@@ -35,6 +37,8 @@ target_link_libraries(${PROJECT_NAME} PUBLIC ${nav_world_LIBRARIES} PRIVATE nloh
 # ROS wrapper: the nodelet (src/ros/ is the only place that includes ROS headers).
 add_library(${PROJECT_NAME}_nodelet
   src/ros/conversions.cpp
+  src/ros/obstacle_detector_nodelet.cpp
+  src/ros/obstacle_detector_ros.cpp
   src/ros/planner_nodelet.cpp
   src/ros/planner_ros.cpp
 )
@@ -55,7 +59,7 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name geometry planner replanner)
+  foreach(name geometry obstacle_detector planner replanner)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()
@@ -70,6 +74,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(${PROJECT_NAME}_planner_rostest test/planner.test test/planner_rostest.cpp)
   target_link_libraries(${PROJECT_NAME}_planner_rostest ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_planner_rostest ${PROJECT_NAME}_nodelet)
+  # Obstacle detection in a real manager: tf at the scans' stamps, bad scans.
+  add_rostest(test/obstacle_detector.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
 endif()
 
 # Google Benchmark: built with the default target, never run by CI.

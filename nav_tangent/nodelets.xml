@@ -6,4 +6,12 @@
       /plan (nav_msgs/Path, latched), /plan_markers, /diagnostics out.
     </description>
   </class>
+  <class name="nav_tangent/ObstacleDetectorNodelet" type="nav_tangent::ObstacleDetectorNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      Obstacle detection: /scan and /sonar in (placed by tf at their stamps);
+      /obstacles (nav_stack_msgs/CircleObstacleArray, latched), /obstacle_markers,
+      /diagnostics out.
+    </description>
+  </class>
 </library>

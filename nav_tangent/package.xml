@@ -15,6 +15,7 @@
   <depend>diagnostic_updater</depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
+  <depend>message_filters</depend>
   <depend>nav_msgs</depend>
   <depend>nav_ros_util</depend>
   <depend>nav_stack_msgs</depend>
@@ -22,13 +23,17 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <build_depend>nlohmann-json-dev</build_depend>
 
+  <test_depend>diagnostic_msgs</test_depend>
+  <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>tf2_msgs</test_depend>
   <test_depend>rosunit</test_depend>
 
   <export>

@@ -30,6 +30,8 @@
     <param name="publish_laser" value="false"/>
     <param name="start_subscribers" value="0"/>
     <param name="hardware_in_the_loop" value="true"/>
+    <!-- No laser here: obstacles come from the world as they come into sighting range. -->
+    <param name="obstacle_oracle" value="true"/>
     <!-- the base is the bridge's: the simulator's own base outputs go aside -->
     <remap from="wheel_cmd" to="sim/wheel_truth"/>
     <remap from="cmd_vel" to="sim/cmd_vel"/>

@@ -1,5 +1,6 @@
 <!-- The real robot: the LCM bridge to the motor microcontroller and the ultrasonic board,
-     the EKF localizer, the Tangent planner and the fuzzy controller in one nodelet manager,
+     the EKF localizer, obstacle detection (sonar ring and LMS291), the Tangent planner and
+     the fuzzy controller in one nodelet manager,
      the SICK NAV200 and LMS291 serial drivers, wall-clock time. Mirrors
      nav_sim/launch/sim.launch, with the bridge and the drivers in the simulator's place.
      Parameters: config/bridge.yaml, config/nav200.yaml, config/lms291.yaml. -->
@@ -40,6 +41,11 @@
   <include file="$(find nav_kalman)/launch/localizer.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world_file" value="$(arg world)"/>
+  </include>
+  <include file="$(find nav_tangent)/launch/obstacle_detector.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="world_file" value="$(arg world)"/>
+    <arg name="use_laser" value="$(arg lms291)"/>
   </include>
   <include file="$(find nav_tangent)/launch/planner.launch">
     <arg name="manager" value="$(arg manager)"/>

@@ -12,6 +12,7 @@
        hand-offs between threads, 12.9x real time on Fig. 9 vs 8.8x with four. -->
   <arg name="num_worker_threads" default="1"/>
   <arg name="robot_state_publisher" default="false"/>
+  <arg name="obstacles" default="detector" doc="detector | oracle (see sim.launch)"/>
   <arg name="record_bag" default="false" doc="record the run to out_dir/run.bag"/>
   <!-- Timers (the controller's staleness check, diagnostics) need no finer clock. -->
   <arg name="clock_publish_period_s" default="0.05"/>
@@ -21,7 +22,9 @@
     <arg name="sync_period_s" value="0.01"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="method" value="$(arg method)"/>
-    <arg name="publish_laser" value="false"/>
+    <!-- The laser is what detection mostly sees with; the oracle needs none. -->
+    <arg name="publish_laser" value="$(eval arg('obstacles') == 'detector')"/>
+    <arg name="obstacles" value="$(arg obstacles)"/>
     <arg name="num_worker_threads" value="$(arg num_worker_threads)"/>
     <arg name="robot_state_publisher" value="$(arg robot_state_publisher)"/>
     <arg name="start_subscribers" value="$(eval 2 if arg('record_bag') else 1)"/>

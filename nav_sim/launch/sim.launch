@@ -1,6 +1,6 @@
 <!-- The whole stack on the simulator, in one nodelet manager: simulator, EKF localizer,
-     Tangent planner (planning the world's route once the robot is localized) and fuzzy
-     controller, with sim time. The robot launch file of nav_drivers mirrors this. -->
+     obstacle detection, Tangent planner (planning the world's route once the robot is
+     localized, replanning as obstacles are found) and fuzzy controller, with sim time. The robot launch file of nav_drivers mirrors this. -->
 <launch>
   <arg name="world" default="$(find nav_world)/worlds/fig9.yaml" doc="nav_world file"/>
   <arg name="manager" default="nav_manager"/>
@@ -12,7 +12,9 @@
   <arg name="num_worker_threads" default="4"/>
   <arg name="start_subscribers" default="1" doc="the clock starts when this many listen to the sensors"/>
   <arg name="clock_publish_period_s" default="0.01" doc="/clock at most this often (sim s)"/>
-  <arg name="robot_state_publisher" default="true" doc="sensor frames for rviz"/>
+  <arg name="robot_state_publisher" default="true" doc="sensor frames (tf) from the URDF"/>
+  <arg name="obstacles" default="detector"
+       doc="detector: nav_tangent's detection on /scan and /sonar; oracle: the simulator publishes them from the world"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find nav_sim)/urdf/robot.urdf"/>
@@ -30,6 +32,7 @@
     <param name="publish_laser" value="$(arg publish_laser)"/>
     <param name="start_subscribers" value="$(arg start_subscribers)"/>
     <param name="clock_publish_period_s" value="$(arg clock_publish_period_s)"/>
+    <param name="obstacle_oracle" value="$(eval arg('obstacles') == 'oracle')"/>
   </node>
 
   <include file="$(find nav_kalman)/launch/localizer.launch">
@@ -44,10 +47,17 @@
   </include>
   <param name="planner/method" value="$(arg method)"/>
 
+  <include if="$(eval arg('obstacles') == 'detector')" file="$(find nav_tangent)/launch/obstacle_detector.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="world_file" value="$(arg world)"/>
+    <arg name="use_laser" value="$(arg publish_laser)"/>
+  </include>
+
   <include file="$(find nav_fuzzy)/launch/controller.launch">
     <arg name="manager" value="$(arg manager)"/>
   </include>
 
-  <node if="$(arg robot_state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
+  <!-- Detection places readings through the sensor frames: it needs them. -->
+  <node if="$(eval arg('robot_state_publisher') or arg('obstacles') == 'detector')" pkg="robot_state_publisher" type="robot_state_publisher"
         name="robot_state_publisher"/>
 </launch>

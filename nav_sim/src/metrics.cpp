@@ -37,6 +37,166 @@ std::string number(double v) {
   return s.str();
 }
 
+/// The world obstacle (not known in advance) nearest to a detected circle, when the
+/// centres are closer than its radius plus 0.1 m; -1 otherwise.
+int matchObstacle(const nav_world::World& world, const Eigen::Vector3d& c) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < world.obstacles.size(); ++k) {
+    const auto& o = world.obstacles[k];
+    if (o.known) continue;
+    const double d = (o.center_m - c.head<2>()).norm();
+    if (d < o.radius_m + 0.1 && d < best_d) {
+      best_d = d;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+void detectionMetrics(const nav_world::World& world, const ScenarioRecord& r, Metrics* m) {
+  if (r.detections.empty() && r.scans.empty() && r.sonar.empty()) return;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<ObstacleMetrics> per(world.obstacles.size());
+  std::vector<int> beams(world.obstacles.size());
+  for (size_t k = 0; k < per.size(); ++k) per[k].index = static_cast<int>(k);
+  // First sight: the first scan with three beams ending on the obstacle's surface, or
+  // the first sonar echo from it, whichever came first.
+  for (const auto& scan : r.scans) {
+    Sample pose;
+    if (!truthAt(r.truth, scan.t_s, &pose)) continue;
+    const Eigen::Vector2d origin(pose.x + r.laser_mount_x_m * std::cos(pose.yaw),
+                                 pose.y + r.laser_mount_x_m * std::sin(pose.yaw));
+    std::fill(beams.begin(), beams.end(), 0);
+    for (size_t i = 0; i < scan.ranges.size(); ++i) {
+      const double range = scan.ranges[i];
+      if (!std::isfinite(range) || range > r.sight_range_m) continue;
+      const double a = pose.yaw + scan.angle_min_rad + static_cast<double>(i) * scan.increment_rad;
+      const Eigen::Vector2d p = origin + range * Eigen::Vector2d(std::cos(a), std::sin(a));
+      for (size_t k = 0; k < world.obstacles.size(); ++k) {
+        const auto& o = world.obstacles[k];
+        if (!o.known && std::abs((p - o.center_m).norm() - o.radius_m) < 0.05) ++beams[k];
+      }
+    }
+    for (size_t k = 0; k < per.size(); ++k) {
+      if (beams[k] >= 3 && !per[k].sighted) {
+        per[k].sighted = true;
+        per[k].first_sight_s = scan.t_s;
+      }
+    }
+  }
+  for (const auto& echo : r.sonar) {
+    Sample pose;
+    if (!std::isfinite(echo.range_m) || echo.index < 0 ||
+        static_cast<size_t>(echo.index) >= r.sonar_mounts.size() ||
+        !truthAt(r.truth, echo.t_s, &pose))
+      continue;
+    const Eigen::Vector3d& mount = r.sonar_mounts[static_cast<size_t>(echo.index)];
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    const Eigen::Vector2d origin(pose.x + c * mount.x() - s * mount.y(),
+                                 pose.y + s * mount.x() + c * mount.y());
+    const double axis = pose.yaw + mount.z();
+    for (size_t k = 0; k < world.obstacles.size(); ++k) {
+      const auto& o = world.obstacles[k];
+      if (o.known || (per[k].sighted && per[k].first_sight_s <= echo.t_s)) continue;
+      const Eigen::Vector2d d = o.center_m - origin;
+      const double off = std::abs(std::remainder(std::atan2(d.y(), d.x()) - axis, 2.0 * kPi));
+      if (off <= 0.5 * r.sonar_fov_rad + std::asin(std::min(1.0, o.radius_m / d.norm())) &&
+          std::abs(d.norm() - o.radius_m - echo.range_m) < 0.05) {
+        per[k].sighted = true;
+        per[k].first_sight_s = echo.t_s;
+      }
+    }
+  }
+  for (const auto& snap : r.detections) {
+    for (const auto& c : snap.circles) {
+      const int k = matchObstacle(world, c);
+      if (k < 0) continue;
+      auto& om = per[static_cast<size_t>(k)];
+      if (!om.detected) {
+        om.detected = true;
+        om.detected_s = snap.t_s;
+      }
+      // The last estimate published wins (also for one forgotten before the end).
+      const auto& o = world.obstacles[static_cast<size_t>(k)];
+      om.center_error_m = (o.center_m - c.head<2>()).norm();
+      om.radius_error_m = c.z() - o.radius_m;
+    }
+  }
+  if (!r.detections.empty()) {
+    for (const auto& c : r.detections.back().circles)
+      if (matchObstacle(world, c) < 0) ++m->false_detections;
+  }
+  int replanned = 0;
+  for (auto& om : per) {
+    if (world.obstacles[static_cast<size_t>(om.index)].known) continue;
+    om.replan_s = nan;
+    if (om.detected) {
+      for (double t : r.plan_times_s) {
+        if (t >= om.detected_s - 0.05 && t <= om.detected_s + 0.5 &&
+            t > r.plan_times_s.front()) {
+          om.replan_s = t;
+          break;
+        }
+      }
+    }
+    m->obstacles_sighted += om.sighted ? 1 : 0;
+    if (!om.detected) {
+      m->obstacles.push_back(om);
+      continue;
+    }
+    ++m->obstacles_detected;
+    m->center_error_mean_m += om.center_error_m;
+    m->center_error_max_m = std::max(m->center_error_max_m, om.center_error_m);
+    m->radius_error_mean_m += std::abs(om.radius_error_m);
+    m->radius_error_max_m = std::max(m->radius_error_max_m, std::abs(om.radius_error_m));
+    if (om.sighted) {
+      m->sight_to_detect_max_s = std::max(m->sight_to_detect_max_s, om.detected_s - om.first_sight_s);
+      if (std::isfinite(om.replan_s)) {
+        const double dt = om.replan_s - om.first_sight_s;
+        m->sight_to_replan_mean_s += dt;
+        m->sight_to_replan_max_s = std::max(m->sight_to_replan_max_s, dt);
+        ++replanned;
+      }
+    }
+    m->obstacles.push_back(om);
+  }
+  if (m->obstacles_detected > 0) {
+    m->center_error_mean_m /= m->obstacles_detected;
+    m->radius_error_mean_m /= m->obstacles_detected;
+  }
+  if (replanned > 0) m->sight_to_replan_mean_s /= replanned;
+}
+
+void slowdownMetrics(const nav_world::World& world, const ScenarioRecord& r, Metrics* m) {
+  const double half = 0.5 * world.robot.max_wheel_speed_mps;
+  constexpr size_t kSpan = 5;  // speed over 5 samples (50 ms at 100 Hz)
+  bool fast = false;
+  for (size_t i = kSpan; i < r.truth.size(); ++i) {
+    const auto& a = r.truth[i - kSpan];
+    const auto& b = r.truth[i];
+    if (b.t_s <= a.t_s) continue;
+    const double v = std::hypot(b.x - a.x, b.y - a.y) / (b.t_s - a.t_s);
+    if (v >= half) {
+      fast = true;
+      continue;
+    }
+    if (!fast) continue;
+    fast = false;
+    bool near_waypoint = false;
+    for (const auto& w : world.route)
+      near_waypoint = near_waypoint || std::hypot(b.x - w.x(), b.y - w.y()) < 1.0;
+    if (near_waypoint) continue;
+    ++m->slowdowns;
+    for (size_t p = 1; p < r.plan_times_s.size(); ++p) {
+      if (r.plan_times_s[p] <= b.t_s && r.plan_times_s[p] >= b.t_s - 2.0) {
+        ++m->late_detection_slowdowns;
+        break;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::pair<double, double>> localizationErrors(const ScenarioRecord& record) {
@@ -98,6 +258,8 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
     }
     m.recovery_s.push_back(last_bad < 0.0 ? 0.0 : last_bad - d.t_s);
   }
+  detectionMetrics(world, r, &m);
+  slowdownMetrics(world, r, &m);
   m.real_time_factor = r.wall_s > 0.0 ? r.sim_s / r.wall_s : 0.0;
   if (r.planned_length_m > 0.0 && m.reached) {
     m.time_ratio = m.time_to_goal_s / (r.planned_length_m / world.robot.max_wheel_speed_mps);
@@ -122,6 +284,33 @@ std::string toJson(const Metrics& m) {
   for (size_t i = 0; i < m.recovery_s.size(); ++i) s << (i ? ", " : "") << number(m.recovery_s[i]);
   s << "],\n";
   s << "  \"replans\": " << m.replans << ",\n";
+  if (!m.obstacles.empty()) {
+    s << "  \"obstacles_sighted\": " << m.obstacles_sighted << ",\n";
+    s << "  \"obstacles_detected\": " << m.obstacles_detected << ",\n";
+    s << "  \"false_detections\": " << m.false_detections << ",\n";
+    s << "  \"detection_center_error_mean_m\": " << number(m.center_error_mean_m) << ",\n";
+    s << "  \"detection_center_error_max_m\": " << number(m.center_error_max_m) << ",\n";
+    s << "  \"detection_radius_error_mean_m\": " << number(m.radius_error_mean_m) << ",\n";
+    s << "  \"detection_radius_error_max_m\": " << number(m.radius_error_max_m) << ",\n";
+    s << "  \"sight_to_detect_max_s\": " << number(m.sight_to_detect_max_s) << ",\n";
+    s << "  \"sight_to_replan_mean_s\": " << number(m.sight_to_replan_mean_s) << ",\n";
+    s << "  \"sight_to_replan_max_s\": " << number(m.sight_to_replan_max_s) << ",\n";
+    s << "  \"detections\": [";
+    for (size_t i = 0; i < m.obstacles.size(); ++i) {
+      const auto& o = m.obstacles[i];
+      s << (i ? ",\n    " : "\n    ") << "{\"index\": " << o.index
+        << ", \"sighted\": " << (o.sighted ? "true" : "false")
+        << ", \"detected\": " << (o.detected ? "true" : "false")
+        << ", \"first_sight_s\": " << number(o.sighted ? o.first_sight_s : std::nan(""))
+        << ", \"detected_s\": " << number(o.detected ? o.detected_s : std::nan(""))
+        << ", \"replan_s\": " << number(o.replan_s)
+        << ", \"center_error_m\": " << number(o.detected ? o.center_error_m : std::nan(""))
+        << ", \"radius_error_m\": " << number(o.detected ? o.radius_error_m : std::nan("")) << "}";
+    }
+    s << "],\n";
+  }
+  s << "  \"slowdowns\": " << m.slowdowns << ",\n";
+  s << "  \"late_detection_slowdowns\": " << m.late_detection_slowdowns << ",\n";
   s << "  \"real_time_factor\": " << number(m.real_time_factor) << "\n";
   s << "}\n";
   return s.str();

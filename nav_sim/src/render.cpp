@@ -106,10 +106,18 @@ bool writePathImage(const nav_world::World& world, const ScenarioRecord& record,
   }
   polyline(c, record.truth, cv::Scalar(0, 0, 0), 1);
   polyline(c, record.estimate, cv::Scalar(0, 0, 255), 1);
+  // The obstacles as detection last published them (dashed look: thin magenta).
+  if (!record.detections.empty()) {
+    for (const auto& d : record.detections.back().circles) {
+      cv::circle(c.image, c.px(d.x(), d.y()), c.len(d.z()), cv::Scalar(200, 0, 200), 1,
+                 cv::LINE_AA);
+    }
+  }
   drawMarkers(c, world);
   legend(c.image, 0, "plan (earlier plans light)", cv::Scalar(255, 140, 0));
   legend(c.image, 1, "true trajectory", cv::Scalar(0, 0, 0));
   legend(c.image, 2, "estimated (EKF)", cv::Scalar(0, 0, 255));
+  if (!record.detections.empty()) legend(c.image, 3, "detected obstacles", cv::Scalar(200, 0, 200));
   return cv::imwrite(path, c.image);
 }
 

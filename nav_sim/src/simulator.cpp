@@ -190,11 +190,13 @@ double Simulator::castRay(const Eigen::Vector2d& from, double angle, double max_
   return best <= max_range ? best : kInf;
 }
 
-Pose2 Simulator::sonarMount(int i) const {
-  const double a = -kPi / 2 + kPi * (i + 0.5) / options_.sonar_count;
-  return {options_.sonar_mount_radius_m * std::cos(a), options_.sonar_mount_radius_m * std::sin(a),
+Pose2 sonarMount(const SimOptions& options, int i) {
+  const double a = -kPi / 2 + kPi * (i + 0.5) / options.sonar_count;
+  return {options.sonar_mount_radius_m * std::cos(a), options.sonar_mount_radius_m * std::sin(a),
           a};
 }
+
+Pose2 Simulator::sonarMount(int i) const { return nav_sim::sonarMount(options_, i); }
 
 void Simulator::nav200Head(double t0, double t1) {
   const double period = 1.0 / nav200_.rate_hz;

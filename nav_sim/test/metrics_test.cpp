@@ -59,5 +59,68 @@ TEST(Metrics, FromAHandMadeRecord) {
   EXPECT_TRUE(std::ifstream(dir + "/fig9_occupancy.png").good());
 }
 
+TEST(Metrics, DetectionFromAHandMadeRecord) {
+  // The robot stands at the start facing +y; obstacle 1 (2.80, 2.25) is 1.3 m ahead.
+  const auto world = fig9();
+  ScenarioRecord r;
+  for (int i = 0; i <= 300; ++i) r.truth.push_back({0.01 * i, 2.55, 0.95, 1.5707963});
+  // A scan at t = 1 s that ends 5 beams on obstacle 1's surface (and nothing else).
+  ScanSample scan{1.0, -1.5707963, 3.14159265 / 180.0, std::vector<float>(181, INFINITY)};
+  const Eigen::Vector2d laser(2.55, 0.95 + 0.1);
+  const Eigen::Vector2d c = world.obstacles[1].center_m;
+  for (int i = 0; i < 181; ++i) {
+    const double a = 1.5707963 + scan.angle_min_rad + i * scan.increment_rad;
+    const Eigen::Vector2d u(std::cos(a), std::sin(a));
+    const Eigen::Vector2d f = laser - c;
+    const double b = f.dot(u), disc = b * b - (f.squaredNorm() - 0.04);
+    if (disc >= 0) scan.ranges[static_cast<size_t>(i)] = static_cast<float>(-b - std::sqrt(disc));
+  }
+  r.scans.push_back(scan);
+  // Published at 1.1 s 1 cm off and 5 mm too big, refined at 1.5 s; one false circle.
+  r.detections.push_back({1.1, {Eigen::Vector3d(c.x() + 0.01, c.y(), 0.205)}});
+  r.detections.push_back({1.5, {Eigen::Vector3d(c.x() + 0.002, c.y(), 0.199),
+                                Eigen::Vector3d(4.0, 4.0, 0.2)}});
+  r.plans = {{}, {}};
+  r.plan_times_s = {0.1, 1.12};
+  const Metrics m = computeMetrics(world, r);
+  ASSERT_EQ(m.obstacles.size(), 2u);
+  const auto& o = m.obstacles[1];
+  EXPECT_TRUE(o.sighted);
+  EXPECT_DOUBLE_EQ(o.first_sight_s, 1.0);
+  EXPECT_TRUE(o.detected);
+  EXPECT_DOUBLE_EQ(o.detected_s, 1.1);
+  EXPECT_DOUBLE_EQ(o.replan_s, 1.12);
+  EXPECT_NEAR(o.center_error_m, 0.002, 1e-9);
+  EXPECT_NEAR(o.radius_error_m, -0.001, 1e-9);
+  EXPECT_FALSE(m.obstacles[0].sighted);  // behind obstacle 1 and out of the scan
+  EXPECT_FALSE(m.obstacles[0].detected);
+  EXPECT_EQ(m.obstacles_sighted, 1);
+  EXPECT_EQ(m.obstacles_detected, 1);
+  EXPECT_EQ(m.false_detections, 1);
+  EXPECT_NEAR(m.sight_to_replan_max_s, 0.12, 1e-9);
+  EXPECT_NE(toJson(m).find("\"obstacles_detected\": 1"), std::string::npos);
+}
+
+TEST(Metrics, CountsSlowdownsAfterAReplan) {
+  const auto world = fig9();
+  ScenarioRecord r;
+  // 0.4 m/s along y = 1 (far from the goal), down to 0.1 m/s for 0.5 s from t = 3 s.
+  double x = 0.5;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = 0.01 * i;
+    r.truth.push_back({t, x, 1.0, 0.0});
+    x += 0.01 * ((t >= 3.0 && t < 3.5) ? 0.1 : 0.4);
+  }
+  r.plans = {{}, {}};
+  r.plan_times_s = {0.0, 2.0};  // a replan 1 s before the drop: a late detection
+  Metrics m = computeMetrics(world, r);
+  EXPECT_EQ(m.slowdowns, 1);
+  EXPECT_EQ(m.late_detection_slowdowns, 1);
+  r.plan_times_s = {0.0, 0.5};  // 2.5 s before: the drop is something else
+  m = computeMetrics(world, r);
+  EXPECT_EQ(m.slowdowns, 1);
+  EXPECT_EQ(m.late_detection_slowdowns, 0);
+}
+
 }  // namespace
 }  // namespace nav_sim

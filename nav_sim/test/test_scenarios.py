@@ -1,5 +1,7 @@
 """The paper's scenarios end to end: run_scenario (a real master, every nodelet) on the
-Fig. 8 and Fig. 9 worlds, with the thresholds of ../shared/SPEC.md."""
+Fig. 8 and Fig. 9 worlds and a room of 24 obstacles, with the thresholds of
+../shared/SPEC.md. The obstacles are unknown until nav_tangent's detector finds them in
+the simulated /scan and /sonar (the simulator's oracle is off)."""
 import json
 import os
 import subprocess
@@ -30,13 +32,31 @@ class ScenarioTest(unittest.TestCase):
         m = run_scenario('fig8.yaml', out)
         self.check(m, out)
 
+    def check_detection(self, m, count):
+        self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)  # never touches a collision circle
+        self.assertEqual(m['obstacles_detected'], count, m)
+        self.assertEqual(m['false_detections'], 0, m)
+        self.assertLessEqual(m['detection_center_error_max_m'], 0.02, m)
+        self.assertLessEqual(m['detection_radius_error_max_m'], 0.02, m)
+
     def test_fig9_two_obstacles_found_on_the_way(self):
         out = tempfile.mkdtemp(prefix='fig9_')
         m = run_scenario('fig9.yaml', out, '--record')
         self.check(m, out)
-        self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)  # never touches a collision circle
+        self.check_detection(m, 2)
         self.assertGreaterEqual(m['replans'], 2, m)  # the near obstacle, then the second
+        near, far = m['detections'][1], m['detections'][0]  # obstacle 1 is the near one
+        self.assertLess(near['detected_s'], far['detected_s'], m)
         self.check_replay(out)
+
+    def test_room_of_24_obstacles_found_on_the_way(self):
+        out = tempfile.mkdtemp(prefix='room_')
+        m = run_scenario('large_room.yaml', out)
+        self.check(m, out)
+        # Every obstacle is found: the route passes near most of them, the scanner sees
+        # the rest across the room.
+        self.check_detection(m, 24)
+        self.assertGreaterEqual(m['replans'], 1, m)
 
     def check_replay(self, out):
         """The recorded run through localize_bag: twice the same poses, bit for bit, and

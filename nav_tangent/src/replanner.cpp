@@ -44,7 +44,10 @@ bool Replanner::setObstacles(const std::vector<Circle>& obstacles) {
   if (!has_route_) return false;
   if (result_.ok()) {
     const auto& o = planner_.options();
-    const auto circles = inflate(obstacles_, o.robot_radius_m + o.clearance_margin_m);
+    // Plans keep clearance_margin_m; the plan is kept while it keeps half of it. The
+    // other half absorbs a sensed obstacle's estimate settling by millimetres from scan
+    // to scan, which would otherwise replan at every update of a circle the path hugs.
+    const auto circles = inflate(obstacles_, o.robot_radius_m + 0.5 * o.clearance_margin_m);
     if (result_.path.clearance(circles, progress_m_) >= -o.tolerance_m) return false;
   }
   // Blocked (or no plan yet, e.g. the goal was unreachable before): plan again.

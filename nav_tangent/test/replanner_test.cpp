@@ -39,6 +39,22 @@ TEST(Replanner, BlockingObstacleReplansFromTheRobot) {
   EXPECT_NEAR(rp.progress(), 0.0, 1e-12);
 }
 
+TEST(Replanner, HalfTheMarginAbsorbsEstimatesThatSettle) {
+  PlannerOptions o = defaults();
+  o.clearance_margin_m = 0.04;
+  Replanner rp(o);
+  ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());
+  // Found: the plan goes round it with r_R + margin.
+  ASSERT_TRUE(rp.setObstacles({{{2.0, 0.1}, 0.2}}));
+  ASSERT_EQ(rp.replans(), 1);
+  // The estimate grows by 1.5 cm (less than half the margin): the plan stays.
+  EXPECT_FALSE(rp.setObstacles({{{2.0, 0.1}, 0.215}}));
+  // By 2.5 cm: plan again.
+  EXPECT_TRUE(rp.setObstacles({{{2.0, 0.1}, 0.225}}));
+  EXPECT_EQ(rp.replans(), 2);
+  EXPECT_GE(rp.result().path.clearance(inflate({{{2.0, 0.1}, 0.225}}, 0.34)), -1e-9);
+}
+
 TEST(Replanner, ObstacleBehindTheRobotDoesNotReplan) {
   Replanner rp(defaults());
   ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());

@@ -15,6 +15,26 @@ struct Sample {
   double x, y, yaw;
 };
 
+/// One /obstacles message: the detected circles (raw, not inflated) at its stamp.
+struct DetectionSnapshot {
+  double t_s;
+  std::vector<Eigen::Vector3d> circles;  ///< x, y, radius
+};
+
+/// One /scan message; beam i at angle_min + i * increment in laser_link.
+struct ScanSample {
+  double t_s;
+  double angle_min_rad, increment_rad;
+  std::vector<float> ranges;
+};
+
+/// One /sonar message (transducer `index` of the ring).
+struct SonarSample {
+  double t_s;
+  int index;
+  double range_m;
+};
+
 struct ScenarioRecord {
   std::vector<Sample> truth;     ///< /ground_truth
   std::vector<Sample> estimate;  ///< /pose, at the same stamps as truth where possible
@@ -25,6 +45,28 @@ struct ScenarioRecord {
   double sim_s = 0.0;             ///< simulated time of the run
   bool reached = false;
   double reached_t_s = 0.0;
+  // Obstacle detection (runs with the detector; empty with the oracle)
+  std::vector<DetectionSnapshot> detections;  ///< every /obstacles message, in order
+  std::vector<ScanSample> scans;              ///< every /scan message, in order
+  std::vector<SonarSample> sonar;             ///< every /sonar message, in order
+  double laser_mount_x_m = 0.1;               ///< laser_link ahead of base_link
+  /// Mounts of the sonar ring on base_link (x, y, yaw), by index; cone full angle.
+  std::vector<Eigen::Vector3d> sonar_mounts;
+  double sonar_fov_rad = 0.5;
+  double sight_range_m = 6.0;                 ///< sightings count up to this range
+};
+
+/// How detection did on one obstacle of the world that was not known in advance.
+struct ObstacleMetrics {
+  int index = 0;  ///< in world.obstacles
+  /// Three or more laser beams ended on it (within sight_range_m), or a sonar echo came
+  /// from it (its surface at the echo's range inside the cone).
+  bool sighted = false;
+  bool detected = false;  ///< published on /obstacles
+  double first_sight_s = 0.0, detected_s = 0.0;
+  /// The first /plan within 0.5 s of the detection (NaN: the path did not need to change).
+  double replan_s = 0.0;
+  double center_error_m = 0.0, radius_error_m = 0.0;  ///< the last estimate published
 };
 
 struct Metrics {
@@ -39,6 +81,17 @@ struct Metrics {
   double real_time_factor = 0.0;
   int replans = 0;
   double time_ratio = 0.0;  ///< time_to_goal / (planned length / max wheel speed)
+  // Obstacle detection
+  std::vector<ObstacleMetrics> obstacles;
+  int obstacles_sighted = 0, obstacles_detected = 0;
+  int false_detections = 0;  ///< last published circles that match no obstacle of the world
+  double center_error_mean_m = 0.0, center_error_max_m = 0.0;
+  double radius_error_mean_m = 0.0, radius_error_max_m = 0.0;  ///< absolute
+  double sight_to_detect_max_s = 0.0;
+  double sight_to_replan_mean_s = 0.0, sight_to_replan_max_s = 0.0;  ///< where a replan followed
+  /// Drops below half the maximum speed on the way (not within 1 m of a waypoint or the
+  /// goal); late: the drop began within 2 s after a replan.
+  int slowdowns = 0, late_detection_slowdowns = 0;
 };
 
 /// Localization errors are taken at the estimate's stamps against the truth interpolated

@@ -92,6 +92,9 @@ struct LaserScanData {
   std::vector<float> ranges;  ///< REP 117; beam i at -pi/2 + i * resolution
 };
 
+/// Mount of sonar i on base_link (x, y, yaw): the ring over the front 180 deg.
+Pose2 sonarMount(const SimOptions& options, int i);
+
 class Simulator {
  public:
   Simulator(const nav_world::World& world, SimOptions options);

@@ -1,19 +1,25 @@
-// scenario_monitor: records a simulated run (/ground_truth, /pose, /plan) until the robot
+// scenario_monitor: records a simulated run (/ground_truth, /pose, /plan; /obstacles and
+// /scan when the world has obstacles not known in advance) until the robot
 // has stopped at the goal or the time limit passes, then writes metrics.json and the PNG
 // images into out_dir and shuts down (run_scenario launches it as the required node).
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
+#include <nav_stack_msgs/CircleObstacleArray.h>
 #include <nav_ros_util/ros/params.h>
 #include <nav_ros_util/ros/yaw.h>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/Range.h>
 
 #include <cmath>
 #include <fstream>
+#include <string>
 #include <mutex>
 
 #include "nav_sim/metrics.h"
 #include "nav_sim/render.h"
+#include "nav_sim/simulator.h"
 
 namespace {
 
@@ -26,6 +32,9 @@ class Monitor {
     timeout_s_ = p.number("timeout_s", 120.0, 1.0, 1e6);
     goal_tolerance_m_ = p.number("goal_tolerance_m", 0.02, 0.001, 1.0);
     waypoint_radius_m_ = p.number("waypoint_radius_m", 0.3, 0.01, 10.0);
+    // Detection metrics: an obstacle counts as sighted once laser beams within this
+    // range end on it (nav_tangent's detector ignores hits beyond its laser_max_range_m).
+    record_.sight_range_m = p.number("sight_range_m", 6.0, 0.1, 100.0);
     p.rejectUnknown();
     if (world_file_.empty() || out_dir_.empty()) {
       throw nav_ros_util::ParamError("SCENARIO_PARAM: world_file and out_dir are required");
@@ -39,6 +48,20 @@ class Monitor {
     subs_.push_back(nh.subscribe("ground_truth", 1000, &Monitor::onTruth, this));
     subs_.push_back(nh.subscribe("pose", 1000, &Monitor::onPose, this));
     subs_.push_back(nh.subscribe("plan", 10, &Monitor::onPlan, this));
+    bool unknown = false;
+    for (const auto& o : world_.obstacles) unknown = unknown || !o.known;
+    if (unknown) {
+      const auto sim = nav_sim::simOptionsFromWorld(world_, nav_sim::SimOptions{});
+      record_.laser_mount_x_m = sim.lms_mount_x_m;
+      record_.sonar_fov_rad = sim.sonar_fov_rad;
+      for (int i = 0; i < sim.sonar_count; ++i) {
+        const nav_sim::Pose2 m = nav_sim::sonarMount(sim, i);
+        record_.sonar_mounts.emplace_back(m.x, m.y, m.yaw);
+      }
+      subs_.push_back(nh.subscribe("sonar", 1000, &Monitor::onSonar, this));
+      subs_.push_back(nh.subscribe("obstacles", 100, &Monitor::onObstacles, this));
+      subs_.push_back(nh.subscribe("scan", 100, &Monitor::onScan, this));
+    }
   }
 
  private:
@@ -92,6 +115,36 @@ class Monitor {
     if (record_.plans.empty()) record_.planned_length_m = length;
     record_.plans.push_back(pts);
     record_.plan_times_s.push_back(msg.header.stamp.toSec());
+  }
+
+  void onObstacles(const nav_stack_msgs::CircleObstacleArray& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_) return;
+    nav_sim::DetectionSnapshot snap{msg.header.stamp.toSec(), {}};
+    for (const auto& o : msg.obstacles) snap.circles.emplace_back(o.center.x, o.center.y, o.radius);
+    record_.detections.push_back(std::move(snap));
+  }
+
+  void onScan(const sensor_msgs::LaserScan& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_) return;
+    record_.scans.push_back(
+        {msg.header.stamp.toSec(), msg.angle_min, msg.angle_increment, msg.ranges});
+  }
+
+  void onSonar(const sensor_msgs::Range& msg) {
+    // Transducer index from the frame "sonar_<i>_link".
+    const std::string& f = msg.header.frame_id;
+    if (f.rfind("sonar_", 0) != 0) return;
+    int index = -1;
+    try {
+      index = std::stoi(f.substr(6));
+    } catch (const std::exception&) {
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_) return;
+    record_.sonar.push_back({msg.header.stamp.toSec(), index, msg.range});
   }
 
   void finish(bool reached, double t) {

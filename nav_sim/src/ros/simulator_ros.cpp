@@ -29,6 +29,10 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   SimOptions o;
   o.seed = static_cast<unsigned>(p.integer("seed", 1, 0, 1 << 30));
   o.nav200_report_ids = p.boolean("nav200_report_ids", true);
+  // The oracle: obstacles published from the world as they come within sighting range.
+  // Off by default (nav_tangent/ObstacleDetectorNodelet finds them in /scan and /sonar);
+  // on for runs that leave detection out (hardware in the loop without a laser).
+  obstacle_oracle_ = p.boolean("obstacle_oracle", false);
   o.sighting_range_m = p.number("sighting_range_m", o.sighting_range_m, 0.0, 100.0);
   real_time_factor_ = p.number("real_time_factor", 1.0, 0.0, 1000.0);
   clock_step_s_ = p.number("clock_step_s", 0.01, 0.001, 0.1);
@@ -61,7 +65,8 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   nav200_pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("nav200/pose", 200);
   sonar_pub_ = nh_.advertise<sensor_msgs::Range>("sonar", 100);
   scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 20);
-  obstacles_pub_ = nh_.advertise<nav_stack_msgs::CircleObstacleArray>("obstacles", 1, true);
+  if (obstacle_oracle_)
+    obstacles_pub_ = nh_.advertise<nav_stack_msgs::CircleObstacleArray>("obstacles", 1, true);
   world_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
   publishWorldMarkers(world);
   subs_.push_back(nh_.subscribe("wheel_cmd", 10, &SimulatorRos::onWheelCmd, this));
@@ -285,22 +290,22 @@ void SimulatorRos::publishOutputs() {
   }
   for (const auto& l : sim_->takeLaser()) {
     sensor_msgs::LaserScan scan;
-    // Stamp: end of scan minus half the scan time (as the LMS291 driver stamps).
-    scan.header.stamp = ros::Time(std::max(l.t_s - 0.5 * l.scan_time_s, 1e-6));
+    // The simulated scan takes all its beams at one instant (t_s), so it is stamped then,
+    // with time_increment 0; the LMS291 driver stamps a real sweep at its middle.
+    scan.header.stamp = ros::Time(std::max(l.t_s, 1e-6));
     scan.header.frame_id = "laser_link";
     scan.angle_min = static_cast<float>(-M_PI / 2);
     scan.angle_increment = static_cast<float>(sim_->options().lms_resolution_rad);
     scan.angle_max = static_cast<float>(
         scan.angle_min + scan.angle_increment * static_cast<float>(l.ranges.size() - 1));
     scan.scan_time = static_cast<float>(l.scan_time_s);
-    scan.time_increment =
-        static_cast<float>(l.scan_time_s / 2.0 / static_cast<double>(l.ranges.size()));
+    scan.time_increment = 0.0f;
     scan.range_min = 0.1f;
     scan.range_max = static_cast<float>(sim_->options().lms_max_range_m);
     scan.ranges = l.ranges;
     scan_pub_.publish(scan);
   }
-  if (sim_->sightingsChanged()) {
+  if (sim_->sightingsChanged() && obstacle_oracle_) {
     nav_stack_msgs::CircleObstacleArray a;
     a.header.stamp = ros::Time(sim_->time());
     a.header.frame_id = map_frame_;

@@ -35,6 +35,7 @@ class SimulatorRos {
   double clock_step_s_ = 0.01;
   double clock_publish_period_s_ = 0.01;  ///< /clock at most this often (sim time)
   double command_timeout_s_ = 0.5;
+  bool obstacle_oracle_ = false;
   bool publish_odom_tf_ = true;  ///< false in hardware-in-the-loop runs (the bridge's)
   double sync_period_s_ = 0.02;  ///< wait for a command each period (0: never)
   double sync_timeout_wall_s_ = 0.2;

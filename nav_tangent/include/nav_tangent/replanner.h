@@ -23,7 +23,8 @@ class Replanner {
   void updateRobot(const Eigen::Vector2d& robot);
 
   /// The obstacle set changed (raw circles). Replans from the robot's position when the
-  /// rest of the current plan now enters a collision circle; returns true if it did.
+  /// rest of the current plan now comes closer to an obstacle than r_R plus half the
+  /// clearance margin (plans keep the whole margin); returns true if it did.
   bool setObstacles(const std::vector<Circle>& obstacles);
 
   bool hasPlan() const { return has_route_ && result_.ok(); }

@@ -1,0 +1,71 @@
+// The ROS side of obstacle detection: /scan (sensor_msgs/LaserScan) and /sonar
+// (sensor_msgs/Range, one frame per transducer) in, each placed in the map frame by tf at
+// its own stamp (map -> sensor frame, through map -> odom -> base_link -> sensor);
+// /obstacles (nav_stack_msgs/CircleObstacleArray, latched), /obstacle_markers and
+// diagnostics out. No detection math here: it converts and calls ObstacleDetector.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <message_filters/subscriber.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/Range.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "nav_tangent/obstacle_detector.h"
+
+namespace nav_tangent {
+
+struct DetectorRosOptions {
+  DetectorOptions detector;
+  std::string map_frame = "map";
+  std::string world_file;  ///< optional: the room's walls and the known obstacles
+  bool use_laser = true;
+  bool use_sonar = true;
+  double stale_after_s = 1.0;  ///< diagnostics warn when no reading came for this long
+};
+
+class ObstacleDetectorRos {
+ public:
+  /// Reads parameters from private_nh (throws nav_ros_util::ParamError or
+  /// nav_world::WorldError naming the problem), then subscribes and advertises.
+  ObstacleDetectorRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+
+ private:
+  static DetectorRosOptions loadOptions(const ros::NodeHandle& private_nh);
+  std::optional<SensorPose> sensorPose(const std::string& frame, const ros::Time& stamp);
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void onSonar(const sensor_msgs::Range::ConstPtr& msg);
+  void publishIfChanged(const ros::Time& stamp);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  DetectorRosOptions options_;
+  ros::NodeHandle nh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  // Readings wait in the filters until tf can place them (never blocking a thread).
+  message_filters::Subscriber<sensor_msgs::LaserScan> scan_sub_;
+  message_filters::Subscriber<sensor_msgs::Range> sonar_sub_;
+  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::LaserScan>> scan_filter_;
+  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::Range>> sonar_filter_;
+  ros::Publisher obstacles_pub_;
+  ros::Publisher marker_pub_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::Timer diagnostics_timer_;
+
+  std::mutex mutex_;
+  ObstacleDetector detector_;
+  ros::Time last_reading_;
+  long tf_failures_ = 0;
+  long rejected_inputs_ = 0;
+  long published_ = 0;
+};
+
+}  // namespace nav_tangent
