@@ -9,6 +9,7 @@ rows = [
     ('fig8', "Fig. 8: route 1 -> 2 -> 3, no obstacle", 'smooth route via the midway; +-2 cm (hardware, Fig. 11)'),
     ('fig9', "Fig. 9: two obstacles, found on the way", 'avoids both, reaches the goal; +-2 cm (Fig. 12)'),
     ('fig7', "Fig. 7: long run, disturbances at 100/200 s", 'back in 2 s; +-1 cm without noise, +-2 cm on hardware'),
+    ('large_room', "12 x 8 m room, 24 obstacles found on the way", '(not in the paper)'),
 ]
 
 
@@ -34,6 +35,24 @@ for key, name, _ in rows:
         fmt(m['final_position_error_m'], scale=1000, digits=1), fmt(m['loc_rms_m'], scale=1000, digits=2),
         fmt(m['loc_max_m'], scale=1000, digits=2),
         fmt(m['min_clearance_m'], scale=100, digits=1), rec, fmt(m['real_time_factor'], digits=1)))
+print()
+print('Obstacle detection (nav_tangent, from /scan and /sonar; obstacles unknown until sensed):')
+print('%-44s %-9s %-7s %-15s %-15s %-16s %-12s' % (
+    'scenario', 'detected', 'false', 'centre mm mean', 'radius mm mean', 'sight->replan s',
+    'late slowdowns'))
+for key, name, _ in rows:
+    path = os.path.join(out, key, 'metrics.json')
+    if not os.path.exists(path):
+        continue
+    m = json.load(open(path))
+    if 'obstacles_detected' not in m:
+        continue
+    print('%-44s %-9s %-7s %-15s %-15s %-16s %-12s' % (
+        name, '%d/%d' % (m['obstacles_detected'], len(m['detections'])), m['false_detections'],
+        '%.1f (max %.1f)' % (m['detection_center_error_mean_m'] * 1000, m['detection_center_error_max_m'] * 1000),
+        '%.1f (max %.1f)' % (m['detection_radius_error_mean_m'] * 1000, m['detection_radius_error_max_m'] * 1000),
+        '%.2f (max %.2f)' % (m['sight_to_replan_mean_s'], m['sight_to_replan_max_s']),
+        '%d of %d' % (m['late_detection_slowdowns'], m['slowdowns'])))
 print()
 print('The paper:')
 for key, name, paper in rows:

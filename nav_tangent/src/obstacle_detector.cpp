@@ -246,7 +246,7 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
   ++stats_.scans;
   const Eigen::Vector2d origin(scan.sensor.x, scan.sensor.y);
   const double max_range = std::min(scan.range_max_m, options_.laser_max_range_m);
-  const auto beamAngle = [&](size_t i) {
+  const auto beam_angle = [&](size_t i) {
     return scan.sensor.yaw + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
   };
 
@@ -264,7 +264,7 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
       close();
       continue;
     }
-    const double a = beamAngle(i);
+    const double a = beam_angle(i);
     const Eigen::Vector2d p = origin + r * Eigen::Vector2d(std::cos(a), std::sin(a));
     if (!inRoomInterior(p) || onKnownObstacle(p)) {
       ++stats_.wall_hits;
@@ -286,7 +286,7 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
     for (const auto& p : points) mean += p;
     mean /= static_cast<double>(points.size());
     if (Track* t = associateCluster(points)) {
-      const size_t index = static_cast<size_t>(t - tracks_.data());
+      const auto index = static_cast<size_t>(t - tracks_.data());
       if (index < hit.size()) hit[index] = true;
       addSighting(*t, data, scan.stamp_s, true, origin);
       continue;

@@ -128,6 +128,7 @@ TEST(FitCircle, NeedsTwoConstraints) {
 TEST(FitCircle, KeepsTheRadiusWithinBounds) {
   // Points on a straight line: the best circle is infinitely large.
   std::vector<RangeConstraint> data;
+  data.reserve(20);
   for (int i = 0; i < 20; ++i) data.push_back({{0.1 * i, 1.0}, 0.0, 0.01});
   DetectorOptions o;
   const auto fit = fitCircle(data, Circle{{1.0, 1.3}, 0.3}, o);
