@@ -83,6 +83,9 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_executable(${PROJECT_NAME}_benchmark benchmark/planner_benchmark.cpp)
   target_link_libraries(${PROJECT_NAME}_benchmark ${PROJECT_NAME} benchmark::benchmark)
-  # Installed too, so that it can be run on the robot PC itself.
-  install(TARGETS ${PROJECT_NAME}_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  add_executable(${PROJECT_NAME}_detector_benchmark benchmark/detector_benchmark.cpp)
+  target_link_libraries(${PROJECT_NAME}_detector_benchmark ${PROJECT_NAME} benchmark::benchmark)
+  # Installed too, so that they can be run on the robot PC itself.
+  install(TARGETS ${PROJECT_NAME}_benchmark ${PROJECT_NAME}_detector_benchmark
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
