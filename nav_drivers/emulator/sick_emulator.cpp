@@ -1,10 +1,17 @@
 // sick_emulator: a SICK NAV200 or LMS291 on a pseudo-terminal, fed by nav_sim's simulator
-// in a nav_world world (the robot drives a slow circle from the world's start), with
-// fault injection. The drivers talk to it exactly as to the device on RS-232.
+// in a nav_world world (the robot drives a slow circle from the world's start) or by a
+// recording of a real device's output (nav_drivers/recording.h; `bag_to_recording` writes
+// one from a rosbag), with fault injection. The drivers talk to it exactly as to the
+// device on RS-232.
 //
-//   rosrun nav_drivers sick_emulator --device nav200 --link /tmp/nav200 --world W.yaml
+//   rosrun nav_drivers sick_emulator --device nav200 --link /tmp/nav200
+//       (--world W.yaml | --recording FILE [--loop 1])
 //       [--corrupt P] [--truncate P] [--bad-checksum P] [--noise P]
 //       [--vanish-at S --vanish-for S] [--seed N] [--duration-s S]
+//
+// A recording is played back in real time from the emulator's start: each NAV200 request
+// is answered with the record due then, the LMS291 streams the scan due then. Without
+// --loop the emulator ends one record spacing after the last record.
 //
 // --link is a symbolic link to the pty's slave side (what the driver opens as its port).
 // Fault probabilities apply per reply telegram: one byte flipped, the telegram cut short,
@@ -20,6 +27,7 @@
 // rate allows (about 10 scans/s at 38400 baud).
 #include <nav_drivers/lms2xx_protocol.h>
 #include <nav_drivers/nav200_protocol.h>
+#include <nav_drivers/recording.h>
 #include <nav_sim/simulator.h>
 #include <nav_world/world.h>
 
@@ -34,6 +42,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -46,7 +57,8 @@ volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int /*sig*/) { g_stop = 1; }
 
 struct Options {
-  std::string device, link, world;
+  std::string device, link, world, recording;
+  bool loop = false;
   double corrupt = 0.0, truncate = 0.0, bad_checksum = 0.0, noise = 0.0;
   double vanish_at_s = -1.0, vanish_for_s = 1.0, duration_s = 0.0;
   unsigned seed = 1;
@@ -177,22 +189,24 @@ class FaultInjector {
   long noise_ = 0, corrupted_ = 0, bad_checksums_ = 0, truncated_ = 0;
 };
 
+/// What the device reports at time t (s since the start); nullopt: nothing yet.
+using Nav200Source = std::function<std::optional<nav_drivers::nav200::Position>(double)>;
+using LmsSource = std::function<const std::vector<double>*(double)>;
+/// False once the source has nothing more to give (a recording played to its end).
+using Running = std::function<bool(double)>;
+
 /// The NAV200's replies to one request.
-std::vector<nav_drivers::nav200::Telegram> nav200Reply(const nav_drivers::nav200::Telegram& req,
-                                                       const nav_sim::Nav200Pose* pose) {
+std::vector<nav_drivers::nav200::Telegram> nav200Reply(
+    const nav_drivers::nav200::Telegram& req,
+    const std::optional<nav_drivers::nav200::Position>& position) {
   namespace n = nav_drivers::nav200;
   const std::string key{req.mode, req.function};
   if (key == "SA" || key == "DA" || key == "PA") return {{req.mode, req.function, {}}};
   if (key == "DR" && req.data.size() == 10) return {{'D', 'R', {req.data[0], req.data[1]}}};
   if ((key == "PP" && req.data.empty()) || (key == "Pv" && req.data.size() == 4)) {
     n::Position p;
-    if (pose) {
-      p.x_m = pose->sensor.x;
-      p.y_m = pose->sensor.y;
-      p.heading_rad = pose->sensor.yaw;
-      p.reflectors = pose->quality;
-      p.quality =
-          pose->quality >= 3 ? std::min(100, 40 + 10 * pose->quality) : n::kQualityNoPosition;
+    if (position) {
+      p = *position;
     } else {
       p.quality = n::kQualityInvalid;
     }
@@ -202,30 +216,47 @@ std::vector<nav_drivers::nav200::Telegram> nav200Reply(const nav_drivers::nav200
   return {n::errorReply(req.mode, n::Error{req.function, 1, 1, 1})};
 }
 
-int runNav200(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& faults) {
+/// The simulator's positioning-mode pose, the world moving on in real time.
+Nav200Source simNav200(nav_sim::Simulator& sim) {
+  return
+      [&sim, sim_t = 0.0, last = std::optional<nav_drivers::nav200::Position>{}](double t) mutable {
+        namespace n = nav_drivers::nav200;
+        if (t > sim_t) {
+          sim.step(t - sim_t);
+          sim_t = t;
+          for (const auto& pose : sim.takePoses()) {
+            n::Position p;
+            p.x_m = pose.sensor.x;
+            p.y_m = pose.sensor.y;
+            p.heading_rad = pose.sensor.yaw;
+            p.reflectors = pose.quality;
+            p.quality =
+                pose.quality >= 3 ? std::min(100, 40 + 10 * pose.quality) : n::kQualityNoPosition;
+            last = p;
+          }
+          sim.takeScans();
+          sim.takeSonar();
+          sim.takeLaser();
+        }
+        return last;
+      };
+}
+
+int runNav200(const Options& o, const Nav200Source& source, const Running& running, Pty& pty,
+              FaultInjector& faults) {
   namespace n = nav_drivers::nav200;
   n::Parser parser;
-  nav_sim::Nav200Pose last{};
-  bool have_pose = false;
   long requests = 0;
   const double start = now();
-  double sim_t = 0.0;
   VanishSchedule vanish(o);
   while (!g_stop && (o.duration_s <= 0.0 || now() - start < o.duration_s)) {
     const double t = now() - start;
-    if (vanish.update(t, pty) == VanishSchedule::Event::kBack) parser = n::Parser{};
-    // The world moves on in real time.
-    if (t - sim_t > 0.0) {
-      sim.step(t - sim_t);
-      sim_t = t;
-      for (const auto& p : sim.takePoses()) {
-        last = p;
-        have_pose = true;
-      }
-      sim.takeScans();
-      sim.takeSonar();
-      sim.takeLaser();
+    if (!running(t)) {
+      std::printf("sick_emulator: the recording is over\n");
+      break;
     }
+    if (vanish.update(t, pty) == VanishSchedule::Event::kBack) parser = n::Parser{};
+    const auto position = source(t);
     if (!pty.isOpen()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       continue;
@@ -233,7 +264,7 @@ int runNav200(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector
     const auto bytes = pty.read(10);
     for (const auto& req : parser.feed(bytes.data(), bytes.size())) {
       ++requests;
-      for (const auto& reply : nav200Reply(req, have_pose ? &last : nullptr)) {
+      for (const auto& reply : nav200Reply(req, position)) {
         pty.write(faults.apply(n::encode(reply), 1));
       }
     }
@@ -242,19 +273,37 @@ int runNav200(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector
   return 0;
 }
 
-int runLms(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& faults) {
+/// The simulator's latest LMS291 scan, the world moving on in real time.
+LmsSource simLms(nav_sim::Simulator& sim) {
+  return [&sim, sim_t = 0.0, latest = std::vector<double>{}](double t) mutable {
+    if (t > sim_t) {
+      sim.step(t - sim_t);
+      sim_t = t;
+      for (auto& s : sim.takeLaser()) latest.assign(s.ranges.begin(), s.ranges.end());
+      sim.takePoses();
+      sim.takeScans();
+      sim.takeSonar();
+    }
+    return latest.empty() ? nullptr : &latest;
+  };
+}
+
+int runLms(const Options& o, const LmsSource& source, const Running& running, Pty& pty,
+           FaultInjector& faults) {
   namespace l = nav_drivers::lms2xx;
   l::Parser parser;
   bool streaming = false;
   int baud = 9600;
   double next_send_t = 0.0;
   long scans = 0;
-  std::vector<float> latest;
   const double start = now();
-  double sim_t = 0.0;
   VanishSchedule vanish(o);
   while (!g_stop && (o.duration_s <= 0.0 || now() - start < o.duration_s)) {
     const double t = now() - start;
+    if (!running(t)) {
+      std::printf("sick_emulator: the recording is over\n");
+      break;
+    }
     const auto event = vanish.update(t, pty);
     if (event == VanishSchedule::Event::kGone) {
       streaming = false;  // a power-cycled sensor starts over: 9600 baud, no output
@@ -262,14 +311,7 @@ int runLms(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& f
     } else if (event == VanishSchedule::Event::kBack) {
       parser = l::Parser{};
     }
-    if (t - sim_t > 0.0) {
-      sim.step(t - sim_t);
-      sim_t = t;
-      for (auto& s : sim.takeLaser()) latest = std::move(s.ranges);
-      sim.takePoses();
-      sim.takeScans();
-      sim.takeSonar();
-    }
+    const std::vector<double>* latest = source(t);
     if (!pty.isOpen()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       continue;
@@ -292,9 +334,8 @@ int runLms(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& f
       if (mode == l::kMode9600) baud = 9600;
       if (mode == l::kMode500k) baud = 500000;
     }
-    if (streaming && !latest.empty() && t >= next_send_t) {
-      std::vector<double> ranges(latest.begin(), latest.end());
-      const auto telegram = l::encode(l::scanReply(ranges));
+    if (streaming && latest && t >= next_send_t) {
+      const auto telegram = l::encode(l::scanReply(*latest));
       pty.write(faults.apply(telegram, 2));
       ++scans;
       // 10 bits a byte on the line: the next scan when this one has gone out.
@@ -307,7 +348,8 @@ int runLms(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& f
 
 void usage() {
   std::fprintf(stderr,
-               "usage: sick_emulator --device nav200|lms291 --link PATH --world W.yaml\n"
+               "usage: sick_emulator --device nav200|lms291 --link PATH\n"
+               "       (--world W.yaml | --recording FILE [--loop 1])\n"
                "       [--corrupt P] [--truncate P] [--bad-checksum P] [--noise P]\n"
                "       [--vanish-at S] [--vanish-for S] [--seed N] [--duration-s S]\n");
 }
@@ -331,6 +373,10 @@ int main(int argc, char** argv) {
         o.link = v;
       else if (a == "--world")
         o.world = v;
+      else if (a == "--recording")
+        o.recording = v;
+      else if (a == "--loop")
+        o.loop = std::stoi(v) != 0;
       else if (a == "--corrupt")
         o.corrupt = std::stod(v);
       else if (a == "--truncate")
@@ -357,7 +403,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if ((o.device != "nav200" && o.device != "lms291") || o.link.empty() || o.world.empty()) {
+  if ((o.device != "nav200" && o.device != "lms291") || o.link.empty() ||
+      o.world.empty() == o.recording.empty()) {
     usage();
     return 2;
   }
@@ -365,20 +412,61 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   try {
-    using namespace nav_world;
-    const World world = loadWorld(
-        o.world,
-        kRoom | kRobot | kStart | kObstacles | kReflectors | kSensors | kDisturbances | kGoal,
-        kGoal | kDisturbances | kObstacles);
-    nav_sim::SimOptions so = nav_sim::simOptionsFromWorld(world, nav_sim::SimOptions{});
-    so.seed = o.seed;
-    nav_sim::Simulator sim(world, so);
-    sim.command(0.1, 0.2);  // a slow left circle of 0.6 m radius
+    namespace rec = nav_drivers::recording;
+    std::unique_ptr<nav_sim::Simulator> sim;
+    std::vector<rec::Nav200Record> nav200_records;
+    std::vector<rec::ScanRecord> scan_records;
+    std::vector<double> times;
+    if (!o.world.empty()) {
+      using namespace nav_world;
+      const World world = loadWorld(
+          o.world,
+          kRoom | kRobot | kStart | kObstacles | kReflectors | kSensors | kDisturbances | kGoal,
+          kGoal | kDisturbances | kObstacles);
+      nav_sim::SimOptions so = nav_sim::simOptionsFromWorld(world, nav_sim::SimOptions{});
+      so.seed = o.seed;
+      sim = std::make_unique<nav_sim::Simulator>(world, so);
+      sim->command(0.1, 0.2);  // a slow left circle of 0.6 m radius
+    } else if (o.device == "nav200") {
+      nav200_records = rec::loadNav200(o.recording);  // RecordingError names file and line
+      for (const auto& r : nav200_records) times.push_back(r.t_s);
+    } else {
+      scan_records = rec::loadLms(o.recording);
+      for (const auto& r : scan_records) times.push_back(r.t_s);
+    }
+    std::optional<rec::Playback> playback;
+    if (!times.empty()) {
+      playback.emplace(times, o.loop);
+      std::printf("sick_emulator: playing %zu records (%.1f s) of %s%s\n", times.size(),
+                  playback->duration(), o.recording.c_str(), o.loop ? ", looped" : "");
+    }
+    const Running running = [&](double t) { return !playback || playback->running(t); };
     Pty pty(o.link);
     pty.open();
     FaultInjector faults(o);
-    const int rc =
-        o.device == "nav200" ? runNav200(o, sim, pty, faults) : runLms(o, sim, pty, faults);
+    int rc = 0;
+    if (o.device == "nav200") {
+      Nav200Source source = sim ? simNav200(*sim) : [&](double t) {
+        std::optional<nav_drivers::nav200::Position> p;
+        const long i = playback->due(t);
+        if (i < 0) return p;
+        const auto& r = nav200_records[static_cast<size_t>(i)];
+        p.emplace();
+        p->x_m = r.x_m;
+        p->y_m = r.y_m;
+        p->heading_rad = r.heading_rad;
+        p->quality = r.quality;
+        p->reflectors = r.reflectors;
+        return p;
+      };
+      rc = runNav200(o, source, running, pty, faults);
+    } else {
+      LmsSource source = sim ? simLms(*sim) : [&](double t) -> const std::vector<double>* {
+        const long i = playback->due(t);
+        return i < 0 ? nullptr : &scan_records[static_cast<size_t>(i)].ranges_m;
+      };
+      rc = runLms(o, source, running, pty, faults);
+    }
     faults.report();
     return rc;
   } catch (const std::exception& e) {

@@ -133,8 +133,7 @@ void detectionMetrics(const nav_world::World& world, const ScenarioRecord& r, Me
     om.replan_s = nan;
     if (om.detected) {
       for (double t : r.plan_times_s) {
-        if (t >= om.detected_s - 0.05 && t <= om.detected_s + 0.5 &&
-            t > r.plan_times_s.front()) {
+        if (t >= om.detected_s - 0.05 && t <= om.detected_s + 0.5 && t > r.plan_times_s.front()) {
           om.replan_s = t;
           break;
         }
@@ -151,7 +150,8 @@ void detectionMetrics(const nav_world::World& world, const ScenarioRecord& r, Me
     m->radius_error_mean_m += std::abs(om.radius_error_m);
     m->radius_error_max_m = std::max(m->radius_error_max_m, std::abs(om.radius_error_m));
     if (om.sighted) {
-      m->sight_to_detect_max_s = std::max(m->sight_to_detect_max_s, om.detected_s - om.first_sight_s);
+      m->sight_to_detect_max_s =
+          std::max(m->sight_to_detect_max_s, om.detected_s - om.first_sight_s);
       if (std::isfinite(om.replan_s)) {
         const double dt = om.replan_s - om.first_sight_s;
         m->sight_to_replan_mean_s += dt;

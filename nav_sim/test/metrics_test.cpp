@@ -78,8 +78,8 @@ TEST(Metrics, DetectionFromAHandMadeRecord) {
   r.scans.push_back(scan);
   // Published at 1.1 s 1 cm off and 5 mm too big, refined at 1.5 s; one false circle.
   r.detections.push_back({1.1, {Eigen::Vector3d(c.x() + 0.01, c.y(), 0.205)}});
-  r.detections.push_back({1.5, {Eigen::Vector3d(c.x() + 0.002, c.y(), 0.199),
-                                Eigen::Vector3d(4.0, 4.0, 0.2)}});
+  r.detections.push_back(
+      {1.5, {Eigen::Vector3d(c.x() + 0.002, c.y(), 0.199), Eigen::Vector3d(4.0, 4.0, 0.2)}});
   r.plans = {{}, {}};
   r.plan_times_s = {0.1, 1.12};
   const Metrics m = computeMetrics(world, r);

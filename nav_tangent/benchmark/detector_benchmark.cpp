@@ -30,7 +30,8 @@ SensorWorld makeWorld(int n) {
   w.x_max = w.y_max = std::max(5.0, 1.5 * std::sqrt(static_cast<double>(n)) + 3.0);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> pos(0.5, w.x_max - 0.5), rad(0.1, 0.3);
-  for (int attempts = 0; static_cast<int>(w.obstacles.size()) < n && attempts < 100000; ++attempts) {
+  for (int attempts = 0; static_cast<int>(w.obstacles.size()) < n && attempts < 100000;
+       ++attempts) {
     const Circle c{{pos(rng), pos(rng)}, rad(rng)};
     if (std::abs(c.center.y() - 1.0) < c.radius + 0.5) continue;
     bool clear = true;
@@ -82,9 +83,11 @@ void BM_DetectorSonar(benchmark::State& state) {
   for (const auto& s : drive(w, 300)) detector.addScan(s);
   std::vector<nav_tangent::SonarInput> readings;
   for (int k = 0; k < 240; ++k) {
-    const double x = 0.5 + (w.x_max - 1.0) * (k / 12) / 20.0;
+    const int ring = k / 12;  // 12 readings a ring, 20 rings along the lane
+    const double x = 0.5 + (w.x_max - 1.0) * ring / 20.0;
     const double a = -M_PI / 2 + M_PI * (k % 12 + 0.5) / 12 + 1.0;
-    readings.push_back(w.sonar(SensorPose{x + 0.2 * std::cos(a), 1.0 + 0.2 * std::sin(a), a}, 4.0 + 0.01 * k));
+    readings.push_back(
+        w.sonar(SensorPose{x + 0.2 * std::cos(a), 1.0 + 0.2 * std::sin(a), a}, 4.0 + 0.01 * k));
   }
   size_t k = 0;
   for (auto _ : state) {
@@ -103,11 +106,13 @@ void BM_FitCircle(benchmark::State& state) {
   const auto n = static_cast<int>(state.range(0));
   for (int i = 0; i < n; ++i) {
     const double a = -2.5 + 1.5 * i / n;
-    data.push_back({truth.center + (truth.radius + noise(rng)) * Eigen::Vector2d(std::cos(a), std::sin(a)),
-                    0.0, 0.01});
+    data.push_back(
+        {truth.center + (truth.radius + noise(rng)) * Eigen::Vector2d(std::cos(a), std::sin(a)),
+         0.0, 0.01});
   }
   const DetectorOptions o;
-  for (auto _ : state) benchmark::DoNotOptimize(nav_tangent::fitCircle(data, Circle{{1.9, 2.9}, 0.12}, o));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(nav_tangent::fitCircle(data, Circle{{1.9, 2.9}, 0.12}, o));
 }
 BENCHMARK(BM_FitCircle)->Arg(10)->Arg(100)->Arg(400)->Unit(benchmark::kMicrosecond);
 

@@ -34,7 +34,8 @@ void validate(const DetectorOptions& o) {
           "the room must have x_max > x_min and y_max > y_min");
   require(o.wall_margin_m >= 0.0, "wall_margin_m must be >= 0");
   for (const auto& c : o.known_obstacles)
-    require(c.center.allFinite() && c.radius > 0.0, "known obstacles need a finite centre and r > 0");
+    require(c.center.allFinite() && c.radius > 0.0,
+            "known obstacles need a finite centre and r > 0");
   require(o.cluster_gap_m > 0.0, "cluster_gap_m must be > 0");
   require(o.min_cluster_points >= 3, "min_cluster_points must be >= 3 (a circle needs three)");
   require(o.laser_max_range_m > 0.0, "laser_max_range_m must be > 0");
@@ -69,8 +70,8 @@ std::optional<Circle> fitCircle(const std::vector<RangeConstraint>& data, const 
   const auto cost = [&](const Eigen::Vector3d& p) {
     double c = std::pow((p.z() - o.prior_radius_m) / o.prior_radius_sigma_m, 2);
     for (const auto& k : data) {
-      const double e = ((Eigen::Vector2d(p.x(), p.y()) - k.point).norm() - k.range_m - p.z()) /
-                       k.sigma_m;
+      const double e =
+          ((Eigen::Vector2d(p.x(), p.y()) - k.point).norm() - k.range_m - p.z()) / k.sigma_m;
       c += e * e;
     }
     return c;
@@ -343,11 +344,11 @@ bool ObstacleDetector::addSonar(const SonarInput& s) {
   if (s.range_m == -kInf) return true;  // something closer than min range: no geometry
   const Eigen::Vector2d origin(s.sensor.x, s.sensor.y);
   const double half = 0.5 * s.fov_rad;
-  const bool echo = std::isfinite(s.range_m) && s.range_m >= s.min_range_m &&
-                    s.range_m <= s.max_range_m;
+  const bool echo =
+      std::isfinite(s.range_m) && s.range_m >= s.min_range_m && s.range_m <= s.max_range_m;
   const double free_to = echo ? s.range_m : s.max_range_m;
-  bool wall = echo && s.range_m >= wallRangeInCone(origin, s.sensor.yaw, half) -
-                                       options_.wall_margin_m;
+  bool wall =
+      echo && s.range_m >= wallRangeInCone(origin, s.sensor.yaw, half) - options_.wall_margin_m;
   for (const auto& c : options_.known_obstacles) {  // an echo off a known obstacle
     const Eigen::Vector2d d = c.center - origin;
     const double off = std::abs(wrapPi(std::atan2(d.y(), d.x()) - s.sensor.yaw));

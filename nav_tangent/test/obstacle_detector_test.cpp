@@ -29,7 +29,8 @@ TEST(FitCircle, RecoversAnArcExactly) {
   std::vector<RangeConstraint> data;
   for (int i = 0; i < 10; ++i) {
     const double a = -2.5 + 0.12 * i;  // 62 degrees of arc
-    data.push_back({truth.center + truth.radius * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.0, 0.01});
+    data.push_back(
+        {truth.center + truth.radius * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.0, 0.01});
   }
   DetectorOptions o;
   o.prior_radius_sigma_m = 100.0;  // no pull towards the prior radius
@@ -51,7 +52,7 @@ TEST(FitCircle, TriangulatesSonarRanges) {
   const Circle truth{{2.0, 2.0}, 0.2};
   std::vector<RangeConstraint> data;
   for (const Eigen::Vector2d& s : {Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(1.5, 0.8),
-                                  Eigen::Vector2d(2.4, 1.0), Eigen::Vector2d(2.9, 1.3)}) {
+                                   Eigen::Vector2d(2.4, 1.0), Eigen::Vector2d(2.9, 1.3)}) {
     data.push_back({s, (truth.center - s).norm() - truth.radius, 0.03});
   }
   DetectorOptions o;
@@ -176,7 +177,8 @@ TEST(ObstacleDetector, SonarRingAloneFindsAnObstacle) {
     const double x = 1.2 + 0.05 * k, y = 1.8, yaw = 0.0;
     for (int i = 0; i < 12; ++i) {
       const double a = -kPi / 2 + kPi * (i + 0.5) / 12;
-      d.addSonar(w.sonar({x + 0.2 * std::cos(yaw + a), y + 0.2 * std::sin(yaw + a), yaw + a}, 0.1 * k));
+      d.addSonar(
+          w.sonar({x + 0.2 * std::cos(yaw + a), y + 0.2 * std::sin(yaw + a), yaw + a}, 0.1 * k));
     }
   }
   const auto found = d.obstacles();

@@ -11,8 +11,7 @@
 
 #include "nav_tangent/obstacle_detector.h"
 
-namespace nav_tangent {
-namespace synthetic {
+namespace nav_tangent::synthetic {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -50,7 +49,8 @@ struct SensorWorld {
     s.range_min_m = 0.05;
     s.range_max_m = 8.0;
     for (int i = 0; i <= 180; ++i) {
-      const double r = cast({pose.x, pose.y}, pose.yaw + s.angle_min_rad + i * s.angle_increment_rad);
+      const double r =
+          cast({pose.x, pose.y}, pose.yaw + s.angle_min_rad + i * s.angle_increment_rad);
       s.ranges.push_back(static_cast<float>(r <= 8.0 ? r + (sigma > 0 ? noise(rng) : 0.0) : kInf));
     }
     return s;
@@ -77,5 +77,4 @@ struct SensorWorld {
   }
 };
 
-}  // namespace synthetic
-}  // namespace nav_tangent
+}  // namespace nav_tangent::synthetic

@@ -53,7 +53,7 @@ struct ScenarioRecord {
   /// Mounts of the sonar ring on base_link (x, y, yaw), by index; cone full angle.
   std::vector<Eigen::Vector3d> sonar_mounts;
   double sonar_fov_rad = 0.5;
-  double sight_range_m = 6.0;                 ///< sightings count up to this range
+  double sight_range_m = 6.0;  ///< sightings count up to this range
 };
 
 /// How detection did on one obstacle of the world that was not known in advance.

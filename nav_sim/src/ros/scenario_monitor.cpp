@@ -5,17 +5,17 @@
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
-#include <nav_stack_msgs/CircleObstacleArray.h>
 #include <nav_ros_util/ros/params.h>
 #include <nav_ros_util/ros/yaw.h>
+#include <nav_stack_msgs/CircleObstacleArray.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/Range.h>
 
 #include <cmath>
 #include <fstream>
-#include <string>
 #include <mutex>
+#include <string>
 
 #include "nav_sim/metrics.h"
 #include "nav_sim/render.h"

@@ -104,8 +104,8 @@ struct RangeConstraint {
 
 struct Track {
   std::uint32_t id = 0;
-  Circle circle;  ///< the obstacle itself (not inflated)
-  int hits = 0;   ///< sightings so far
+  Circle circle;   ///< the obstacle itself (not inflated)
+  int hits = 0;    ///< sightings so far
   int misses = 0;  ///< in a row
   bool confirmed = false;
   bool from_laser = false;  ///< has at least one laser sighting
@@ -121,11 +121,11 @@ struct Track {
 
 struct DetectorStats {
   long scans = 0, sonar_readings = 0;
-  long wall_hits = 0;        ///< laser hits dropped as walls or known obstacles
-  long clusters = 0;         ///< laser clusters fitted
-  long rejected_fits = 0;    ///< clusters whose fit failed or left the radius bounds
+  long wall_hits = 0;      ///< laser hits dropped as walls or known obstacles
+  long clusters = 0;       ///< laser clusters fitted
+  long rejected_fits = 0;  ///< clusters whose fit failed or left the radius bounds
   long tracks_created = 0, tracks_forgotten = 0;
-  long bad_inputs = 0;       ///< readings refused (non-finite pose, bad geometry)
+  long bad_inputs = 0;  ///< readings refused (non-finite pose, bad geometry)
 };
 
 class ObstacleDetector {
@@ -153,8 +153,8 @@ class ObstacleDetector {
   bool inRoomInterior(const Eigen::Vector2d& p) const;
   bool onKnownObstacle(const Eigen::Vector2d& p) const;
   double wallRangeInCone(const Eigen::Vector2d& from, double axis, double half_fov) const;
-  void addSighting(Track& track, const std::vector<RangeConstraint>& data, double stamp,
-                   bool laser, const Eigen::Vector2d& view);
+  void addSighting(Track& track, const std::vector<RangeConstraint>& data, double stamp, bool laser,
+                   const Eigen::Vector2d& view);
   Track* associateCluster(const std::vector<Eigen::Vector2d>& points);
   void refit(Track& track) const;
   void prune(double stamp);

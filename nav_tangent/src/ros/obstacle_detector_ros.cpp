@@ -41,8 +41,8 @@ DetectorRosOptions ObstacleDetectorRos::loadOptions(const ros::NodeHandle& priva
   d.confirm_hits = p.integer("confirm_hits", d.confirm_hits, 1, 1000);
   d.max_misses = p.integer("max_misses", d.max_misses, 1, 10000);
   d.tentative_timeout_s = p.number("tentative_timeout_s", d.tentative_timeout_s, 0.01, 600.0);
-  d.max_constraints =
-      static_cast<size_t>(p.integer("max_constraints", static_cast<int>(d.max_constraints), 3, 100000));
+  d.max_constraints = static_cast<size_t>(
+      p.integer("max_constraints", static_cast<int>(d.max_constraints), 3, 100000));
   d.min_view_spacing_m = p.number("min_view_spacing_m", d.min_view_spacing_m, 0.0, 10.0);
   d.min_sonar_baseline_m = p.number("min_sonar_baseline_m", d.min_sonar_baseline_m, 0.0, 10.0);
   d.republish_change_m = p.number("republish_change_m", d.republish_change_m, 0.0, 1.0);
@@ -77,7 +77,8 @@ ObstacleDetectorRos::ObstacleDetectorRos(const ros::NodeHandle& nh,
       detector_(options_.detector) {
   obstacles_pub_ = nh_.advertise<nav_stack_msgs::CircleObstacleArray>("obstacles", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("obstacle_markers", 1, true);
-  const auto failed = [this](const std::string& frame, tf2_ros::filter_failure_reasons::FilterFailureReason) {
+  const auto failed = [this](const std::string& frame,
+                             tf2_ros::filter_failure_reasons::FilterFailureReason) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++tf_failures_;
     ROS_WARN_THROTTLE(5.0, "%s_NO_TF: no transform %s -> %s at a reading's stamp; reading dropped",
@@ -146,7 +147,8 @@ void ObstacleDetectorRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!detector_.addScan(in)) {
     ++rejected_inputs_;
-    ROS_WARN_THROTTLE(5.0, "%s_BAD_SCAN: scan in '%s' with a non-finite pose or bad angles; ignored",
+    ROS_WARN_THROTTLE(5.0,
+                      "%s_BAD_SCAN: scan in '%s' with a non-finite pose or bad angles; ignored",
                       kTag, msg->header.frame_id.c_str());
     return;
   }
