@@ -61,6 +61,7 @@ add_library(${PROJECT_NAME}
   src/lcm_packets.cpp
   src/lms2xx_protocol.cpp
   src/nav200_protocol.cpp
+  src/nav350_protocol.cpp
   src/recording.cpp
   src/serial_port.cpp
   src/wheel_controller.cpp
@@ -112,7 +113,7 @@ install(PROGRAMS scripts/bag_to_recording scripts/lcm_logger test/serial_driver_
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name base_bridge encoder_odometry latency_stats lcm_packets lms2xx_protocol
-      nav200_protocol recording wheel_controller)
+      nav200_protocol nav350_protocol recording wheel_controller)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()
@@ -132,6 +133,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/nav200_driver.test DEPENDENCIES ${PROJECT_NAME}_nodelet sick_emulator)
   add_rostest(test/lms291_driver.test DEPENDENCIES ${PROJECT_NAME}_nodelet sick_emulator)
+  add_rostest(test/nav350_driver.test DEPENDENCIES ${PROJECT_NAME}_nodelet sick_emulator)
   # A recorded run through bag_to_recording, the emulators and the drivers.
   add_rostest(test/recording_replay.test DEPENDENCIES ${PROJECT_NAME}_nodelet sick_emulator)
   # Cross-process tests over real LCM UDP, each in a private network namespace.

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Stage "fuzz" of scripts/test.sh: the libFuzzer targets of the serial protocol parsers
-# (nav_drivers/fuzz/), built with clang (-fsanitize=fuzzer,address,undefined) straight from
-# the ROS-free sources, each run for FUZZ_SECONDS (default 60) from a seed corpus of valid
-# telegrams. Any crash, sanitizer report, hang (-timeout) or memory blow-up (-rss_limit_mb)
-# fails the stage; the reproducer is left in build-fuzz/.
+# (NAV200, LMS2xx, NAV350 CoLa-A; nav_drivers/fuzz/), built with clang
+# (-fsanitize=fuzzer,address,undefined) straight from the ROS-free sources, each run for
+# FUZZ_SECONDS (default 60) from a seed corpus of valid telegrams. Any crash, sanitizer
+# report, hang (-timeout) or memory blow-up (-rss_limit_mb) fails the stage; the
+# reproducer is left in build-fuzz/.
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,21 +15,24 @@ cd "${out}"
 
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=all -I "${repo}/nav_drivers/include")
-for name in nav200 lms2xx; do
+for name in nav200 lms2xx nav350; do
   clang++ "${flags[@]}" "${repo}/nav_drivers/fuzz/${name}_parser_fuzzer.cpp" \
     "${repo}/nav_drivers/src/${name}_protocol.cpp" -o "${name}_fuzzer"
 done
 
 # Seeds: whole valid telegrams (published LMS2xx requests and replies; NAV200 requests
 # and a position reply), so the fuzzer starts inside the grammar.
-mkdir -p seeds/nav200 seeds/lms2xx
+mkdir -p seeds/nav200 seeds/lms2xx seeds/nav350
 printf '\x02\x05PP\x07' > seeds/nav200/position_request
 printf '\x02\x11PP\xe8\x03\x00\x00\xfe\xff\xff\xff\x00\x40\x50\x05\xec' > seeds/nav200/position_reply
 printf '\x02\x00\x02\x00\x20\x24\x34\x08' > seeds/lms2xx/continuous
 printf '\x06\x02\x80\x03\x00\xa0\x00\x10\x16\x0a' > seeds/lms2xx/mode_ack
+printf '\x02sAN mNEVAChangeState 0 3\x03' > seeds/nav350/change_state
+printf '\x02sAN mNLMDGetData 0 0 1 0 1 0 2 0 1 1F40 15F90 1 1 7 0 0 5A 3E8 50 C 64 0 0 1 +1500 -200 1 1388 2BF20 0 0\x03' \
+  > seeds/nav350/landmarks
 
 status=0
-for name in nav200 lms2xx; do
+for name in nav200 lms2xx nav350; do
   mkdir -p "corpus/${name}"
   echo "[fuzz] ${name}: ${seconds} s"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
@@ -41,4 +45,4 @@ for name in nav200 lms2xx; do
     exit 1
   fi
 done
-echo "[fuzz] both parsers: no crash, hang or sanitizer report"
+echo "[fuzz] all three parsers: no crash, hang or sanitizer report"

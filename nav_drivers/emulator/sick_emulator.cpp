@@ -19,6 +19,11 @@
 // the port (the link disappears) at that time for --vanish-for seconds, then a new pty
 // appears under the same link, as a USB-serial adapter that is pulled and plugged again.
 //
+// NAV350 (--device nav350, a landmark-mode device speaking CoLa-A): answers
+// mNEVAChangeState, and mNLMDGetData in the landmark state with the reflectors of the
+// simulator's head revolutions (range, bearing, the world's id as global id; wait 1 holds
+// the answer until the next revolution is complete); sFA 4 outside the landmark state,
+// sFA 2 for anything else.
 // NAV200: answers standby 'S','A', download 'D','A' / 'D','R', positioning 'P','A', and
 // position requests 'P','P' / 'P','v' with the simulator's positioning-mode pose (the
 // head's quality, 0xFE when fewer than three reflectors are visible); anything else gets
@@ -27,6 +32,7 @@
 // rate allows (about 10 scans/s at 38400 baud).
 #include <nav_drivers/lms2xx_protocol.h>
 #include <nav_drivers/nav200_protocol.h>
+#include <nav_drivers/nav350_protocol.h>
 #include <nav_drivers/recording.h>
 #include <nav_sim/simulator.h>
 #include <nav_world/world.h>
@@ -346,9 +352,97 @@ int runLms(const Options& o, const LmsSource& source, const Running& running, Pt
   return 0;
 }
 
+/// A NAV350-class device in landmark mode (CoLa-A): the simulator's NAV200 head scans
+/// (one per revolution) as raw reflector range and bearing.
+int runNav350(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& faults) {
+  namespace c = nav_drivers::nav350;
+  c::Parser parser;
+  int state = c::kStateStandby;
+  std::optional<nav_sim::Nav200Scan> latest;
+  bool waiting = false;  // a "wait for the next revolution" request is pending
+  long requests = 0, answers = 0;
+  const double start = now();
+  double sim_t = 0.0;
+  VanishSchedule vanish(o);
+  const auto answer = [&](const nav_sim::Nav200Scan& scan) {
+    c::LandmarkData d;
+    d.wait = 1;
+    for (size_t i = 0; i < scan.range_m.size(); ++i) {
+      c::Reflector f;
+      f.has_polar = true;
+      f.dist_mm = std::lround(scan.range_m[i] * 1000.0);
+      f.phi_mdeg = std::lround(scan.bearing_rad[i] * 180000.0 / M_PI) % 360000;
+      f.has_optional = true;
+      f.local_id = static_cast<long long>(i) + 1;
+      f.global_id = scan.id[i] >= 0 ? scan.id[i] : 0;
+      f.quality = 100;
+      f.timestamp_ms = std::lround(
+          (scan.stamp_s + scan.scan_time_s * scan.bearing_rad[i] / (2.0 * M_PI)) * 1000.0);
+      d.reflectors.push_back(f);
+    }
+    pty.write(faults.apply(c::encode(c::landmarkDataAnswer(d)), 1));
+    ++answers;
+  };
+  while (!g_stop && (o.duration_s <= 0.0 || now() - start < o.duration_s)) {
+    const double t = now() - start;
+    const auto event = vanish.update(t, pty);
+    if (event == VanishSchedule::Event::kGone) {
+      state = c::kStateStandby;  // a power-cycled device starts in standby
+      waiting = false;
+    } else if (event == VanishSchedule::Event::kBack) {
+      parser = c::Parser{};
+    }
+    if (t > sim_t) {
+      sim.step(t - sim_t);
+      sim_t = t;
+      auto scans = sim.takeScans();
+      sim.takePoses();
+      sim.takeSonar();
+      sim.takeLaser();
+      if (!scans.empty()) {
+        latest = std::move(scans.back());
+        if (waiting && pty.isOpen()) {
+          answer(*latest);
+          waiting = false;
+        }
+      }
+    }
+    if (!pty.isOpen()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      continue;
+    }
+    const auto bytes = pty.read(5);
+    for (const auto& req : parser.feed(bytes.data(), bytes.size())) {
+      ++requests;
+      if (req.size() == 3 && req[0] == "sMN" && req[1] == "mNEVAChangeState") {
+        const auto s = c::parseNumber(req[2]);
+        if (!s || *s < 0 || *s > 4) {
+          pty.write(faults.apply(c::encode({"sFA", "5"}), 1));  // invalid data
+          continue;
+        }
+        state = static_cast<int>(*s);
+        pty.write(faults.apply(c::encode(c::changeStateAnswer({0, state})), 1));
+      } else if (req.size() == 4 && req[0] == "sMN" && req[1] == "mNLMDGetData") {
+        if (state != c::kStateLandmark) {
+          pty.write(faults.apply(c::encode({"sFA", "4"}), 1));  // not in landmark mode
+        } else if (req[2] == "1" || !latest) {
+          waiting = true;
+        } else {
+          answer(*latest);
+        }
+      } else {
+        pty.write(faults.apply(c::encode({"sFA", "2"}), 1));  // unknown method
+      }
+    }
+  }
+  std::printf("sick_emulator: nav350 answered %ld requests with %ld landmark telegrams\n", requests,
+              answers);
+  return 0;
+}
+
 void usage() {
   std::fprintf(stderr,
-               "usage: sick_emulator --device nav200|lms291 --link PATH\n"
+               "usage: sick_emulator --device nav200|nav350|lms291 --link PATH\n"
                "       (--world W.yaml | --recording FILE [--loop 1])\n"
                "       [--corrupt P] [--truncate P] [--bad-checksum P] [--noise P]\n"
                "       [--vanish-at S] [--vanish-for S] [--seed N] [--duration-s S]\n");
@@ -403,9 +497,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if ((o.device != "nav200" && o.device != "lms291") || o.link.empty() ||
+  if ((o.device != "nav200" && o.device != "nav350" && o.device != "lms291") || o.link.empty() ||
       o.world.empty() == o.recording.empty()) {
     usage();
+    return 2;
+  }
+  if (o.device == "nav350" && !o.recording.empty()) {
+    std::fprintf(stderr, "sick_emulator: EMULATOR_ARG: recordings are for nav200 and lms291\n");
     return 2;
   }
   std::signal(SIGINT, onSignal);
@@ -445,7 +543,9 @@ int main(int argc, char** argv) {
     pty.open();
     FaultInjector faults(o);
     int rc = 0;
-    if (o.device == "nav200") {
+    if (o.device == "nav350") {
+      rc = runNav350(o, *sim, pty, faults);
+    } else if (o.device == "nav200") {
       Nav200Source source = sim ? simNav200(*sim) : [&](double t) {
         std::optional<nav_drivers::nav200::Position> p;
         const long i = playback->due(t);

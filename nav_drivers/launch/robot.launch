@@ -14,6 +14,8 @@
   <arg name="nav200_port" default="/dev/ttyS0"/>
   <arg name="lms291_port" default="/dev/ttyS1"/>
   <arg name="lms291" default="true" doc="false: no laser scanner"/>
+  <arg name="nav200_protocol" default="nav200"
+       doc="nav200: its positioning-mode pose; nav350_landmark: raw reflectors (the localizer's own triangulation)"/>
 
   <param name="/use_sim_time" value="false"/>
   <param name="robot_description" textfile="$(find nav_sim)/urdf/robot.urdf"/>
@@ -31,6 +33,7 @@
         args="load nav_drivers/Nav200DriverNodelet $(arg manager)" output="screen">
     <rosparam file="$(find nav_drivers)/config/nav200.yaml" command="load"/>
     <param name="port" value="$(arg nav200_port)"/>
+    <param name="protocol" value="$(arg nav200_protocol)"/>
     <param name="world_file" value="$(arg world)"/>
   </node>
   <node if="$(arg lms291)" pkg="nodelet" type="nodelet" name="lms291"
@@ -53,8 +56,9 @@
     <arg name="route_from_world" value="$(arg route_from_world)"/>
   </include>
   <param name="planner/method" value="$(arg method)"/>
-  <!-- The NAV200 driver runs the positioning mode: the localizer uses its poses. -->
-  <param name="localizer/nav200_pose_mode" value="always"/>
+  <!-- A NAV200 in positioning mode: the localizer uses its poses. A landmark-mode device:
+       the localizer fuses the raw reflectors itself. -->
+  <param name="localizer/nav200_pose_mode" value="$(eval 'always' if arg('nav200_protocol') == 'nav200' else 'never')"/>
   <include file="$(find nav_fuzzy)/launch/controller.launch">
     <arg name="manager" value="$(arg manager)"/>
   </include>

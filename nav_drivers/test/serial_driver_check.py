@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""rostest node for nav200_driver.test and lms291_driver.test: the driver nodelet reads a
-sick_emulator on a pseudo-terminal that injects corrupted bytes, truncated telegrams, bad
-checksums and noise bursts, and whose port vanishes for a while in the middle of the run.
-Checks that data flow before and after the port vanished, that what arrives is sane, and
-that the driver counted the faults in its diagnostics. ~device: nav200 or lms291."""
+"""rostest node for nav200_driver.test, nav350_driver.test and lms291_driver.test: the
+driver nodelet reads a sick_emulator on a pseudo-terminal that injects corrupted bytes,
+truncated telegrams, bad checksums and noise bursts, and whose port vanishes for a while
+in the middle of the run. Checks that data flow before and after the port vanished, that
+what arrives is sane, and that the driver counted the faults in its diagnostics.
+~device: nav200, nav350 or lms291."""
 import math
 import unittest
 
@@ -11,6 +12,7 @@ import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseWithCovarianceStamped
+from nav_stack_msgs.msg import ReflectorScan
 from sensor_msgs.msg import LaserScan
 
 
@@ -24,6 +26,8 @@ class SerialDriverCheck(unittest.TestCase):
         self.diag = {}
         if self.device == 'nav200':
             rospy.Subscriber('/nav200/pose', PoseWithCovarianceStamped, self.on_msg)
+        elif self.device == 'nav350':
+            rospy.Subscriber('/nav200/reflectors', ReflectorScan, self.on_msg)
         else:
             rospy.Subscriber('/scan', LaserScan, self.on_msg)
         rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diag)
@@ -46,11 +50,14 @@ class SerialDriverCheck(unittest.TestCase):
               % (self.device, len(rel), len(before), len(after), self.diag))
         self.assertGreater(len(before), 5)
         self.assertGreater(len(after), 5)  # reconnected
-        bad = int(self.diag.get('NAV200_BAD_BCC' if self.device == 'nav200' else 'LMS291_BAD_CRC', 0))
+        bad = int(self.diag.get({'nav200': 'NAV200_BAD_BCC', 'nav350': 'NAV350_DROPPED_TELEGRAMS',
+                                 'lms291': 'LMS291_BAD_CRC'}[self.device], 0))
         skipped = int(self.diag.get('%s_SKIPPED_BYTES' % self.device.upper(), 0))
         self.assertGreater(bad + skipped, 0, self.diag)  # the faults were seen, and survived
         if self.device == 'nav200':
             self.check_poses([m for _, m in rel])
+        elif self.device == 'nav350':
+            self.check_reflectors([m for _, m in rel])
         else:
             self.check_scans([m for _, m in rel])
 
@@ -71,6 +78,27 @@ class SerialDriverCheck(unittest.TestCase):
         print('median speed %.3f m/s, turn rate %.3f rad/s' % (median_speed, median_turn))
         self.assertAlmostEqual(median_speed, 0.15, delta=0.05)
         self.assertAlmostEqual(median_turn, 0.25, delta=0.08)
+
+    def check_reflectors(self, scans):
+        # Fig. 9's room: 5 x 5.5 m, eight reflectors with ids 1 .. 8 on its walls. Every
+        # revolution sees several, within the room's diagonal.
+        stamps = []
+        for s in scans:
+            self.assertEqual(s.header.frame_id, 'nav200_link')
+            self.assertAlmostEqual(s.scan_time, 0.125, places=5)
+            self.assertEqual(len(s.range), len(s.bearing))
+            self.assertEqual(len(s.range), len(s.id))
+            self.assertGreaterEqual(len(s.range), 3)
+            self.assertTrue(all(0.0 < r < 7.5 for r in s.range), s.range)
+            self.assertTrue(all(0.0 <= b < 2 * math.pi for b in s.bearing), s.bearing)
+            self.assertTrue(set(s.id) <= set(range(1, 9)), s.id)
+            # Each once, but for one seen at the start and again at the end of a revolution
+            # (the robot turns while the head does).
+            self.assertLessEqual(len(s.id), len(set(s.id)) + 1, s.id)
+            stamps.append(s.header.stamp.to_sec())
+        # One scan per revolution (8 Hz): the stamps step by about 0.125 s.
+        steps = sorted(b - a for a, b in zip(stamps, stamps[1:]) if b > a)
+        self.assertAlmostEqual(steps[len(steps) // 2], 0.125, delta=0.04)
 
     def check_scans(self, scans):
         for s in scans:
