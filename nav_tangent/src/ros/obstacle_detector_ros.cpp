@@ -72,9 +72,9 @@ ObstacleDetectorRos::ObstacleDetectorRos(const ros::NodeHandle& nh,
                                          const ros::NodeHandle& private_nh)
     : options_(loadOptions(private_nh)),
       nh_(nh),
+      detector_(options_.detector),
       tf_listener_(tf_buffer_),
-      diagnostics_(nh, private_nh),
-      detector_(options_.detector) {
+      diagnostics_(nh, private_nh) {
   obstacles_pub_ = nh_.advertise<nav_stack_msgs::CircleObstacleArray>("obstacles", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("obstacle_markers", 1, true);
   const auto failed = [this](const std::string& frame,

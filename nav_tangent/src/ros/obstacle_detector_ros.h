@@ -48,6 +48,13 @@ class ObstacleDetectorRos {
 
   DetectorRosOptions options_;
   ros::NodeHandle nh_;
+  // Declared before everything that calls back into this object, so destroyed after it.
+  std::mutex mutex_;  ///< guards detector_ and the counters below
+  ObstacleDetector detector_;
+  ros::Time last_reading_;
+  long tf_failures_ = 0;
+  long rejected_inputs_ = 0;
+  long published_ = 0;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   // Readings wait in the filters until tf can place them (never blocking a thread).
@@ -59,13 +66,6 @@ class ObstacleDetectorRos {
   ros::Publisher marker_pub_;
   diagnostic_updater::Updater diagnostics_;
   ros::Timer diagnostics_timer_;
-
-  std::mutex mutex_;
-  ObstacleDetector detector_;
-  ros::Time last_reading_;
-  long tf_failures_ = 0;
-  long rejected_inputs_ = 0;
-  long published_ = 0;
 };
 
 }  // namespace nav_tangent
