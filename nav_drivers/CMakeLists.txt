@@ -139,6 +139,10 @@ if(CATKIN_ENABLE_TESTING)
   # Cross-process tests over real LCM UDP, each in a private network namespace.
   catkin_add_nosetests(test/test_hil.py TIMEOUT 900
     DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator)
+  # Real time on two cores: alone, or the tests beside it (this session's serial-driver
+  # rostests among them) slow the control loop (a Fig. 8 run that never settled within
+  # 2 cm of the goal, once in six CI runs).
+  set_tests_properties(_ctest_${PROJECT_NAME}_nosetests_test.test_hil.py PROPERTIES RUN_SERIAL TRUE)
 endif()
 
 find_package(benchmark QUIET)
