@@ -310,9 +310,7 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
     tracks_.push_back(std::move(t));
     hit.push_back(true);
     ++stats_.tracks_created;
-    Track& created = tracks_.back();
-    created.hits = 0;
-    addSighting(created, data, scan.stamp_s, true, origin);
+    addSighting(tracks_.back(), data, scan.stamp_s, true, origin);
   }
 
   // Misses: the beam towards a track's near surface went on past it.
