@@ -64,11 +64,13 @@ std::vector<Eigen::Vector2d> Path::sample(double max_spacing_m) const {
   return points;
 }
 
-double Path::project(const Eigen::Vector2d& p, double s_from_m) const {
+double Path::project(const Eigen::Vector2d& p, double s_from_m, double s_to_m) const {
+  s_to_m = std::max(s_to_m, s_from_m);
   double best_s = s_from_m;
   double best_d = std::numeric_limits<double>::infinity();
   double s0 = 0.0;
   for (const auto& seg : segments) {
+    if (s0 > s_to_m) break;
     const double len = seg.length();
     if (s0 + len >= s_from_m) {
       double local = 0.0;
@@ -85,7 +87,7 @@ double Path::project(const Eigen::Vector2d& p, double s_from_m) const {
         const double t = swept <= width ? swept : (swept - width < kTwoPi - swept ? width : 0.0);
         local = t * seg.radius;
       }
-      local = std::max(local, s_from_m - s0);
+      local = std::clamp(local, s_from_m - s0, s_to_m - s0);
       const double d = (seg.pointAt(local) - p).norm();
       if (d < best_d) {
         best_d = d;
@@ -99,32 +101,33 @@ double Path::project(const Eigen::Vector2d& p, double s_from_m) const {
 
 double Path::clearance(const std::vector<Circle>& circles, double s_from_m) const {
   double best = std::numeric_limits<double>::infinity();
-  double s0 = 0.0;
-  for (const auto& seg : segments) {
-    const double len = seg.length();
-    if (s0 + len >= s_from_m) {
-      const Segment part = s0 >= s_from_m ? seg : suffix(s_from_m).segments.front();
-      for (const auto& c : circles) {
-        double d = 0.0;
-        if (part.type == Segment::Type::kLine) {
-          d = pointSegmentDistance(c.center, part.start, part.end) - c.radius;
-        } else {
-          // Nearest point of an arc to a point: the radial projection when it falls on
-          // the arc, else an end point.
-          const Eigen::Vector2d v = c.center - part.center;
-          d = std::min((part.start - c.center).norm(), (part.end - c.center).norm());
-          if (v.norm() > 0.0) {
-            const int s = part.sweep_rad >= 0.0 ? 1 : -1;
-            if (sweepBetween(part.start_rad, angleOf(v), s) <= std::abs(part.sweep_rad)) {
-              d = std::min(d, std::abs(v.norm() - part.radius));
-            }
+  if (segments.empty()) return best;
+  // What is left from s_from_m on; at or past the end (the robot at the goal), the end
+  // point alone. (This function once picked its first segment by another boundary test
+  // than suffix(): a segment ending at s_from_m took front() of an empty path, the
+  // Fig. 7 crash.)
+  Path rest = suffix(s_from_m);
+  if (rest.empty()) rest.segments.push_back(Segment::line(end(), end()));
+  for (const auto& part : rest.segments) {
+    for (const auto& c : circles) {
+      double d = 0.0;
+      if (part.type == Segment::Type::kLine) {
+        d = pointSegmentDistance(c.center, part.start, part.end) - c.radius;
+      } else {
+        // Nearest point of an arc to a point: the radial projection when it falls on
+        // the arc, else an end point.
+        const Eigen::Vector2d v = c.center - part.center;
+        d = std::min((part.start - c.center).norm(), (part.end - c.center).norm());
+        if (v.norm() > 0.0) {
+          const int s = part.sweep_rad >= 0.0 ? 1 : -1;
+          if (sweepBetween(part.start_rad, angleOf(v), s) <= std::abs(part.sweep_rad)) {
+            d = std::min(d, std::abs(v.norm() - part.radius));
           }
-          d -= c.radius;
         }
-        best = std::min(best, d);
+        d -= c.radius;
       }
+      best = std::min(best, d);
     }
-    s0 += len;
   }
   return best;
 }

@@ -22,7 +22,11 @@ void Replanner::replan() {
 void Replanner::updateRobot(const Eigen::Vector2d& robot) {
   robot_ = robot;
   if (!hasPlan()) return;
-  progress_m_ = std::max(progress_m_, result_.path.project(robot, progress_m_));
+  // Searched a window ahead only: a route driven in laps passes each place once a lap,
+  // and the nearest point over the whole rest of the plan is then on any lap (a 0.3 m
+  // pose correction in Fig. 7 once moved the progress to the end of the last one).
+  progress_m_ = std::max(progress_m_,
+                         result_.path.project(robot, progress_m_, progress_m_ + kProgressWindowM));
   // Waypoints passed (the plan's waypoint_s_m are relative to the remaining route).
   size_t passed = 0;
   while (passed < result_.waypoint_s_m.size() &&

@@ -2,10 +2,18 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace nav_tangent {
 namespace {
 
 using Eigen::Vector2d;
+
+/// The robot driven from a to b in 1 cm steps, as the poses come (100 Hz).
+void driveAlong(Replanner* rp, const Vector2d& a, const Vector2d& b) {
+  const int n = static_cast<int>(std::ceil((b - a).norm() / 0.01));
+  for (int i = 1; i <= n; ++i) rp->updateRobot(a + (b - a) * i / n);
+}
 
 PlannerOptions defaults() {
   PlannerOptions o;
@@ -58,20 +66,87 @@ TEST(Replanner, HalfTheMarginAbsorbsEstimatesThatSettle) {
 TEST(Replanner, ObstacleBehindTheRobotDoesNotReplan) {
   Replanner rp(defaults());
   ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());
-  rp.updateRobot({3.0, 0.0});
+  driveAlong(&rp, {0.0, 0.0}, {3.0, 0.0});
   EXPECT_FALSE(rp.setObstacles({{{1.0, 0.0}, 0.2}}));
 }
 
 TEST(Replanner, PassedWaypointsAreNotVisitedAgain) {
   Replanner rp(defaults());
   ASSERT_TRUE(rp.setRoute({0, 0}, {{2, 0}, {2, 2}}).ok());
-  rp.updateRobot({2.0, 0.5});
+  driveAlong(&rp, {0.0, 0.0}, {2.0, 0.0});
+  driveAlong(&rp, {2.0, 0.0}, {2.0, 0.5});
   ASSERT_EQ(rp.remainingRoute().size(), 1u);
   EXPECT_TRUE(rp.setObstacles({{{2.0, 1.2}, 0.1}}));
   ASSERT_TRUE(rp.hasPlan());
   EXPECT_NEAR((rp.result().path.end() - Vector2d(2, 2)).norm(), 0.0, 1e-12);
   // It went straight on to the goal, not back to (2, 0).
   EXPECT_LT(rp.result().path.length(), 2.5);
+}
+
+// The Fig. 7 crash (a nodelet manager's SIGSEGV at the 0.3 m pose jump): a route of laps
+// passes each corner once a lap. (1) A position off the plan used to be projected onto
+// whichever lap rounding preferred, often the last, so the progress jumped to the end of
+// the route and every waypoint counted as passed; (2) an obstacle reported then checked
+// the plan's clearance from its very end, where front() of an empty suffix crashed.
+TEST(Replanner, LapsAreCountedOneByOneAndTheEndIsSafe) {
+  PlannerOptions o = defaults();
+  Replanner rp(o);
+  const std::vector<Vector2d> lap{{3.8, 1.2}, {3.8, 4.3}, {1.2, 4.3}, {1.2, 1.2}};
+  std::vector<Vector2d> route;
+  for (int k = 0; k < 7; ++k) route.insert(route.end(), lap.begin(), lap.end());
+  ASSERT_TRUE(rp.setRoute({1.2, 1.2}, route).ok());
+  const double length = rp.result().path.length();
+  ASSERT_NEAR(length, 7 * 2 * (2.6 + 3.1), 1e-9);
+  // Along the first leg, then the estimate corrected by 0.3 m / 10 deg at a corner.
+  driveAlong(&rp, {1.2, 1.2}, {3.8, 1.2});
+  rp.updateRobot({3.5, 1.2});
+  rp.updateRobot({3.8 + 0.3, 1.25});
+  EXPECT_NEAR(rp.progress(), 2.6 + 0.05, 1e-9);
+  EXPECT_EQ(rp.remainingRoute().size(), route.size() - 1);
+  // A whole lap, then on to the corner where the route began.
+  driveAlong(&rp, {3.8, 1.25}, {3.8, 4.3});
+  driveAlong(&rp, {3.8, 4.3}, {1.2, 4.3});
+  driveAlong(&rp, {1.2, 4.3}, {1.2, 1.2});
+  EXPECT_NEAR(rp.progress(), 2 * (2.6 + 3.1), 1e-9);
+  EXPECT_EQ(rp.remainingRoute().size(), route.size() - 4);
+  // At the goal: the progress is the whole length, and an obstacle report is safe.
+  for (int k = 1; k < 7; ++k) {
+    driveAlong(&rp, {1.2, 1.2}, {3.8, 1.2});
+    driveAlong(&rp, {3.8, 1.2}, {3.8, 4.3});
+    driveAlong(&rp, {3.8, 4.3}, {1.2, 4.3});
+    driveAlong(&rp, {1.2, 4.3}, {1.2, 1.2});
+  }
+  EXPECT_NEAR(rp.progress(), length, 1e-6);
+  EXPECT_EQ(rp.remainingRoute().size(), 1u);
+  EXPECT_FALSE(rp.setObstacles({{{2.5, 2.75}, 0.2}}));  // inside the loop, off the path
+  EXPECT_TRUE(rp.setObstacles({{{1.2, 1.5}, 0.1}}));    // on the goal's doorstep
+}
+
+TEST(Path, ClearanceFromAnyArcLengthUpToAndPastTheEnd) {
+  Path p;
+  p.segments = {Segment::line({0, 0}, {1, 0}), Segment::arc({1, 1}, 1.0, -kPi / 2, kPi / 2),
+                Segment::line({2, 1}, {2, 2})};
+  const double length = p.length();
+  const std::vector<Circle> c{{{3.0, 2.0}, 0.5}};
+  // Every segment boundary, exactly and a rounding step either side, and the end.
+  for (double s : {0.0, 1.0, std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 1.0 + kPi / 2,
+                   length - 1e-12, length, std::nextafter(length, 10.0), length + 1.0}) {
+    SCOPED_TRACE(s);
+    EXPECT_NEAR(p.clearance(c, s), 0.5, 1e-9);  // (2, 2) is 1 m from the centre
+  }
+  EXPECT_NEAR(p.clearance({{{0.5, -0.5}, 0.2}}, 0.0), 0.3, 1e-9);
+  EXPECT_NEAR(p.clearance({{{0.5, -0.5}, 0.2}}, length), std::hypot(1.5, 2.5) - 0.2, 1e-12);
+  EXPECT_TRUE(std::isinf(Path{}.clearance(c, 0.0)));
+}
+
+TEST(Path, ProjectionStaysInItsWindow) {
+  Path p;
+  p.segments = {Segment::line({0, 0}, {4, 0}), Segment::line({4, 0}, {0, 0}),
+                Segment::line({0, 0}, {4, 0})};
+  EXPECT_NEAR(p.project({1.0, 0.1}, 0.0, 2.0), 1.0, 1e-12);
+  EXPECT_NEAR(p.project({1.0, 0.1}, 2.0, 8.0), 7.0, 1e-12);  // the way back
+  EXPECT_NEAR(p.project({3.0, 0.1}, 0.0, 2.0), 2.0, 1e-12);  // clamped to the window
+  EXPECT_NEAR(p.project({3.0, 0.1}, 9.0), 11.0, 1e-12);      // the third pass
 }
 
 TEST(Replanner, UnreachableThenFreedAgain) {

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 #include "nav_tangent/geometry.h"
@@ -41,8 +42,11 @@ struct Path {
   /// Points along the path, the first at its start and the last at its end, with
   /// consecutive points at most max_spacing_m apart (along arcs too).
   std::vector<Eigen::Vector2d> sample(double max_spacing_m) const;
-  /// Arc length of the point of the path nearest to p, searched from s_from_m onwards.
-  double project(const Eigen::Vector2d& p, double s_from_m = 0.0) const;
+  /// Arc length of the point of the path nearest to p, searched in [s_from_m, s_to_m]
+  /// (a path that passes the same place twice, a route driven in laps, needs the upper
+  /// bound: else rounding picks any lap). Ties go to the smaller arc length.
+  double project(const Eigen::Vector2d& p, double s_from_m = 0.0,
+                 double s_to_m = std::numeric_limits<double>::infinity()) const;
   /// Smallest clearance of the path, from arc length s_from_m on, to the circles
   /// (distance to the boundary; negative inside). +inf for no circles.
   double clearance(const std::vector<Circle>& circles, double s_from_m = 0.0) const;

@@ -13,6 +13,11 @@ namespace nav_tangent {
 
 class Replanner {
  public:
+  /// How far ahead of the progress so far the robot's position is looked for on the
+  /// plan, m. Poses come at the odometry rate (100 Hz, under 1 cm apart at full speed);
+  /// a metre also takes a localization correction of several decimetres.
+  static constexpr double kProgressWindowM = 1.0;
+
   explicit Replanner(const PlannerOptions& options) : planner_(options) {}
 
   /// A new goal (route; the last point is the goal) from the robot's position.
