@@ -21,6 +21,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 add_library(${PROJECT_NAME}
   src/metrics.cpp
   src/render.cpp
+  src/scenario_judge.cpp
   src/simulator.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
@@ -58,7 +59,7 @@ if(CATKIN_ENABLE_TESTING)
   # Harness: a real master (rostest, own port) and a real nodelet manager.
   add_rostest_gtest(${PROJECT_NAME}_manager_test test/manager.test test/manager_test.cpp)
   target_link_libraries(${PROJECT_NAME}_manager_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
-  foreach(name simulator metrics)
+  foreach(name simulator metrics scenario_judge)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
     target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE
@@ -68,6 +69,9 @@ if(CATKIN_ENABLE_TESTING)
   # The paper's scenarios end to end through run_scenario (real master, all nodelets).
   catkin_add_nosetests(test/test_scenarios.py
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 900)
+  # run_scenario's exit codes: a killed manager named within 5 s, a run out of time.
+  catkin_add_nosetests(test/test_run_scenario.py
+    DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 600)
   # rviz on a running simulation under Xvfb, a screenshot kept as an artifact.
   catkin_add_nosetests(test/test_rviz.py DEPENDENCIES ${PROJECT_NAME}_nodelet TIMEOUT 300)
   # Alone: the lock-stepped runs and the recorder want both cores.

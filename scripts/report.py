@@ -19,6 +19,7 @@ def fmt(v, unit='', scale=1.0, digits=3):
     return ('%.' + str(digits) + 'f%s') % (v * scale, unit)
 
 
+notes = []
 print()
 print('%-44s %-8s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
     'scenario', 'reached', 'time s', 'x ideal', 'final mm', 'loc rms mm', 'loc max mm', 'clear cm',
@@ -26,15 +27,21 @@ print('%-44s %-8s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
 for key, name, _ in rows:
     path = os.path.join(out, key, 'metrics.json')
     if not os.path.exists(path):
-        print('%-44s (no metrics: the run failed)' % name)
+        status = os.path.join(out, key, 'status.json')
+        why = json.load(open(status))['reason'] if os.path.exists(status) else 'the run failed'
+        print('%-44s (no metrics: %s)' % (name, why))
         continue
     m = json.load(open(path))
+    if not m['reached']:
+        notes.append('%s: not reached: %s' % (name, m.get('end_reason', '?')))
     rec = ', '.join('%.2f' % r for r in m.get('recovery_s', [])) or '-'
     print('%-44s %-8s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
         name, 'yes' if m['reached'] else 'NO', fmt(m['time_to_goal_s'], digits=2), fmt(m['time_ratio'], digits=2),
         fmt(m['final_position_error_m'], scale=1000, digits=1), fmt(m['loc_rms_m'], scale=1000, digits=2),
         fmt(m['loc_max_m'], scale=1000, digits=2),
         fmt(m['min_clearance_m'], scale=100, digits=1), rec, fmt(m['real_time_factor'], digits=1)))
+for note in notes:
+    print('  ' + note)
 print()
 print('Obstacle detection (nav_tangent, from /scan and /sonar; obstacles unknown until sensed):')
 print('%-44s %-9s %-7s %-15s %-15s %-16s %-12s' % (

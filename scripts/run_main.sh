@@ -17,14 +17,26 @@ set +u
 source "${repo}/build/devel/setup.bash"
 set -u
 mkdir -p "${out}"
-status=0
-for scenario in fig8 fig9 fig7 large_room; do
-  echo "[main] ${scenario}: rosrun nav_sim run_scenario --world nav_world/worlds/${scenario}.yaml --out ${out}/${scenario}"
-  if ! rosrun nav_sim run_scenario --world "${repo}/nav_world/worlds/${scenario}.yaml" --out "${out}/${scenario}" \
-       > "${out}/${scenario}.json"; then
-    echo "[main] ${scenario} failed: see ${out}/${scenario}/roslaunch.log" >&2
-    status=1
+scenarios=(fig8 fig9 fig7 large_room)
+failed=()
+for i in "${!scenarios[@]}"; do
+  scenario="${scenarios[$i]}"
+  left=$((${#scenarios[@]} - i - 1))
+  echo "[main] scenario $((i + 1)) of ${#scenarios[@]} (${left} left after it): ${scenario}:" \
+    "rosrun nav_sim run_scenario --world nav_world/worlds/${scenario}.yaml --out ${out}/${scenario}"
+  # stdout: metrics.json; stderr (progress, and why a run failed) to the terminal.
+  if ! rosrun nav_sim run_scenario --world "${repo}/nav_world/worlds/${scenario}.yaml" \
+       --out "${out}/${scenario}" > "${out}/${scenario}.json"; then
+    reason="$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["reason"])' \
+      "${out}/${scenario}/status.json" 2>/dev/null || echo "no status written")"
+    echo "[main] ${scenario} FAILED: ${reason} (log: ${out}/${scenario}/roslaunch.log)" >&2
+    failed+=("${scenario}: ${reason}")
   fi
 done
 /usr/bin/python3 "${repo}/scripts/report.py" "${out}"
-exit "${status}"
+if ((${#failed[@]} > 0)); then
+  echo "[main] ${#failed[@]} of ${#scenarios[@]} scenarios failed:" >&2
+  printf '  %s\n' "${failed[@]}" >&2
+  exit 1
+fi
+echo "[main] all ${#scenarios[@]} scenarios reached their goal; images and metrics in ${out}/<scenario>/"

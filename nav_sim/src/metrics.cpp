@@ -212,6 +212,7 @@ std::vector<std::pair<double, double>> localizationErrors(const ScenarioRecord& 
 Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
   Metrics m;
   m.reached = r.reached;
+  m.end_reason = r.end_reason;
   // From the first plan (the robot starts moving) to the stop at the goal.
   const double t0 = r.plan_times_s.empty() ? 0.0 : r.plan_times_s.front();
   m.time_to_goal_s = r.reached ? r.reached_t_s - t0 : std::numeric_limits<double>::quiet_NaN();
@@ -267,10 +268,28 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
   return m;
 }
 
+namespace {
+std::string jsonEscaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+}  // namespace
+
 std::string toJson(const Metrics& m) {
   std::ostringstream s;
   s << "{\n";
   s << "  \"reached\": " << (m.reached ? "true" : "false") << ",\n";
+  s << "  \"end_reason\": \"" << jsonEscaped(m.end_reason) << "\",\n";
   s << "  \"time_to_goal_s\": " << number(m.time_to_goal_s) << ",\n";
   s << "  \"path_length_m\": " << number(m.path_length_m) << ",\n";
   s << "  \"planned_length_m\": " << number(m.planned_length_m) << ",\n";

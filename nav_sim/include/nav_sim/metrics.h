@@ -45,6 +45,7 @@ struct ScenarioRecord {
   double sim_s = 0.0;             ///< simulated time of the run
   bool reached = false;
   double reached_t_s = 0.0;
+  std::string end_reason;  ///< nav_sim::Verdict::reason: "reached", "time limit: ...", ...
   // Obstacle detection (runs with the detector; empty with the oracle)
   std::vector<DetectionSnapshot> detections;  ///< every /obstacles message, in order
   std::vector<ScanSample> scans;              ///< every /scan message, in order
@@ -71,6 +72,7 @@ struct ObstacleMetrics {
 
 struct Metrics {
   bool reached = false;
+  std::string end_reason;         ///< why the run ended (ScenarioRecord::end_reason)
   double time_to_goal_s = 0.0;    ///< from the first plan to the stop at the goal
   double path_length_m = 0.0;     ///< driven (true trajectory)
   double planned_length_m = 0.0;  ///< the first plan

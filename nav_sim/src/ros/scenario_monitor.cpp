@@ -1,7 +1,9 @@
 // scenario_monitor: records a simulated run (/ground_truth, /pose, /plan; /obstacles and
-// /scan when the world has obstacles not known in advance) until the robot
-// has stopped at the goal or the time limit passes, then writes metrics.json and the PNG
-// images into out_dir and shuts down (run_scenario launches it as the required node).
+// /scan when the world has obstacles not known in advance) until nav_sim::ScenarioJudge
+// says it is over (reached, no plan, stopped short, time limit), then writes metrics.json
+// (with end_reason) and the PNG images into out_dir and shuts down (run_scenario launches
+// it as the required node). While it runs, out_dir/progress.json says how far it got
+// (rewritten every progress_period_wall_s of wall time; run_scenario prints it).
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -13,12 +15,15 @@
 #include <sensor_msgs/Range.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <string>
 
 #include "nav_sim/metrics.h"
 #include "nav_sim/render.h"
+#include "nav_sim/scenario_judge.h"
 #include "nav_sim/simulator.h"
 
 namespace {
@@ -29,9 +34,13 @@ class Monitor {
     nav_ros_util::ParamLoader p(pnh, "SCENARIO_PARAM");
     world_file_ = p.text("world_file", "");
     out_dir_ = p.text("out_dir", "");
-    timeout_s_ = p.number("timeout_s", 120.0, 1.0, 1e6);
-    goal_tolerance_m_ = p.number("goal_tolerance_m", 0.02, 0.001, 1.0);
-    waypoint_radius_m_ = p.number("waypoint_radius_m", 0.3, 0.01, 10.0);
+    nav_sim::JudgeOptions judge;
+    judge.timeout_s = p.number("timeout_s", judge.timeout_s, 1.0, 1e6);
+    judge.goal_tolerance_m = p.number("goal_tolerance_m", judge.goal_tolerance_m, 0.001, 1.0);
+    judge.waypoint_radius_m = p.number("waypoint_radius_m", judge.waypoint_radius_m, 0.01, 10.0);
+    judge.no_plan_timeout_s = p.number("no_plan_timeout_s", judge.no_plan_timeout_s, 0.1, 1e6);
+    judge.stall_timeout_s = p.number("stall_timeout_s", judge.stall_timeout_s, 0.1, 1e6);
+    const double progress_period_wall_s = p.number("progress_period_wall_s", 1.0, 0.05, 60.0);
     // Detection metrics: an obstacle counts as sighted once laser beams within this
     // range end on it (nav_tangent's detector ignores hits beyond its laser_max_range_m).
     record_.sight_range_m = p.number("sight_range_m", 6.0, 0.1, 100.0);
@@ -44,7 +53,10 @@ class Monitor {
         world_file_,
         kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
         kDisturbances | kSensors);
+    judge_ = std::make_unique<nav_sim::ScenarioJudge>(world_.route, judge);
     nav_sim::writeOccupancyImage(world_, out_dir_ + "/occupancy.png");
+    progress_timer_ = nh.createWallTimer(ros::WallDuration(progress_period_wall_s),
+                                         [this](const ros::WallTimerEvent&) { writeProgress(); });
     subs_.push_back(nh.subscribe("ground_truth", 1000, &Monitor::onTruth, this));
     subs_.push_back(nh.subscribe("pose", 1000, &Monitor::onPose, this));
     subs_.push_back(nh.subscribe("plan", 10, &Monitor::onPlan, this));
@@ -75,24 +87,31 @@ class Monitor {
     }
     const auto& p = msg.pose.pose;
     record_.truth.push_back({t, p.position.x, p.position.y, nav_ros_util::yawOf(p.orientation)});
-    // The route's waypoints are passed in order (within waypoint_radius_m); the goal only
-    // counts after all of them (a route may end where it began).
-    while (next_waypoint_ + 1 < world_.route.size() &&
-           std::hypot(p.position.x - world_.route[next_waypoint_].x(),
-                      p.position.y - world_.route[next_waypoint_].y()) <= waypoint_radius_m_) {
-      ++next_waypoint_;
+    const auto verdict =
+        judge_->onTruth(t, Eigen::Vector2d(p.position.x, p.position.y), msg.twist.twist.linear.x);
+    if (verdict) finish(*verdict);
+  }
+
+  /// out_dir/progress.json, replaced whole (written aside, then renamed).
+  void writeProgress() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_ || record_.truth.empty()) return;
+    const auto& truth = record_.truth.back();
+    double error = std::nan("");
+    if (!record_.estimate.empty()) {
+      const auto& e = record_.estimate.back();
+      error = std::hypot(e.x - truth.x, e.y - truth.y);
     }
-    const double to_goal =
-        std::hypot(p.position.x - world_.goal().x(), p.position.y - world_.goal().y());
-    // Reached: stopped (for 0.2 s) within the tolerance of the goal.
-    if (next_waypoint_ + 1 == world_.route.size() && to_goal <= goal_tolerance_m_ &&
-        std::abs(msg.twist.twist.linear.x) < 1e-3) {
-      if (stopped_since_ < 0) stopped_since_ = t;
-      if (t - stopped_since_ >= 0.2) finish(true, stopped_since_);
-    } else {
-      stopped_since_ = -1;
-    }
-    if (t >= timeout_s_) finish(false, t);
+    const double wall = (ros::WallTime::now() - wall_start_).toSec();
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "{\"t_s\": %.2f, \"to_go_m\": %.3f, \"error_m\": %.6f, "
+                  "\"real_time_factor\": %.2f, \"waypoints_passed\": %zu}\n",
+                  truth.t_s, judge_->distanceToGo(), std::isfinite(error) ? error : -1.0,
+                  wall > 0.0 ? (truth.t_s - sim_start_) / wall : 0.0, judge_->waypointsPassed());
+    const std::string path = out_dir_ + "/progress.json";
+    std::ofstream(path + ".tmp") << text;
+    std::rename((path + ".tmp").c_str(), path.c_str());
   }
 
   void onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
@@ -113,6 +132,7 @@ class Monitor {
       if (pts.size() > 1) length += (pts.back() - pts[pts.size() - 2]).norm();
     }
     if (record_.plans.empty()) record_.planned_length_m = length;
+    judge_->onPlan(msg.header.stamp.toSec(), pts);
     record_.plans.push_back(pts);
     record_.plan_times_s.push_back(msg.header.stamp.toSec());
   }
@@ -147,10 +167,11 @@ class Monitor {
     record_.sonar.push_back({msg.header.stamp.toSec(), index, msg.range});
   }
 
-  void finish(bool reached, double t) {
+  void finish(const nav_sim::Verdict& verdict) {
     done_ = true;
-    record_.reached = reached;
-    record_.reached_t_s = t;
+    record_.reached = verdict.reached;
+    record_.reached_t_s = verdict.t_s;
+    record_.end_reason = verdict.reason;
     record_.wall_s = (ros::WallTime::now() - wall_start_).toSec();
     record_.sim_s = record_.truth.back().t_s - sim_start_;
     const nav_sim::Metrics m = nav_sim::computeMetrics(world_, record_);
@@ -158,22 +179,22 @@ class Monitor {
     nav_sim::writePathImage(world_, record_, out_dir_ + "/path.png");
     nav_sim::writeErrorPlot(world_, record_, out_dir_ + "/localization_error.png");
     ROS_INFO(
-        "SCENARIO: %s at %.2f s, final error %.4f m, loc rms %.4f m, real-time factor %.1f; wrote "
-        "%s",
-        reached ? "reached" : "NOT reached", t, m.final_position_error_m, m.loc_rms_m,
-        m.real_time_factor, out_dir_.c_str());
+        "SCENARIO: %s at %.2f s (%s), final error %.4f m, loc rms %.4f m, real-time factor %.1f; "
+        "wrote %s",
+        verdict.reached ? "reached" : "NOT reached", verdict.t_s, verdict.reason.c_str(),
+        m.final_position_error_m, m.loc_rms_m, m.real_time_factor, out_dir_.c_str());
     ros::shutdown();
   }
 
   std::string world_file_, out_dir_;
-  double timeout_s_ = 120.0, goal_tolerance_m_ = 0.02, waypoint_radius_m_ = 0.3;
-  size_t next_waypoint_ = 0;  ///< guarded by mutex_
   nav_world::World world_;
+  ros::WallTimer progress_timer_;
   std::vector<ros::Subscriber> subs_;
   std::mutex mutex_;  // guards everything below
   nav_sim::ScenarioRecord record_;
+  std::unique_ptr<nav_sim::ScenarioJudge> judge_;
   bool done_ = false;
-  double stopped_since_ = -1.0, sim_start_ = 0.0;
+  double sim_start_ = 0.0;
   ros::WallTime wall_start_;
 };
 
