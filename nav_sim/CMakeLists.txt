@@ -23,6 +23,7 @@ add_library(${PROJECT_NAME}
   src/render.cpp
   src/scenario_judge.cpp
   src/simulator.cpp
+  src/soak.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
 target_link_libraries(${PROJECT_NAME} ${nav_world_LIBRARIES} ${OpenCV_LIBS})
@@ -35,9 +36,11 @@ add_library(${PROJECT_NAME}_nodelet
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
-add_executable(scenario_monitor src/ros/scenario_monitor.cpp)
-target_link_libraries(scenario_monitor ${PROJECT_NAME} ${catkin_LIBRARIES})
-add_dependencies(scenario_monitor ${catkin_EXPORTED_TARGETS})
+foreach(monitor scenario_monitor soak_monitor)
+  add_executable(${monitor} src/ros/${monitor}.cpp)
+  target_link_libraries(${monitor} ${PROJECT_NAME} ${catkin_LIBRARIES})
+  add_dependencies(${monitor} ${catkin_EXPORTED_TARGETS})
+endforeach()
 
 # The localization evaluation (ROS-free): simulator + nav_kalman's core, many seeds.
 find_package(nav_kalman REQUIRED)
@@ -46,7 +49,7 @@ target_include_directories(evaluate_localization SYSTEM PRIVATE ${nav_kalman_INC
 target_link_libraries(evaluate_localization ${PROJECT_NAME} ${nav_kalman_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/run_scenario DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_nodelet scenario_monitor
+install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_nodelet scenario_monitor soak_monitor
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -59,7 +62,7 @@ if(CATKIN_ENABLE_TESTING)
   # Harness: a real master (rostest, own port) and a real nodelet manager.
   add_rostest_gtest(${PROJECT_NAME}_manager_test test/manager.test test/manager_test.cpp)
   target_link_libraries(${PROJECT_NAME}_manager_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
-  foreach(name simulator metrics scenario_judge)
+  foreach(name simulator metrics scenario_judge soak)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
     target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE

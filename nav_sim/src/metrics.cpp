@@ -268,9 +268,8 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
   return m;
 }
 
-namespace {
-std::string jsonEscaped(const std::string& text) {
-  std::string out;
+std::string jsonQuoted(const std::string& text) {
+  std::string out = "\"";
   for (const char c : text) {
     if (c == '"' || c == '\\') {
       out += '\\';
@@ -281,15 +280,14 @@ std::string jsonEscaped(const std::string& text) {
       out += c;
     }
   }
-  return out;
+  return out + "\"";
 }
-}  // namespace
 
 std::string toJson(const Metrics& m) {
   std::ostringstream s;
   s << "{\n";
   s << "  \"reached\": " << (m.reached ? "true" : "false") << ",\n";
-  s << "  \"end_reason\": \"" << jsonEscaped(m.end_reason) << "\",\n";
+  s << "  \"end_reason\": " << jsonQuoted(m.end_reason) << ",\n";
   s << "  \"time_to_goal_s\": " << number(m.time_to_goal_s) << ",\n";
   s << "  \"path_length_m\": " << number(m.path_length_m) << ",\n";
   s << "  \"planned_length_m\": " << number(m.planned_length_m) << ",\n";

@@ -103,6 +103,8 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& reco
 
 /// metrics.json text (keys as in SPEC.md, plus a few more).
 std::string toJson(const Metrics& m);
+/// text as a JSON string literal, quotes included.
+std::string jsonQuoted(const std::string& text);
 
 /// Position error (m) of each estimate against the truth interpolated at its stamp.
 std::vector<std::pair<double, double>> localizationErrors(const ScenarioRecord& record);
