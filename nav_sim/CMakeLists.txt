@@ -71,7 +71,7 @@ if(CATKIN_ENABLE_TESTING)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/artifacts/${PROJECT_NAME})
   # The paper's scenarios end to end through run_scenario (real master, all nodelets).
   catkin_add_nosetests(test/test_scenarios.py
-    DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 900)
+    DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 1500)
   # run_scenario's exit codes: a killed manager named within 5 s, a run out of time.
   catkin_add_nosetests(test/test_run_scenario.py
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 600)

@@ -23,6 +23,9 @@ case "${mode}" in
     build_dir="${BUILD_DIR:-${repo}/build-asan}"
     preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
     ctest_args=("$@")
+    # The Fig. 7 disturbance runs (nav_sim/test/test_scenarios.py): 2 seeds here, 5 in
+    # the plain build (one takes about 1.5 min under ASan).
+    export NAV_FIG7_SEEDS="${NAV_FIG7_SEEDS:-2}"
     ;;
   thread)
     sanitize="thread"

@@ -61,6 +61,24 @@ class ScenarioTest(unittest.TestCase):
         self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)
         self.check_replay(out)
 
+    def test_fig7_disturbances_several_seeds(self):
+        # The long run with the Fig. 7 disturbances (a 0.5 s NAV200 offset at 100 s, a
+        # 0.3 m / 10 deg pose jump at 200 s) on NAV_FIG7_SEEDS seeds (default 5;
+        # scripts/sanitize.sh runs 2 under AddressSanitizer): the run that once crashed
+        # the nodelet manager at the jump (nav_tangent's replanner_test has the cause).
+        seeds = int(os.environ.get('NAV_FIG7_SEEDS', '5'))
+        for seed in range(1, seeds + 1):
+            with self.subTest(seed=seed):
+                out = tempfile.mkdtemp(prefix='fig7_s%d_' % seed)
+                m = run_scenario('fig7.yaml', out, '--seed', str(seed))
+                self.assertTrue(m['reached'], m)
+                self.assertLessEqual(m['final_position_error_m'], 0.02, m)
+                self.assertEqual(len(m['recovery_s']), 2, m)
+                # Back under 2 cm within 0.5 s after each disturbance (SPEC; the offset
+                # is bridged by odometry: 0 s). Measured on 10 seeds: 0.38 or 0.50 s.
+                for r in m['recovery_s']:
+                    self.assertLessEqual(r, 0.5 + 1e-6, m)
+
     def test_room_of_24_obstacles_found_on_the_way(self):
         out = tempfile.mkdtemp(prefix='room_')
         m = run_scenario('large_room.yaml', out)
