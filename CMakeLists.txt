@@ -85,8 +85,11 @@ if(NAV_WERROR)
   add_compile_options(-Werror)
 endif()
 if(NAV_SANITIZE)
+  # -g1 (after the build type's -g, so it wins): line tables, all that a sanitizer's
+  # stack trace needs, for about a quarter less compile time than -g (measured on three
+  # of our heaviest files: 14.8 -> 11.6 s, 11.7 -> 7.9 s, 9.8 -> 7.0 s).
   add_compile_options(-fsanitize=${NAV_SANITIZE} -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
+                      -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=${NAV_SANITIZE})
 endif()
 

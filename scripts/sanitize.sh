@@ -3,7 +3,8 @@
 # folder of its own and runs the test suite there through scripts/ctest.sh.
 #
 #   scripts/sanitize.sh            AddressSanitizer + UndefinedBehaviorSanitizer, every test
-#   scripts/sanitize.sh thread     ThreadSanitizer, the gtests (see tsan.supp for why not more)
+#   scripts/sanitize.sh thread     ThreadSanitizer, the gtests and the whole stack on Fig. 9
+#                                  with 4 worker threads (NAV_TSAN_SKIP_STACK=1: gtests only)
 #   scripts/sanitize.sh address -R planner   extra arguments go to ctest
 #
 # Reports are written to files (log_path) rather than stderr, because some processes'
@@ -31,11 +32,9 @@ case "${mode}" in
     sanitize="thread"
     build_dir="${BUILD_DIR:-${repo}/build-tsan}"
     preload="$(gcc -print-file-name=libtsan.so)"
-    # The gtests: the stack's own code without a ROS master. The rostests, scenario runs
-    # and the hardware-in-the-loop test are not run under TSan: Debian's ROS libraries
-    # are not built with it and drown the run in reports from inside them (the reasons,
-    # measured, are in scripts/sanitizers/tsan.supp). The nodelets' threads are covered by
-    # the ASan + UBSan stage.
+    # The gtests: the stack's own code without a ROS master; then (below) the whole stack
+    # on Fig. 9. The rostests and the hardware-in-the-loop test are not run under TSan:
+    # Debian's ROS libraries are not built with it (scripts/sanitizers/tsan.supp).
     ctest_args=(-R "${NAV_TSAN_TESTS:-_gtest_}" "$@")
     ;;
   *)
@@ -85,6 +84,24 @@ echo "[sanitize] ${mode}: canary reported, as it must"
 
 status=0
 "${repo}/scripts/ctest.sh" "${ctest_args[@]}" || status=$?
+
+if [[ "${mode}" == thread && -z "${NAV_TSAN_SKIP_STACK:-}" ]]; then
+  # The whole stack under TSan: the Fig. 9 scenario (obstacles found on the way, every
+  # nodelet busy) with the manager on 4 worker threads, so that the nodelets' callbacks,
+  # timers and the simulator's thread really run side by side. Debian's ROS libraries are
+  # not instrumented: ignore_noninstrumented_modules keeps TSan out of their own
+  # interceptor calls (tsan.supp says why each remaining suppression is ROS's).
+  echo "[sanitize] thread: the whole stack, Fig. 9, 4 worker threads"
+  export PATH="/usr/bin:/bin:${PATH}"
+  set +u
+  # shellcheck disable=SC1091
+  source "${build_dir}/devel/setup.bash"
+  set -u
+  TSAN_OPTIONS="${TSAN_OPTIONS}:ignore_noninstrumented_modules=1" \
+    rosrun nav_sim run_scenario --world "${repo}/nav_world/worlds/fig9.yaml" \
+    --out "${build_dir}/tsan_fig9" --arg num_worker_threads:=4 --progress-period 10 \
+    > "${build_dir}/tsan_fig9.json" || status=$?
+fi
 
 found=("${reports}"/*)
 if ((${#found[@]} > 0)); then

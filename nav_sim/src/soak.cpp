@@ -232,6 +232,7 @@ bool writeSoakPlot(const std::vector<ProcessSample>& samples,
   cv::line(image, px2(0, limits.loc_error_max_m), px2(s_max, limits.loc_error_max_m),
            cv::Scalar(0, 160, 0), 1);
   std::vector<cv::Point> pts;
+  pts.reserve(errors.size());
   for (const auto& [t, e] : errors) pts.push_back(px2(t, e));
   if (pts.size() > 1) cv::polylines(image, pts, false, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
   std::snprintf(label, sizeof label,

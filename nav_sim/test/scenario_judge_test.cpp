@@ -13,7 +13,7 @@ using Eigen::Vector2d;
 std::vector<Vector2d> line(const Vector2d& a, const Vector2d& b) {
   std::vector<Vector2d> out;
   const int n = static_cast<int>(std::ceil((b - a).norm() / 0.02));
-  for (int i = 0; i <= n; ++i) out.push_back(a + (b - a) * i / n);
+  for (int i = 0; i <= n; ++i) out.emplace_back(a + (b - a) * i / n);
   return out;
 }
 

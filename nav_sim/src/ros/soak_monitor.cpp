@@ -170,7 +170,7 @@ class SoakMonitor {
     const auto trends = nav_sim::processTrends(samples_, limits_);
     for (const auto& f : nav_sim::soakFailures(trends, errors_, disturbances_s_, limits_))
       failures_.push_back(f);
-    if (laps_ == 0) failures_.push_back("not one lap was completed");
+    if (laps_ == 0) failures_.emplace_back("not one lap was completed");
     nav_sim::writeSoakPlot(samples_, errors_, disturbances_s_, limits_, out_dir_ + "/soak.png");
     writeSummary(trends, wall);
     ROS_INFO("SOAK: %s after %.1f min: %d laps, %zu failures; wrote %s",
