@@ -18,10 +18,10 @@ class Replanner {
   /// a metre also takes a localization correction of several decimetres.
   static constexpr double kProgressWindowM = 1.0;
   /// Within half of this of the end of its plan, a robot this far from the goal (m) was
-  /// moved after it arrived (pushed, wheel slip, a localization correction): it is given a
-  /// new plan from where it is to the goal. Twice the controller's goal tolerance (2 cm):
-  /// a robot that stopped normally is within a few millimetres of the end.
-  static constexpr double kBackToGoalM = 0.04;
+  /// moved after it
+  /// arrived (pushed, wheel slip, a localization correction): it is given a new plan
+  /// from where it is to the goal.
+  static constexpr double kBackToGoalM = 0.1;
 
   explicit Replanner(const PlannerOptions& options) : planner_(options) {}
 
