@@ -19,9 +19,9 @@ void Replanner::replan() {
   progress_m_ = 0.0;
 }
 
-bool Replanner::updateRobot(const Eigen::Vector2d& robot) {
+void Replanner::updateRobot(const Eigen::Vector2d& robot) {
   robot_ = robot;
-  if (!hasPlan()) return false;
+  if (!hasPlan()) return;
   // Searched a window ahead only: a route driven in laps passes each place once a lap,
   // and the nearest point over the whole rest of the plan is then on any lap (a 0.3 m
   // pose correction in Fig. 7 once moved the progress to the end of the last one).
@@ -41,15 +41,6 @@ bool Replanner::updateRobot(const Eigen::Vector2d& robot) {
     result_.waypoint_s_m.erase(result_.waypoint_s_m.begin(),
                                result_.waypoint_s_m.begin() + static_cast<long>(passed));
   }
-  // Arrived (the controller stops within its goal tolerance of the end), then moved away
-  // from the goal: back to it.
-  if (progress_m_ >= result_.path.length() - 0.5 * kBackToGoalM &&
-      (robot - result_.path.end()).norm() >= kBackToGoalM) {
-    replan();
-    ++replans_;
-    return true;
-  }
-  return false;
 }
 
 bool Replanner::setObstacles(const std::vector<Circle>& obstacles) {

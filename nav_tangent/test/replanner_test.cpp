@@ -122,27 +122,6 @@ TEST(Replanner, LapsAreCountedOneByOneAndTheEndIsSafe) {
   EXPECT_TRUE(rp.setObstacles({{{1.2, 1.5}, 0.1}}));    // on the goal's doorstep
 }
 
-TEST(Replanner, MovedOffTheGoalAfterArrivingPlansBack) {
-  Replanner rp(defaults());
-  ASSERT_TRUE(rp.setRoute({0, 0}, {{2, 0}}).ok());
-  driveAlong(&rp, {0, 0}, {1.995, 0});          // stopped 5 mm short, as the controller does
-  EXPECT_FALSE(rp.updateRobot({1.995, 0.09}));  // within kBackToGoalM
-  EXPECT_EQ(rp.replans(), 0);
-  // Pushed 0.3 m sideways (a Fig. 7 pose jump while it stood there): a plan from there
-  // to the goal.
-  EXPECT_TRUE(rp.updateRobot({1.995, 0.3}));
-  EXPECT_EQ(rp.replans(), 1);
-  ASSERT_TRUE(rp.hasPlan());
-  EXPECT_NEAR((rp.result().path.start() - Vector2d(1.995, 0.3)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((rp.result().path.end() - Vector2d(2.0, 0.0)).norm(), 0.0, 1e-12);
-  EXPECT_FALSE(rp.updateRobot({1.995, 0.29}));  // on the new plan
-  // On the way there the rule does not fire: far from the goal is not the end of a plan.
-  Replanner on_way(defaults());
-  ASSERT_TRUE(on_way.setRoute({0, 0}, {{2, 0}}).ok());
-  driveAlong(&on_way, {0, 0}, {1.0, 0.0});
-  EXPECT_FALSE(on_way.updateRobot({1.0, 0.3}));
-}
-
 TEST(Path, ClearanceFromAnyArcLengthUpToAndPastTheEnd) {
   Path p;
   p.segments = {Segment::line({0, 0}, {1, 0}), Segment::arc({1, 1}, 1.0, -kPi / 2, kPi / 2),

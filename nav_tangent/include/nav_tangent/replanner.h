@@ -17,11 +17,6 @@ class Replanner {
   /// plan, m. Poses come at the odometry rate (100 Hz, under 1 cm apart at full speed);
   /// a metre also takes a localization correction of several decimetres.
   static constexpr double kProgressWindowM = 1.0;
-  /// Within half of this of the end of its plan, a robot this far from the goal (m) was
-  /// moved after it
-  /// arrived (pushed, wheel slip, a localization correction): it is given a new plan
-  /// from where it is to the goal.
-  static constexpr double kBackToGoalM = 0.1;
 
   explicit Replanner(const PlannerOptions& options) : planner_(options) {}
 
@@ -29,10 +24,8 @@ class Replanner {
   const PlanResult& setRoute(const Eigen::Vector2d& robot,
                              const std::vector<Eigen::Vector2d>& route);
 
-  /// The robot moved: progress along the plan is tracked (monotonically). Returns true
-  /// when it planned again (the robot arrived at the end of the plan, then was moved
-  /// kBackToGoalM or more from the goal).
-  bool updateRobot(const Eigen::Vector2d& robot);
+  /// The robot moved: progress along the plan is tracked (monotonically).
+  void updateRobot(const Eigen::Vector2d& robot);
 
   /// The obstacle set changed (raw circles). Replans from the robot's position when the
   /// rest of the current plan now comes closer to an obstacle than r_R plus half the

@@ -114,14 +114,7 @@ void PlannerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
   const bool first = !robot_;
   robot_ = toEigen(p);
   pose_stamp_ = msg.header.stamp;
-  if (replanner_.updateRobot(*robot_)) {
-    ++plans_;
-    const auto& r = replanner_.result();
-    ROS_WARN("%s: moved %.3f m off the goal after arriving; planned back: %s", kTag,
-             (*robot_ - replanner_.remainingRoute().back()).norm(),
-             r.ok() ? "ok" : r.message.c_str());
-    publishPlan();
-  }
+  replanner_.updateRobot(*robot_);
   if (!pending_route_.empty()) {
     auto route = std::move(pending_route_);
     pending_route_.clear();
