@@ -3,7 +3,7 @@ project(nav_sim)
 
 set(CATKIN_DEPS
   geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib roscpp rosgraph_msgs
-  sensor_msgs tf2_ros visualization_msgs)
+  sensor_msgs std_msgs tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

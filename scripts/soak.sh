@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Soak gate: the whole stack on the simulator for MINUTES of wall time (default 60),
-# driving laps of nav_world/worlds/soak.yaml (two obstacles found by detection) with the
-# Fig. 7 disturbances repeated every 100 s of sim time (a 0.5 s NAV200 offset of 0.3 m,
-# then a 0.3 m / 10 deg pose jump, in turn). Fails on: any process dying, a lap that
+# driving laps of nav_world/worlds/soak.yaml (two obstacles found by detection) with one
+# Fig. 7 disturbance a lap (a 0.5 s NAV200 offset of 0.3 m, then a 0.3 m / 10 deg pose
+# jump, in turn; set off half way along the first leg). Fails on: any process dying, a lap that
 # does not end at its goal, a localization error over 2 cm outside the 2 s after a
 # disturbance, resident memory of any process growing over 10 % after the warm-up (the
 # first 5 minutes), open files or threads of any process growing.
@@ -28,21 +28,7 @@ set +u
 source "${repo}/build/devel/setup.bash"
 set -u
 mkdir -p "${out}"
-# The soak world: the lap, and the disturbances for as much sim time as the run can reach
-# (at most 30 x real time).
-world="${out}/soak_world.yaml"
-/usr/bin/python3 - "${repo}/nav_world/worlds/soak.yaml" "${world}" "${minutes}" <<'PY'
-import sys
-template, path, minutes = sys.argv[1], sys.argv[2], float(sys.argv[3])
-lines = [open(template).read().rstrip('\n'), 'disturbances:']
-for k in range(1, int(minutes * 60 * 30 / 100) + 2):
-    t = 100.0 * k
-    if k % 2:
-        lines.append('  - {t: %.1f, kind: measurement_offset, duration: 0.5, offset: 0.3}' % t)
-    else:
-        lines.append('  - {t: %.1f, kind: pose_jump, dx: 0.3, dy: 0.0, dyaw_deg: 10.0}' % t)
-open(path, 'w').write('\n'.join(lines) + '\n')
-PY
+world="${repo}/nav_world/worlds/soak.yaml"
 echo "[soak] ${minutes} min of laps of nav_world/worlds/soak.yaml (real-time factor ${rtf:-max}); results in ${out}"
 status=0
 rosrun nav_sim run_scenario --world "${world}" --out "${out}" --launch nav_sim/soak.launch \

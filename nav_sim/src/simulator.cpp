@@ -103,6 +103,15 @@ void Simulator::command(double left_mps, double right_mps) {
   target_right_ = std::isfinite(right_mps) ? std::clamp(right_mps, -vmax, vmax) : 0.0;
 }
 
+void Simulator::addDisturbance(const nav_world::Disturbance& d) {
+  // Among those not applied yet, in time order.
+  auto& list = world_.disturbances;
+  const auto at =
+      std::upper_bound(list.begin() + static_cast<long>(next_disturbance_), list.end(), d.t_s,
+                       [](double t, const nav_world::Disturbance& x) { return t < x.t_s; });
+  list.insert(at, d);
+}
+
 void Simulator::step(double dt_s) {
   const int n = std::max(1, static_cast<int>(std::lround(dt_s / options_.physics_dt_s)));
   const double dt = dt_s / n;

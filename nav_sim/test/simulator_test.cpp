@@ -85,6 +85,25 @@ TEST(Simulator, DisturbancesFromTheWorld) {
   EXPECT_NEAR(sim.takeWheels().back().odom.x, 0.0, 1e-12);
 }
 
+TEST(Simulator, DisturbancesAddedWhileRunning) {
+  // What the soak sets off through ~disturb: world-file syntax, t counted from now.
+  const auto added = nav_world::parseDisturbances(
+      "[{t: 0.0, kind: pose_jump, dx: 0.0, dy: 0.2, dyaw_deg: 0.0}]", "test");
+  ASSERT_EQ(added.size(), 1u);
+  Simulator sim(fig9(), SimOptions{});
+  sim.step(1.0);
+  const Pose2 before = sim.truth();
+  auto d = added.front();
+  d.t_s += sim.time();
+  sim.addDisturbance(d);
+  sim.step(0.01);
+  EXPECT_NEAR(sim.truth().y - before.y, 0.2, 1e-9);
+  sim.step(1.0);  // applied once
+  EXPECT_NEAR(sim.truth().y - before.y, 0.2, 1e-9);
+  EXPECT_THROW(nav_world::parseDisturbances("[{t: 0, kind: jump}]", "test"), nav_world::WorldError);
+  EXPECT_THROW(nav_world::parseDisturbances("[{t: 0", "test"), nav_world::WorldError);
+}
+
 TEST(Simulator, SonarAndLaserFollowRep117) {
   Simulator sim(fig9(), SimOptions{});
   sim.step(0.2);

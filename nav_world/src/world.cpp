@@ -317,6 +317,16 @@ World parseWorld(const std::string& yaml_text, unsigned sections, unsigned optio
   }
 }
 
+std::vector<Disturbance> parseDisturbances(const std::string& yaml, const std::string& where) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw WorldError(where + ": not YAML: " + e.what());
+  }
+  return readDisturbances(node, where);
+}
+
 World loadWorld(const std::string& path, unsigned sections, unsigned optional_sections) {
   std::ifstream in(path);
   if (!in) throw WorldError(path + ": cannot open the world file");

@@ -2,7 +2,8 @@
 # on its right leg, found by detection on the first lap and kept after it. The obstacles
 # stand left of the leg, so the path passes them on their +x side and a Fig. 7 pose jump
 # (+0.3 m in x) moves the robot away from them, never into a collision circle.
-# scripts/soak.sh adds the Fig. 7 disturbances, repeated every 100 s, to a copy of this file.
+# The soak sets off one Fig. 7 disturbance a lap, half way along the first leg (nav_sim's
+# soak_monitor, through the simulator's ~disturb).
 room: {x_min: 0.0, y_min: 0.0, x_max: 5.0, y_max: 5.5}
 robot: {radius: 0.30, wheel_base: 0.40, wheel_radius: 0.075,
         encoder_ticks_per_rev: 2048, max_wheel_speed: 0.5, max_wheel_accel: 1.0}

@@ -108,6 +108,8 @@ class Simulator {
   const Pose2& truth() const { return truth_; }
   double trueSpeed() const { return 0.5 * (left_ + right_); }
   const nav_world::World& world() const { return world_; }
+  /// One more disturbance (t_s in sim time; one already due applies at the next step).
+  void addDisturbance(const nav_world::Disturbance& d);
   const SimOptions& options() const { return options_; }
   /// Obstacles not known in advance that were seen so far (index into
   /// world().obstacles), in the order first seen.

@@ -71,6 +71,9 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   publishWorldMarkers(world);
   subs_.push_back(nh_.subscribe("wheel_cmd", 10, &SimulatorRos::onWheelCmd, this));
   subs_.push_back(nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this));
+  // Test input: disturbances on demand (soak runs place them where they want them).
+  subs_.push_back(
+      ros::NodeHandle(private_nh).subscribe("disturb", 10, &SimulatorRos::onDisturb, this));
   ROS_INFO(
       "%s: %s, %zu obstacles, %zu reflectors, real-time factor %s", kTag, world_file.c_str(),
       world.obstacles.size(), world.reflectors.size(),
@@ -139,6 +142,18 @@ void SimulatorRos::onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg) {
   command_arrived_.notify_all();
 }
 
+void SimulatorRos::onDisturb(const std_msgs::String& msg) {
+  std::vector<nav_world::Disturbance> list;
+  try {
+    list = nav_world::parseDisturbances(msg.data, "~disturb");
+  } catch (const nav_world::WorldError& e) {
+    ROS_WARN("%s_BAD_DISTURBANCE: %s; ignored", kTag, e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  pending_disturbances_.insert(pending_disturbances_.end(), list.begin(), list.end());
+}
+
 void SimulatorRos::onCmdVel(const geometry_msgs::Twist& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!std::isfinite(msg.linear.x) || !std::isfinite(msg.angular.z)) return;
@@ -169,6 +184,12 @@ void SimulatorRos::run() {
   while (running_ && ros::ok()) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      for (auto d : pending_disturbances_) {
+        d.t_s += sim_->time();  // "t" counts from now
+        sim_->addDisturbance(d);
+        ROS_INFO("%s: disturbance at %.2f s sim time (from ~disturb)", kTag, d.t_s);
+      }
+      pending_disturbances_.clear();
       // A base stops when commands stop (as a real motor controller's watchdog does).
       if (sim_->time() - cmd_t_ > command_timeout_s_)
         sim_->command(0.0, 0.0);

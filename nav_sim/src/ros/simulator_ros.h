@@ -5,6 +5,7 @@
 #include <geometry_msgs/Twist.h>
 #include <nav_stack_msgs/WheelSpeeds.h>
 #include <ros/ros.h>
+#include <std_msgs/String.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
@@ -28,6 +29,7 @@ class SimulatorRos {
   void publishWorldMarkers(const nav_world::World& world);
   void onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg);
   void onCmdVel(const geometry_msgs::Twist& msg);
+  void onDisturb(const std_msgs::String& msg);
 
   ros::NodeHandle nh_;
   std::unique_ptr<Simulator> sim_;
@@ -54,8 +56,9 @@ class SimulatorRos {
   std::mutex mutex_;
   double cmd_left_ = 0.0, cmd_right_ = 0.0, cmd_t_ = -1e9;
   double last_cmd_stamp_ = -1e9;
-  std::condition_variable command_arrived_;  ///< wakes the lock-step wait
-  std::atomic<double> sim_time_{0.0};        ///< for the subscriber threads
+  std::vector<nav_world::Disturbance> pending_disturbances_;  ///< from ~disturb, t relative
+  std::condition_variable command_arrived_;                   ///< wakes the lock-step wait
+  std::atomic<double> sim_time_{0.0};                         ///< for the subscriber threads
   std::atomic<bool> running_{true};
   std::thread thread_;
 };

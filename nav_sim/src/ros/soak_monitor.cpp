@@ -1,6 +1,10 @@
 // soak_monitor: drives the world's route as laps for `minutes` of wall time (the planner
 // plans the first lap from the world file; each next one is sent on /route when the last
-// ended at the goal) and watches the run: every lap must end at the goal
+// ended at the goal), sets off one Fig. 7 disturbance a lap, in turn the 0.5 s NAV200
+// offset of 0.3 m and the 0.3 m / 10 deg pose jump (on the simulator's ~disturb, once the
+// robot is half way along the first leg: away from the obstacles and the goal, which the
+// paper's controller cannot come back to once pushed off it), and watches the run: every
+// lap must end at the goal
 // (nav_sim::ScenarioJudge per lap), the localization error must stay under 2 cm outside
 // the 2 s after each disturbance, and no process of the launch may grow in resident
 // memory, threads or open files (nav_sim/soak.h; /proc of roslaunch, its parent, and
@@ -13,6 +17,7 @@
 #include <nav_ros_util/ros/params.h>
 #include <nav_world/world.h>
 #include <ros/ros.h>
+#include <std_msgs/String.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -43,6 +48,10 @@ class SoakMonitor {
     const double sample_period = p.number("sample_period_wall_s", 10.0, 0.1, 600.0);
     // The warm-up: 5 minutes, or a third of a shorter soak.
     limits_.warmup_wall_s = std::min(300.0, duration_wall_s_ / 3.0);
+    // A disturbance is requested at the sim time noted; the simulator applies it when its
+    // thread next takes requests (one 10 ms step, or a few when the clock runs fast): the
+    // 2 s start at the request and get 0.1 s for that.
+    limits_.settle_s = 2.0 + 0.1;
     p.rejectUnknown();
     if (world_file.empty() || out_dir_.empty())
       throw nav_ros_util::ParamError("SOAK_PARAM: world_file and out_dir are required");
@@ -50,6 +59,7 @@ class SoakMonitor {
     world_ = loadWorld(world_file, kRoom | kRobot | kStart | kGoal | kDisturbances, kDisturbances);
     for (const auto& d : world_.disturbances) disturbances_s_.push_back(d.t_s);
     route_pub_ = nh.advertise<nav_msgs::Path>("route", 1);
+    disturb_pub_ = nh.advertise<std_msgs::String>("simulator/disturb", 10);
     subs_.push_back(nh.subscribe("ground_truth", 1000, &SoakMonitor::onTruth, this));
     subs_.push_back(nh.subscribe("pose", 1000, &SoakMonitor::onPose, this));
     subs_.push_back(nh.subscribe("plan", 10, &SoakMonitor::onPlan, this));
@@ -58,8 +68,8 @@ class SoakMonitor {
     progress_timer_ = nh.createWallTimer(ros::WallDuration(1.0),
                                          [this](const ros::WallTimerEvent&) { writeProgress(); });
     startLap(0.0);
-    ROS_INFO("SOAK: %.1f minutes of laps of %zu waypoints; %zu disturbances in the world",
-             duration_wall_s_ / 60.0, world_.route.size(), disturbances_s_.size());
+    ROS_INFO("SOAK: %.1f minutes of laps of %zu waypoints, one disturbance a lap",
+             duration_wall_s_ / 60.0, world_.route.size());
   }
 
  private:
@@ -68,6 +78,7 @@ class SoakMonitor {
     o.timeout_s = t_s + lap_timeout_s_;
     judge_ = std::make_unique<nav_sim::ScenarioJudge>(world_.route, o);
     lap_start_s_ = t_s;
+    disturbed_this_lap_ = false;
     if (laps_ == 0) return;  // the planner plans the first lap from the world file
     nav_msgs::Path route;
     route.header.frame_id = "map";
@@ -96,6 +107,7 @@ class SoakMonitor {
     const auto& p = msg.pose.pose.position;
     truth_[msg.header.stamp] = Eigen::Vector2d(p.x, p.y);
     while (truth_.size() > 500) truth_.erase(truth_.begin());
+    disturb(t, Eigen::Vector2d(p.x, p.y));
     const auto verdict = judge_->onTruth(t, Eigen::Vector2d(p.x, p.y), msg.twist.twist.linear.x);
     if (verdict) {
       if (!verdict->reached) {
@@ -110,6 +122,23 @@ class SoakMonitor {
     if ((ros::WallTime::now() - wall_start_).toSec() >= duration_wall_s_) finish();
   }
 
+  /// One disturbance a lap, half way along the first leg (from the start towards the
+  /// first waypoint), the two kinds of Fig. 7 in turn.
+  void disturb(double t_s, const Eigen::Vector2d& p) {
+    if (disturbed_this_lap_ || world_.route.empty()) return;
+    const Eigen::Vector2d a = world_.start.position(), b = world_.route.front();
+    const Eigen::Vector2d ab = b - a;
+    const double along = (p - a).dot(ab) / ab.squaredNorm();
+    const double off = std::abs(ab.x() * (p - a).y() - ab.y() * (p - a).x()) / ab.norm();
+    if (along < 0.5 || along > 0.9 || off > 0.2) return;
+    disturbed_this_lap_ = true;
+    std_msgs::String d;
+    d.data = laps_ % 2 == 0 ? "[{t: 0.0, kind: measurement_offset, duration: 0.5, offset: 0.3}]"
+                            : "[{t: 0.0, kind: pose_jump, dx: 0.3, dy: 0.0, dyaw_deg: 10.0}]";
+    disturb_pub_.publish(d);
+    disturbances_s_.push_back(t_s);
+  }
+
   void onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
@@ -121,12 +150,14 @@ class SoakMonitor {
     last_error_m_ = e;
     sum_sq_ += e * e;
     ++count_;
-    // At most one value a sim second (its largest): a long soak's record stays small.
-    const double second = std::floor(msg.header.stamp.toSec());
-    if (errors_.empty() || errors_.back().first < second) {
-      errors_.emplace_back(second, e);
-    } else {
-      errors_.back().second = std::max(errors_.back().second, e);
+    // At most one value a sim second (its largest, at its own time): a long soak's
+    // record stays small.
+    const double t = msg.header.stamp.toSec();
+    if (errors_.empty() || std::floor(t) > error_second_) {
+      error_second_ = std::floor(t);
+      errors_.emplace_back(t, e);
+    } else if (e > errors_.back().second) {
+      errors_.back() = {t, e};
     }
   }
 
@@ -221,7 +252,7 @@ class SoakMonitor {
   nav_world::World world_;
   std::vector<double> disturbances_s_;
   nav_sim::SoakLimits limits_;
-  ros::Publisher route_pub_;
+  ros::Publisher route_pub_, disturb_pub_;
   std::vector<ros::Subscriber> subs_;
   ros::WallTimer sample_timer_, progress_timer_;
   std::mutex mutex_;  // guards everything below
@@ -231,10 +262,10 @@ class SoakMonitor {
   std::vector<nav_sim::ProcessSample> samples_;
   std::vector<std::string> failures_;
   double lap_start_s_ = 0.0, sim_start_ = 0.0, sim_now_ = 0.0, last_error_m_ = -1.0;
-  double sum_sq_ = 0.0;
+  double sum_sq_ = 0.0, error_second_ = -1.0;
   long count_ = 0;
   int laps_ = 0;
-  bool started_ = false, done_ = false;
+  bool started_ = false, done_ = false, disturbed_this_lap_ = false;
   ros::WallTime wall_start_;
 };
 

@@ -128,6 +128,11 @@ void checkKeys(const std::map<std::string, double>& values, const std::vector<st
 /// Throws WorldError naming the file, section and key on any problem.
 World loadWorld(const std::string& path, unsigned sections, unsigned optional_sections = 0);
 
+/// Disturbances written as in a world file's `disturbances` section, e.g.
+/// "[{t: 0.0, kind: pose_jump, dx: 0.3, dy: 0.0, dyaw_deg: 10.0}]" (a YAML sequence);
+/// sorted by t. Throws WorldError, naming `where`, on a bad key or value.
+std::vector<Disturbance> parseDisturbances(const std::string& yaml, const std::string& where);
+
 /// Same, from YAML text (tests, and worlds that arrive as a parameter).
 World parseWorld(const std::string& yaml_text, unsigned sections, unsigned optional_sections = 0,
                  const std::string& source = "<string>");
