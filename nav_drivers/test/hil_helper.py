@@ -100,6 +100,34 @@ def rim_speeds(samples):
             for a, b in zip(samples, samples[1:]) if b[0] > a[0]]
 
 
+def own_manager(launch_pid):
+    """The nodelet manager started by this test's roslaunch (a process under launch_pid),
+    not any other one on the machine: a pgrep for the name once killed the manager of a
+    soak run beside the test, and left this test's bridge running."""
+    parents = {}
+    for entry in os.listdir('/proc'):
+        if entry.isdigit():
+            try:
+                with open('/proc/%s/stat' % entry) as f:
+                    parents[int(entry)] = int(f.read().rsplit(')', 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                pass
+    for pid in sorted(parents):
+        p = pid
+        while p > 1 and p != launch_pid:
+            p = parents.get(p, 0)
+        if p != launch_pid:
+            continue
+        try:
+            with open('/proc/%d/cmdline' % pid, 'rb') as f:
+                cmd = f.read().split(b'\0')
+        except OSError:
+            continue
+        if b'manager' in cmd and b'__name:=nav_manager' in cmd:
+            return pid
+    raise RuntimeError('no nav_manager under roslaunch (pid %d)' % launch_pid)
+
+
 def watchdog(out):
     port = free_port()
     env = ros_env(port)
@@ -121,7 +149,7 @@ def watchdog(out):
                                        'nav_stack_msgs/WheelSpeeds', '{left: 0.3, right: 0.3}'],
                                       env=env, stdout=subprocess.DEVNULL))
         time.sleep(4)  # up to speed
-        pid = int(subprocess.check_output(['pgrep', '-f', '__name:=nav_manager']).split()[0])
+        pid = own_manager(launch.pid)
         t_kill = time.time()
         os.kill(pid, signal.SIGKILL)  # the bridge dies without last words
         time.sleep(2)
