@@ -13,6 +13,8 @@ namespace {
 /// How far ahead of the progress so far the robot is looked for on the plan (m): a route
 /// of laps passes each place once a lap (the planner's Replanner does the same).
 constexpr double kProgressWindowM = 1.0;
+/// A plan goes through a waypoint when one of its points (<= 2 cm apart) is this close.
+constexpr double kOnPlanM = 0.015;
 
 template <typename... Args>
 std::string format(const char* pattern, Args... args) {
@@ -50,12 +52,31 @@ void ScenarioJudge::onPlan(double t_s, const std::vector<Eigen::Vector2d>& point
     plan_s_[i] = plan_s_[i - 1] + (plan_[i] - plan_[i - 1]).norm();
   plan_index_ = 0;
   plan_progress_m_ = 0.0;
+  locateWaypointsOnPlan();
   if (plan_.empty()) {
     if (no_plan_since_s_ < 0.0) no_plan_since_s_ = t_s;
   } else {
     had_plan_ = true;
     no_plan_since_s_ = -1.0;
     if (have_position_) advanceOnPlan(position_);
+  }
+}
+
+void ScenarioJudge::locateWaypointsOnPlan() {
+  waypoint_s_.clear();
+  plan_first_waypoint_ = next_waypoint_;
+  size_t from = 0;  // the waypoints come in order along the plan
+  for (size_t k = next_waypoint_; k < route_.size(); ++k) {
+    double s = -1.0;
+    for (size_t i = from; i < plan_.size(); ++i) {
+      if ((plan_[i] - route_[k]).norm() <= kOnPlanM) {
+        s = plan_s_[i];
+        from = i + 1;
+        break;
+      }
+    }
+    waypoint_s_.push_back(s);
+    if (s < 0.0) break;  // the rest can only be passed by coming near them
   }
 }
 
@@ -100,8 +121,13 @@ std::optional<Verdict> ScenarioJudge::onTruth(double t_s, const Eigen::Vector2d&
   if (!plan_.empty()) advanceOnPlan(p);
   // (1) Waypoints are passed in order; the goal only counts after all of them (a route
   //     may end where it began).
-  while (next_waypoint_ + 1 < route_.size() &&
-         (p - route_[next_waypoint_]).norm() <= options_.waypoint_radius_m) {
+  while (next_waypoint_ + 1 < route_.size()) {
+    const bool near = (p - route_[next_waypoint_]).norm() <= options_.waypoint_radius_m;
+    const size_t j = next_waypoint_ - plan_first_waypoint_;  // on the plan in force
+    const bool driven_past = !plan_.empty() && next_waypoint_ >= plan_first_waypoint_ &&
+                             j < waypoint_s_.size() && waypoint_s_[j] >= 0.0 &&
+                             plan_progress_m_ >= waypoint_s_[j] - kOnPlanM;
+    if (!near && !driven_past) break;
     ++next_waypoint_;
   }
   const double to_goal = (p - route_.back()).norm();

@@ -90,6 +90,26 @@ TEST(ScenarioJudge, LapsCountWaypointsInOrderAndTheGoalOnlyAfterThem) {
   EXPECT_TRUE(v->reached);
 }
 
+TEST(ScenarioJudge, AWaypointOnThePlanCountsWhenDrivenPastEvenWide) {
+  // The plan turns at (2, 0); the robot cuts the corner, never nearer to it than 0.4 m
+  // (the paper's controller swings wide at sharp turns), but drives the plan to its end.
+  ScenarioJudge judge({{2.0, 0.0}, {2.0, 2.0}}, options());
+  std::vector<Vector2d> plan = line({0, 0}, {2, 0});
+  const auto up = line({2, 0}, {2, 2});
+  plan.insert(plan.end(), up.begin() + 1, up.end());
+  double t = 0.0;
+  judge.onPlan(t, plan);
+  ASSERT_FALSE(drive(&judge, &t, {0, 0}, {1.6, 0}));
+  EXPECT_EQ(judge.waypointsPassed(), 0u);
+  ASSERT_FALSE(drive(&judge, &t, {1.6, 0}, {1.75, 0.35}));  // nearer the leg after it
+  EXPECT_EQ(judge.waypointsPassed(), 1u);
+  ASSERT_FALSE(drive(&judge, &t, {1.75, 0.35}, {2.0, 0.45}));
+  ASSERT_FALSE(drive(&judge, &t, {2.0, 0.45}, {2.0, 1.995}));
+  const auto v = stand(&judge, &t, {2.0, 1.995}, 1.0);
+  ASSERT_TRUE(v);
+  EXPECT_TRUE(v->reached) << v->reason;
+}
+
 TEST(ScenarioJudge, NoPlanEndsTheRunAfterItsTimeout) {
   ScenarioJudge judge({{2.0, 0.0}}, options());
   double t = 0.0;

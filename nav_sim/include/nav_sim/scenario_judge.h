@@ -2,7 +2,10 @@
 //
 // A run ends
 //   - reached:       the robot stood still (settle_s) within goal_tolerance_m of the goal,
-//                    every waypoint of the route passed before, in order;
+//                    every waypoint of the route passed before, in order: come within
+//                    waypoint_radius_m of it, or driven past it along a plan that goes
+//                    through it (a controller swinging wide at a corner still passed it; a
+//                    plan that leaves a waypoint out does not pass it);
 //   - no plan:       the planner's latest /plan has been empty (no path) for
 //                    no_plan_timeout_s;
 //   - stopped short: the robot has stood still for stall_timeout_s with a plan in force,
@@ -57,6 +60,7 @@ class ScenarioJudge {
  private:
   std::optional<Verdict> end(bool reached, double t_s, std::string reason);
   void advanceOnPlan(const Eigen::Vector2d& p);
+  void locateWaypointsOnPlan();
 
   std::vector<Eigen::Vector2d> route_;
   JudgeOptions options_;
@@ -66,6 +70,10 @@ class ScenarioJudge {
   // The plan in force: polyline and cumulative arc length; progress on it.
   std::vector<Eigen::Vector2d> plan_;
   std::vector<double> plan_s_;
+  /// Arc length on the plan in force at which it goes through each route point from
+  /// next_waypoint_ on, in order (< 0: the plan does not pass through it).
+  std::vector<double> waypoint_s_;
+  size_t plan_first_waypoint_ = 0;  ///< the route point waypoint_s_[0] is of
   size_t plan_index_ = 0;
   double plan_progress_m_ = 0.0;
   bool had_plan_ = false;
