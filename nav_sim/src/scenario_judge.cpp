@@ -108,6 +108,13 @@ double ScenarioJudge::distanceToGo() const {
   return left;
 }
 
+std::string ScenarioJudge::waypointLeft() const {
+  if (next_waypoint_ + 1 >= route_.size()) return "";
+  const Eigen::Vector2d& w = route_[next_waypoint_];
+  return format(", waypoint %zu of %zu (%.2f, %.2f) never passed", next_waypoint_ + 1,
+                route_.size(), w.x(), w.y());
+}
+
 std::optional<Verdict> ScenarioJudge::end(bool reached, double t_s, std::string reason) {
   verdict_ = Verdict{reached, t_s, std::move(reason)};
   return verdict_;
@@ -152,21 +159,18 @@ std::optional<Verdict> ScenarioJudge::onTruth(double t_s, const Eigen::Vector2d&
       return end(false, t_s,
                  format("stopped short: standing for %.1f s, %.3f m from the goal, %.2f m of the "
                         "plan left",
-                        t_s - still_since_s_, to_goal, distanceToGo()));
+                        t_s - still_since_s_, to_goal, distanceToGo()) +
+                     waypointLeft());
     }
   } else if (!still) {
     still_since_s_ = -1.0;
   }
   // (5) The time limit, saying what was left.
   if (t_s >= options_.timeout_s) {
-    std::string reason =
-        format("time limit: %.0f s of sim time, %.3f m from the goal", options_.timeout_s, to_goal);
-    if (next_waypoint_ + 1 < route_.size()) {
-      const Eigen::Vector2d& w = route_[next_waypoint_];
-      reason += format(", waypoint %zu of %zu (%.2f, %.2f) never passed within %.2f m",
-                       next_waypoint_ + 1, route_.size(), w.x(), w.y(), options_.waypoint_radius_m);
-    }
-    return end(false, t_s, reason);
+    return end(false, t_s,
+               format("time limit: %.0f s of sim time, %.3f m from the goal", options_.timeout_s,
+                      to_goal) +
+                   waypointLeft());
   }
   return std::nullopt;
 }

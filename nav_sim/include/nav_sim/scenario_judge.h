@@ -61,6 +61,8 @@ class ScenarioJudge {
   std::optional<Verdict> end(bool reached, double t_s, std::string reason);
   void advanceOnPlan(const Eigen::Vector2d& p);
   void locateWaypointsOnPlan();
+  /// ", waypoint k of n (x, y) never passed", or "" when only the goal is left.
+  std::string waypointLeft() const;
 
   std::vector<Eigen::Vector2d> route_;
   JudgeOptions options_;
