@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(nav_fuzzy)
 
 set(CATKIN_DEPS
-  diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nodelet pluginlib roscpp)
+  diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib roscpp)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -14,7 +14,7 @@ mkdir -p "${out}"
 cd "${out}"
 
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
-  -fno-sanitize-recover=all -I "${repo}/nav_drivers/include")
+  -fno-sanitize-recover=all -I "${repo}/nav_drivers/include" -I "${repo}/nav_world/include")
 for name in nav200 lms2xx nav350; do
   clang++ "${flags[@]}" "${repo}/nav_drivers/fuzz/${name}_parser_fuzzer.cpp" \
     "${repo}/nav_drivers/src/${name}_protocol.cpp" -o "${name}_fuzzer"

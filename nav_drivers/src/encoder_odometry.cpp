@@ -3,16 +3,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <nav_world/common.h>
+
 namespace nav_drivers {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using nav_world::kPi;
 
-double wrapPi(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a <= 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
+using nav_world::wrapPi;
 
 }  // namespace
 

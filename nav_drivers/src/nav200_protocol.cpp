@@ -4,10 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <nav_world/common.h>
+
 namespace nav_drivers::nav200 {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using nav_world::kPi;
 
 void putInt(std::vector<uint8_t>* out, int64_t v, int bytes) {
   for (int i = 0; i < bytes; ++i) out->push_back(static_cast<uint8_t>((v >> (8 * i)) & 0xff));

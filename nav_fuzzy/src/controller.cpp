@@ -5,16 +5,13 @@
 #include <limits>
 #include <string>
 
+#include <nav_world/common.h>
+
 namespace nav_fuzzy {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-double wrapPi(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
+using nav_world::kPi;
+using nav_world::wrapPi;
 
 double limitStep(double target, double current, double max_step) {
   return current + std::clamp(target - current, -max_step, max_step);

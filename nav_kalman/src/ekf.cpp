@@ -6,7 +6,7 @@
 
 namespace nav_kalman {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using nav_world::kPi;
 
 /// Measurement model of a reflector at map position m: z = h(s) = (range, bearing) with
 /// p_s = p + R(theta) t (the mount offset t), range = |m - p_s|,
@@ -39,12 +39,6 @@ ReflectorModel reflectorModel(const Vector5& x, const Eigen::Vector2d& m, const 
 }
 
 }  // namespace
-
-double wrapPi(double angle) {
-  double a = std::fmod(angle + kPi, 2.0 * kPi);
-  if (a <= 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
 
 void Ekf::reset(const Vector5& state, const Matrix5& covariance) {
   x_ = state;

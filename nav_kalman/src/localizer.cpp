@@ -6,12 +6,14 @@
 #include <cmath>
 #include <sstream>
 
+#include <nav_world/common.h>
+
 #include "nav_kalman/triangulation.h"
 
 namespace nav_kalman {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using nav_world::kPi;
 
 bool finite(double v) { return std::isfinite(v); }
 

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <limits>
 
+#include <nav_world/common.h>
+
 namespace nav_kalman {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using nav_world::kPi;
 }
 
 std::optional<TriangulationResult> triangulate(const std::vector<MatchedObservation>& obs,

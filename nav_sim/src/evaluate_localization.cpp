@@ -11,6 +11,7 @@
 #include <nav_kalman/localizer.h>
 #include <nav_kalman/triangulation.h>
 #include <nav_kalman/world_options.h>
+#include <nav_world/common.h>
 
 #include <cmath>
 #include <cstdio>
@@ -29,7 +30,9 @@ struct Result {
   std::vector<double> recovery;
 };
 
-double wrapPi(double a) { return std::remainder(a, 2.0 * M_PI); }
+using nav_world::kDegPerRad;
+using nav_world::kPi;
+using nav_world::wrapPi;
 
 Result runOnce(nav_world::World world, unsigned seed, double duration, double speed, double slip,
                bool disturbances) {
@@ -40,7 +43,7 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
   const double cx = 0.5 * (room.x_min_m + room.x_max_m), cy = 0.5 * (room.y_min_m + room.y_max_m);
   const double radius = 0.5 * std::min(room.x_max_m - room.x_min_m, room.y_max_m - room.y_min_m) -
                         world.robot.radius_m - 0.15;
-  world.start = {cx + radius, cy, M_PI / 2};
+  world.start = {cx + radius, cy, kPi / 2};
   nav_sim::SimOptions so;
   so.seed = seed;
   so.slip_sigma = slip;
@@ -70,7 +73,7 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
         const double e = std::hypot(s(0) - truth.x, s(1) - truth.y);
         errors.emplace_back(w.t_s, e);
         ekf2 += e * e;
-        head2 += std::pow(wrapPi(s(2) - truth.yaw) * 180.0 / M_PI, 2);
+        head2 += std::pow(wrapPi(s(2) - truth.yaw) * kDegPerRad, 2);
         r.ekf_max = std::max(r.ekf_max, e);
         ++n_ekf;
         // Odometry alone.

@@ -6,10 +6,12 @@
 #include <limits>
 #include <sstream>
 
+#include <nav_world/common.h>
+
 namespace nav_sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using nav_world::kPi;
 
 /// Truth interpolated at t (samples sorted by time); false outside their span.
 bool truthAt(const std::vector<Sample>& truth, double t, Sample* out) {

@@ -4,22 +4,15 @@
 #include <cmath>
 #include <limits>
 
+#include <nav_world/common.h>
+
 namespace nav_sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using nav_world::kPi;
+using nav_world::wrapPi;
+using nav_world::wrapTwoPi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double wrapPi(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a < 0.0) a += 2.0 * kPi;
-  return a - kPi;
-}
-
-double wrapTwoPi(double a) {
-  a = std::fmod(a, 2.0 * kPi);
-  return a < 0.0 ? a + 2.0 * kPi : a;
-}
 
 /// First positive distance along the ray from p in direction u to circle (c, r), or inf.
 double rayCircle(const Eigen::Vector2d& p, const Eigen::Vector2d& u, const Eigen::Vector2d& c,

@@ -5,13 +5,6 @@
 
 namespace nav_tangent {
 
-double wrapTwoPi(double angle) {
-  double a = std::fmod(angle, kTwoPi);
-  if (a < 0.0) a += kTwoPi;
-  if (a >= kTwoPi) a -= kTwoPi;
-  return a;
-}
-
 std::optional<Tangent> directedTangent(const Eigen::Vector2d& c1, double r1, int s1,
                                        const Eigen::Vector2d& c2, double r2, int s2) {
   const Eigen::Vector2d delta = c2 - c1;

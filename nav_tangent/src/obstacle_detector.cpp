@@ -7,12 +7,14 @@
 #include <limits>
 #include <string>
 
+#include <nav_world/common.h>
+
 namespace nav_tangent {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double wrapPi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+using nav_world::wrapPi;
 
 bool finitePose(const SensorPose& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);

@@ -8,10 +8,10 @@
 #include <set>
 #include <sstream>
 
+#include "nav_world/common.h"
+
 namespace nav_world {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Reads one YAML mapping strictly: every key must be in `allowed`, every key of
 /// `required` must be there, and each value must be a finite number.

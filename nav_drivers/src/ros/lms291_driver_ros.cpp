@@ -1,6 +1,7 @@
 #include "lms291_driver_ros.h"
 
 #include <nav_ros_util/ros/params.h>
+#include <nav_world/common.h>
 #include <sensor_msgs/LaserScan.h>
 
 #include <chrono>
@@ -10,7 +11,7 @@ namespace nav_drivers {
 namespace {
 
 constexpr char kTag[] = "LMS291";
-constexpr double kPi = 3.14159265358979323846;
+using nav_world::kPi;
 
 double wall() { return ros::WallTime::now().toSec(); }
 

@@ -12,14 +12,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include <nav_world/common.h>
+
 #include "nav_fuzzy/lookup_table.h"
 
 namespace nav_fuzzy {
 
-class ConfigError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+using nav_world::ConfigError;  ///< thrown by validate(), naming the field
 
 struct ControllerOptions {
   double max_wheel_speed_mps = 0.5;   ///< at the rim, > 0

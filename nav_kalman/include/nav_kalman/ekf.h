@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include <nav_world/common.h>
+
 namespace nav_kalman {
 
 using Vector5 = Eigen::Matrix<double, 5, 1>;
@@ -89,7 +91,7 @@ class Ekf {
   Matrix5 P_;
 };
 
-/// Wraps an angle to (-pi, pi].
-double wrapPi(double angle);
+/// (-pi, pi] (nav_world/common.h).
+using nav_world::wrapPi;
 
 }  // namespace nav_kalman

@@ -18,15 +18,14 @@
 #include <string>
 #include <vector>
 
+#include <nav_world/common.h>
+
 #include "nav_kalman/ekf.h"
 #include "nav_kalman/triangulation.h"
 
 namespace nav_kalman {
 
-class ConfigError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+using nav_world::ConfigError;  ///< thrown by validate(), naming the field
 
 struct LocalizerOptions {
   double wheel_radius_m = 0.075;

@@ -9,10 +9,13 @@
 
 #include <optional>
 
+#include <nav_world/common.h>
+
 namespace nav_tangent {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
+using nav_world::kPi;
+using nav_world::kTwoPi;
+using nav_world::wrapTwoPi;
 
 /// A collision circle: an obstacle inflated by r_B + r_R (paper eq. 9).
 struct Circle {
@@ -29,9 +32,6 @@ struct Tangent {
 
 /// Angle of v in (-pi, pi].
 inline double angleOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
-
-/// Wraps an angle to [0, 2 pi).
-double wrapTwoPi(double angle);
 
 /// The directed line tangent to circle 1 (centre c1, radius r1 >= 0) and circle 2,
 /// leaving circle 1 with orientation s1 and arriving on circle 2 with orientation s2

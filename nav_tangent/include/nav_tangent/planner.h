@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include <nav_world/common.h>
+
 #include "nav_tangent/geometry.h"
 #include "nav_tangent/path.h"
 
@@ -51,11 +53,7 @@ struct PlanResult {
   bool ok() const { return status == PlanStatus::kOk; }
 };
 
-/// Thrown by PlannerOptions::validate() for a configuration that cannot work.
-class ConfigError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+using nav_world::ConfigError;  ///< thrown by validate(), naming the field
 
 struct PlannerOptions {
   Method method = Method::kExact;
