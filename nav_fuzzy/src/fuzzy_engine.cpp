@@ -11,31 +11,6 @@
 namespace nav_fuzzy {
 namespace {
 
-// Table 1 of the paper (../shared/SPEC.md), first letter S_L, second S_R.
-const char* const kRules[21] = {
-    "if theta_E is PB and D_G is N then S_L is H and S_R is L",
-    "if theta_E is PB and D_G is M then S_L is H and S_R is L",
-    "if theta_E is PB and D_G is F then S_L is M and S_R is L",
-    "if theta_E is PM and D_G is N then S_L is M and S_R is L",
-    "if theta_E is PM and D_G is M then S_L is M and S_R is L",
-    "if theta_E is PM and D_G is F then S_L is H and S_R is M",
-    "if theta_E is PS and D_G is N then S_L is M and S_R is L",
-    "if theta_E is PS and D_G is M then S_L is M and S_R is L",
-    "if theta_E is PS and D_G is F then S_L is M and S_R is M",
-    "if theta_E is ZE and D_G is N then S_L is L and S_R is L",
-    "if theta_E is ZE and D_G is M then S_L is M and S_R is M",
-    "if theta_E is ZE and D_G is F then S_L is H and S_R is H",
-    "if theta_E is NS and D_G is N then S_L is L and S_R is M",
-    "if theta_E is NS and D_G is M then S_L is L and S_R is M",
-    "if theta_E is NS and D_G is F then S_L is M and S_R is M",
-    "if theta_E is NM and D_G is N then S_L is L and S_R is M",
-    "if theta_E is NM and D_G is M then S_L is L and S_R is M",
-    "if theta_E is NM and D_G is F then S_L is M and S_R is H",
-    "if theta_E is NB and D_G is N then S_L is L and S_R is H",
-    "if theta_E is NB and D_G is M then S_L is L and S_R is H",
-    "if theta_E is NB and D_G is F then S_L is L and S_R is M",
-};
-
 /// fuzzylite's messages span lines ("... {at ::fromFile() [line:31]}"): keep the first.
 std::string oneLine(const std::string& text) {
   const auto end = text.find('\n');
@@ -81,8 +56,6 @@ std::vector<double> breakpointsOf(const fl::InputVariable* v) {
 std::vector<double> FuzzyEngine::thetaBreakpoints() const { return breakpointsOf(theta_); }
 std::vector<double> FuzzyEngine::distanceBreakpoints() const { return breakpointsOf(distance_); }
 
-const char* const* paperRules() { return kRules; }
-
 FuzzyEngine::FuzzyEngine(const std::string& fll_path) : path_(fll_path) {
   // fuzzylite logs parse problems to stdout (a CSV consumer would read them as data);
   // every problem is reported through FllError instead.
@@ -126,17 +99,15 @@ FuzzyEngine::FuzzyEngine(const std::string& fll_path) : path_(fll_path) {
     throw FllError(fll_path + ": the rule block must use Minimum conjunction and implication");
   }
 
-  // (3) Exactly the 21 rules of Table 1.
-  std::set<std::string> rules;
+  // (3) Rules: whatever the file says (the FLL is the only copy of the rule base; the
+  //     shipped one is Table 1, which fuzzy_engine_test checks cell by cell).
+  if (block->numberOfRules() == 0) throw FllError(fll_path + ": the rule block has no rules");
   for (std::size_t i = 0; i < block->numberOfRules(); ++i) {
-    rules.insert(normalized(block->getRule(i)->getText()));
-  }
-  for (const char* rule : kRules) {
-    if (!rules.count(normalized(rule))) throw FllError(fll_path + ": missing rule '" + rule + "'");
-  }
-  if (block->numberOfRules() != 21 || rules.size() != 21) {
-    throw FllError(fll_path + ": needs exactly the 21 rules of Table 1, has " +
-                   std::to_string(block->numberOfRules()));
+    const fl::Rule* rule = block->getRule(i);
+    if (!rule->isLoaded()) {
+      throw FllError(fll_path + ": rule '" + normalized(rule->getText()) + "' does not load");
+    }
+    rules_.push_back(normalized(rule->getText()));
   }
   if (!theta_->isLockValueInRange() || !distance_->isLockValueInRange()) {
     throw FllError(fll_path + ": inputs theta_E and D_G need 'lock-range: true'");

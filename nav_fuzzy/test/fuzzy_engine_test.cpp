@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace nav_fuzzy {
 namespace {
@@ -19,15 +24,91 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
+/// The shipped FLL with `from` replaced by `to`, written to a temporary file; its path.
+std::string editedCopy(const std::string& from, const std::string& to, const std::string& name) {
+  std::string text = readFile(shipped());
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  const std::string path = ::testing::TempDir() + "/" + name + ".fll";
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// Table 1 of the paper (../shared/SPEC.md), as printed: rows theta_E PB .. NB, columns
+/// D_G N, M, F; each cell S_L then S_R.
+const std::array<const char*, 7> kThetaTerms = {"PB", "PM", "PS", "ZE", "NS", "NM", "NB"};
+const std::array<const char*, 3> kDistanceTerms = {"N", "M", "F"};
+const std::array<std::array<const char*, 3>, 7> kTable1 = {{
+    {"H L", "H L", "M L"},  // PB
+    {"M L", "M L", "H M"},  // PM
+    {"M L", "M L", "M M"},  // PS
+    {"L L", "M M", "H H"},  // ZE
+    {"L M", "L M", "M M"},  // NS
+    {"L M", "L M", "M H"},  // NM
+    {"L H", "L H", "L M"},  // NB
+}};
+
+/// Every cell where the engine's rule base differs from Table 1, as "theta/D: want X, has Y"
+/// (a cell with no rule, or with more than one, counts as different).
+std::vector<std::string> table1Differences(const FuzzyEngine& engine) {
+  const std::regex form(
+      R"(if theta_E is (\w+) and D_G is (\w+) then S_L is (\w+) and S_R is (\w+))");
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> cells;
+  std::vector<std::string> out;
+  for (const auto& rule : engine.rules()) {
+    std::smatch m;
+    if (!std::regex_match(rule, m, form)) {
+      out.push_back("not a Table 1 rule: " + rule);
+      continue;
+    }
+    cells[{m[1], m[2]}].push_back(m[3].str() + " " + m[4].str());
+  }
+  for (size_t i = 0; i < kThetaTerms.size(); ++i) {
+    for (size_t j = 0; j < kDistanceTerms.size(); ++j) {
+      const auto& have = cells[{kThetaTerms[i], kDistanceTerms[j]}];
+      if (have.size() != 1 || have[0] != kTable1[i][j]) {
+        std::string list;
+        for (const auto& h : have) list += (list.empty() ? "" : ", ") + h;
+        out.push_back(std::string(kThetaTerms[i]) + "/" + kDistanceTerms[j] + ": want " +
+                      kTable1[i][j] + ", has " + (list.empty() ? "no rule" : list));
+      }
+    }
+  }
+  if (engine.rules().size() != 21) {
+    out.push_back(std::to_string(engine.rules().size()) + " rules, Table 1 has 21");
+  }
+  return out;
+}
+
+TEST(FuzzyEngine, TheShippedRuleBaseIsTable1CellByCell) {
+  FuzzyEngine engine(shipped());
+  const auto diff = table1Differences(engine);
+  for (const auto& d : diff) ADD_FAILURE() << shipped() << ": " << d;
+  EXPECT_EQ(engine.rules().size(), 21U);
+}
+
+TEST(FuzzyEngine, AnEditedRuleLoadsWithoutRebuildAndTheTable1CheckNamesIt) {
+  // PB, N: H L -> H M. The engine takes the file's rules (no copy in the code) ...
+  const std::string path =
+      editedCopy("rule: if theta_E is PB and D_G is N then S_L is H and S_R is L",
+                 "rule: if theta_E is PB and D_G is N then S_L is H and S_R is M", "edited");
+  FuzzyEngine edited(path);
+  FuzzyEngine paper(shipped());
+  // ... and infers by them: at the pure PB/N cell S_R is now M (1/2), not L (1/6).
+  EXPECT_NEAR(paper.infer(90.0, 0.0).right, 1.0 / 6.0, 5e-3);
+  EXPECT_NEAR(edited.infer(90.0, 0.0).right, 0.5, 5e-3);
+  // The Table 1 check catches the change, and only it.
+  const auto diff = table1Differences(edited);
+  ASSERT_EQ(diff.size(), 1U);
+  EXPECT_EQ(diff[0], "PB/N: want H L, has H M");
+  std::remove(path.c_str());
+}
+
 /// Writes the shipped FLL with `from` replaced by `to` and expects loading it to fail
 /// with a message containing `needle`.
 void expectRejected(const std::string& from, const std::string& to, const std::string& needle) {
-  std::string text = readFile(shipped());
-  const auto pos = text.find(from);
-  ASSERT_NE(pos, std::string::npos) << from;
-  text.replace(pos, from.size(), to);
-  const std::string path = ::testing::TempDir() + "/broken.fll";
-  std::ofstream(path) << text;
+  const std::string path = editedCopy(from, to, "broken");
   try {
     FuzzyEngine engine(path);
     FAIL() << "accepted an FLL with '" << from << "' -> '" << to << "'";
@@ -37,7 +118,7 @@ void expectRejected(const std::string& from, const std::string& to, const std::s
   std::remove(path.c_str());
 }
 
-TEST(FuzzyEngine, LoadsTheShippedControllerAndFollowsTable1) {
+TEST(FuzzyEngine, LoadsTheShippedControllerAndInfersTable1sPureCells) {
   FuzzyEngine engine(shipped());
   EXPECT_DOUBLE_EQ(engine.ranges().theta_min_deg, -90.0);
   EXPECT_DOUBLE_EQ(engine.ranges().distance_max_m, 1.0);
@@ -67,10 +148,10 @@ TEST(FuzzyEngine, LoadsTheShippedControllerAndFollowsTable1) {
   EXPECT_NEAR(far.left, engine.infer(90.0, 1.0).left, 1e-12);
 }
 
-TEST(FuzzyEngine, RejectsFilesThatAreNotThePapersController) {
+TEST(FuzzyEngine, RejectsFilesThatAreNotAControllerOfThePapersShape) {
   expectRejected("rule: if theta_E is PB and D_G is N then S_L is H and S_R is L",
-                 "rule: if theta_E is PB and D_G is N then S_L is H and S_R is M",
-                 "missing rule 'if theta_E is PB and D_G is N then S_L is H and S_R is L'");
+                 "rule: if theta_E is PB and D_G is N then S_L is H and S_R is XL",
+                 "does not load");
   expectRejected("term: ZE Triangle", "term: ZZ Triangle", "theta_E must have exactly the terms");
   expectRejected("InputVariable: D_G", "InputVariable: Distance", "needs exactly the inputs");
   expectRejected("defuzzifier: Centroid 200\n  default: nan\n  lock-previous: false\n  term: L",

@@ -38,7 +38,10 @@ class FuzzyEngine {
  public:
   /// Loads and checks an FLL file: inputs theta_E (NB NM NS ZE PS PM PB) and D_G (N M F),
   /// outputs S_L and S_R (L M H), one rule block with Minimum conjunction and implication,
-  /// Maximum aggregation, Centroid defuzzification, and exactly the 21 rules of Table 1.
+  /// Maximum aggregation, Centroid defuzzification, rules that load, and some rule firing
+  /// everywhere in the input ranges. The rules are the file's: the FLL is the only copy of
+  /// the rule base (the shipped paper_controller.fll is Table 1), so editing a rule needs
+  /// no rebuild.
   explicit FuzzyEngine(const std::string& fll_path);
   ~FuzzyEngine();
   FuzzyEngine(const FuzzyEngine&) = delete;
@@ -54,6 +57,8 @@ class FuzzyEngine {
   std::vector<double> thetaBreakpoints() const;
   std::vector<double> distanceBreakpoints() const;
   const std::string& path() const { return path_; }
+  /// The rule block's rules as loaded, whitespace collapsed, in the file's order.
+  const std::vector<std::string>& rules() const { return rules_; }
 
  private:
   std::string path_;
@@ -63,9 +68,7 @@ class FuzzyEngine {
   fl::OutputVariable* left_ = nullptr;
   fl::OutputVariable* right_ = nullptr;
   InputRanges ranges_;
+  std::vector<std::string> rules_;
 };
-
-/// The 21 rules of Table 1 as FLL rule texts, row by row (PB .. NB) and N, M, F.
-const char* const* paperRules();
 
 }  // namespace nav_fuzzy
