@@ -7,13 +7,6 @@
       /joint_states, /odom and odom->base_link, sonar to /sonar, status to diagnostics.
     </description>
   </class>
-  <class name="nav_drivers/SimLinkNodelet" type="nav_drivers::SimLinkNodelet"
-         base_class_type="nodelet::Nodelet">
-    <description>
-      Hardware-in-the-loop glue: the microcontroller emulator's true wheel speeds drive
-      nav_sim's robot, and nav_sim's ultrasonic ranges feed the emulated ultrasonic board.
-    </description>
-  </class>
   <class name="nav_drivers/Nav200DriverNodelet" type="nav_drivers::Nav200DriverNodelet"
          base_class_type="nodelet::Nodelet">
     <description>

@@ -6,6 +6,7 @@ find_package(catkin REQUIRED COMPONENTS geometry_msgs nodelet roscpp)
 catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS geometry_msgs nodelet roscpp)
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

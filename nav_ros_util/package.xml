@@ -5,7 +5,8 @@
   <description>
     ROS-side helpers shared by the stack's nodelets: strict parameter loading that fails
     on a missing, unknown or out-of-range parameter and names it, and the nodelet that
-    wraps one ROS wrapper object.
+    wraps one ROS wrapper object; the nodelet manager launch that hosts every nodelet
+    (launch/manager.launch), on the robot and on the simulator.
   </description>
   <maintainer email="nav-stack@example.org">nav stack maintainers</maintainer>
   <license>BSD</license>

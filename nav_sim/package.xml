@@ -3,9 +3,9 @@
   <name>nav_sim</name>
   <version>0.1.0</version>
   <description>
-    The stack's simulator (differential drive, NAV200, ultrasonic ring, LMS291, the paper's
-    disturbances), the whole-stack launch files, run_scenario with its metrics and images,
-    and the nodelet manager launch that hosts every nodelet.
+    Workstation side. The stack's simulator (differential drive, NAV200, ultrasonic ring,
+    LMS291, the paper's disturbances), the whole-stack launch files on it, run_scenario with
+    its metrics and images, the soak, evaluate_localization, and rviz's configuration.
   </description>
   <maintainer email="nav-stack@example.org">nav stack maintainers</maintainer>
   <license>BSD</license>
@@ -30,9 +30,10 @@
   <build_depend>libopencv-dev</build_depend>
   <exec_depend>libopencv-imgcodecs406</exec_depend>
 
+  <exec_depend>nav_bringup</exec_depend>
+  <exec_depend>nav_description</exec_depend>
   <exec_depend>nav_fuzzy</exec_depend>
   <exec_depend>nav_tangent</exec_depend>
-  <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rviz</exec_depend>

@@ -11,7 +11,7 @@
 # exit codes are not looked at by their parents: a nodelet manager stopped by roslaunch
 # at the end of a rostest, a binary run by a Python test that only checks its output.
 # Any report file fails the run, whatever ctest said. The nodelet manager is not built by
-# us, so the runtime is preloaded into it (NAV_MANAGER_PREFIX, nav_sim/launch/manager.launch).
+# us, so the runtime is preloaded into it (NAV_MANAGER_PREFIX, nav_ros_util/launch/manager.launch).
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

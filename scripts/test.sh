@@ -7,6 +7,8 @@
 #
 # Stages:
 #   tests  build with -Werror (build/) and run the whole ctest suite    scripts/ctest.sh
+#   robot  the robot side alone in a clean workspace: no simulator,      scripts/robot_only_build.sh
+#          no OpenCV built or linked, robot.launch from the install space
 #   lint   clang-format --dry-run --Werror, clang-tidy on our sources   scripts/lint.sh
 #   asan   AddressSanitizer + UBSan build (build-asan/), whole suite    scripts/sanitize.sh address
 #   tsan   ThreadSanitizer build (build-tsan/), the gtests              scripts/sanitize.sh thread
@@ -16,7 +18,7 @@ set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 stages=("$@")
-((${#stages[@]} > 0)) || stages=(tests lint asan tsan fuzz)
+((${#stages[@]} > 0)) || stages=(tests robot lint asan tsan fuzz)
 
 "${repo}/scripts/install_deps.sh"
 
@@ -26,12 +28,13 @@ for stage in "${stages[@]}"; do
   echo "===== [test.sh] stage ${stage}"
   case "${stage}" in
     tests) "${repo}/scripts/ctest.sh" ;;
+    robot) "${repo}/scripts/robot_only_build.sh" ;;
     lint) "${repo}/scripts/lint.sh" ;;
     asan) "${repo}/scripts/sanitize.sh" address ;;
     tsan) "${repo}/scripts/sanitize.sh" thread ;;
     fuzz) "${repo}/scripts/fuzz.sh" ;;
     *)
-      echo "test.sh: unknown stage '${stage}' (tests, lint, asan, tsan, fuzz)" >&2
+      echo "test.sh: unknown stage '${stage}' (tests, robot, lint, asan, tsan, fuzz)" >&2
       exit 2
       ;;
   esac

@@ -1,6 +1,8 @@
 <!-- The whole stack on the simulator, in one nodelet manager: simulator, EKF localizer,
      obstacle detection, Tangent planner (planning the world's route once the robot is
-     localized, replanning as obstacles are found) and fuzzy controller, with sim time. The robot launch file of nav_drivers mirrors this. -->
+     localized, replanning as obstacles are found) and fuzzy controller, with sim time. The
+     navigation is nav_bringup's navigation.launch, as on the robot (nav_bringup's
+     robot.launch, with the bridge and the drivers in the simulator's place). -->
 <launch>
   <arg name="world" default="$(find nav_world)/worlds/fig9.yaml" doc="nav_world file"/>
   <arg name="manager" default="nav_manager"/>
@@ -17,9 +19,8 @@
        doc="detector: nav_tangent's detection on /scan and /sonar; oracle: the simulator publishes them from the world"/>
 
   <param name="/use_sim_time" value="true"/>
-  <param name="robot_description" textfile="$(find nav_sim)/urdf/robot.urdf"/>
 
-  <include file="$(find nav_sim)/launch/manager.launch">
+  <include file="$(find nav_ros_util)/launch/manager.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="num_worker_threads" value="$(arg num_worker_threads)"/>
   </include>
@@ -35,29 +36,16 @@
     <param name="obstacle_oracle" value="$(eval arg('obstacles') == 'oracle')"/>
   </node>
 
-  <include file="$(find nav_kalman)/launch/localizer.launch">
+  <include file="$(find nav_bringup)/launch/navigation.launch">
     <arg name="manager" value="$(arg manager)"/>
-    <arg name="world_file" value="$(arg world)"/>
-  </include>
-
-  <include file="$(find nav_tangent)/launch/planner.launch">
-    <arg name="manager" value="$(arg manager)"/>
-    <arg name="world_file" value="$(arg world)"/>
-    <arg name="route_from_world" value="true"/>
-  </include>
-  <param name="planner/method" value="$(arg method)"/>
-
-  <include if="$(eval arg('obstacles') == 'detector')" file="$(find nav_tangent)/launch/obstacle_detector.launch">
-    <arg name="manager" value="$(arg manager)"/>
-    <arg name="world_file" value="$(arg world)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="method" value="$(arg method)"/>
+    <arg name="detector" value="$(eval arg('obstacles') == 'detector')"/>
     <arg name="use_laser" value="$(arg publish_laser)"/>
   </include>
 
-  <include file="$(find nav_fuzzy)/launch/controller.launch">
-    <arg name="manager" value="$(arg manager)"/>
-  </include>
-
   <!-- Detection places readings through the sensor frames: it needs them. -->
-  <node if="$(eval arg('robot_state_publisher') or arg('obstacles') == 'detector')" pkg="robot_state_publisher" type="robot_state_publisher"
-        name="robot_state_publisher"/>
+  <include file="$(find nav_description)/launch/description.launch">
+    <arg name="robot_state_publisher" value="$(eval arg('robot_state_publisher') or arg('obstacles') == 'detector')"/>
+  </include>
 </launch>

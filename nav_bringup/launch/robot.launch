@@ -1,9 +1,10 @@
 <!-- The real robot: the LCM bridge to the motor microcontroller and the ultrasonic board,
      the EKF localizer, obstacle detection (sonar ring and LMS291), the Tangent planner and
      the fuzzy controller in one nodelet manager,
-     the SICK NAV200 and LMS291 serial drivers, wall-clock time. Mirrors
-     nav_sim/launch/sim.launch, with the bridge and the drivers in the simulator's place.
-     Parameters: config/bridge.yaml, config/nav200.yaml, config/lms291.yaml. -->
+     the SICK NAV200 and LMS291 serial drivers, wall-clock time. The navigation is
+     navigation.launch, as in nav_sim's sim.launch, with the bridge and the drivers in the
+     simulator's place. Parameters: nav_drivers/config/bridge.yaml, nav200.yaml,
+     lms291.yaml. Needs nothing of the workstation side (nav_sim, nav_hil). -->
 <launch>
   <arg name="world" doc="nav_world file: room, reflector map, robot geometry, route"/>
   <arg name="manager" default="nav_manager"/>
@@ -18,9 +19,8 @@
        doc="nav200: its positioning-mode pose; nav350_landmark: raw reflectors (the localizer's own triangulation)"/>
 
   <param name="/use_sim_time" value="false"/>
-  <param name="robot_description" textfile="$(find nav_sim)/urdf/robot.urdf"/>
 
-  <include file="$(find nav_sim)/launch/manager.launch">
+  <include file="$(find nav_ros_util)/launch/manager.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="num_worker_threads" value="$(arg num_worker_threads)"/>
   </include>
@@ -41,26 +41,15 @@
     <rosparam file="$(find nav_drivers)/config/lms291.yaml" command="load"/>
     <param name="port" value="$(arg lms291_port)"/>
   </node>
-  <include file="$(find nav_kalman)/launch/localizer.launch">
+  <include file="$(find nav_bringup)/launch/navigation.launch">
     <arg name="manager" value="$(arg manager)"/>
-    <arg name="world_file" value="$(arg world)"/>
-  </include>
-  <include file="$(find nav_tangent)/launch/obstacle_detector.launch">
-    <arg name="manager" value="$(arg manager)"/>
-    <arg name="world_file" value="$(arg world)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="method" value="$(arg method)"/>
+    <arg name="route_from_world" value="$(arg route_from_world)"/>
     <arg name="use_laser" value="$(arg lms291)"/>
   </include>
-  <include file="$(find nav_tangent)/launch/planner.launch">
-    <arg name="manager" value="$(arg manager)"/>
-    <arg name="world_file" value="$(arg world)"/>
-    <arg name="route_from_world" value="$(arg route_from_world)"/>
-  </include>
-  <param name="planner/method" value="$(arg method)"/>
   <!-- A NAV200 in positioning mode: the localizer uses its poses. A landmark-mode device:
        the localizer fuses the raw reflectors itself. -->
   <param name="localizer/nav200_pose_mode" value="$(eval 'always' if arg('nav200_protocol') == 'nav200' else 'never')"/>
-  <include file="$(find nav_fuzzy)/launch/controller.launch">
-    <arg name="manager" value="$(arg manager)"/>
-  </include>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <include file="$(find nav_description)/launch/description.launch"/>
 </launch>

@@ -114,4 +114,4 @@ class SerialDriverCheck(unittest.TestCase):
 
 if __name__ == '__main__':
     rospy.init_node('serial_driver_check')
-    rostest.rosrun('nav_drivers', 'serial_driver_check', SerialDriverCheck)
+    rostest.rosrun('nav_hil', 'serial_driver_check', SerialDriverCheck)

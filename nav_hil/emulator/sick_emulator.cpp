@@ -4,7 +4,7 @@
 // one from a rosbag), with fault injection. The drivers talk to it exactly as to the
 // device on RS-232.
 //
-//   rosrun nav_drivers sick_emulator --device nav200 --link /tmp/nav200
+//   rosrun nav_hil sick_emulator --device nav200 --link /tmp/nav200
 //       (--world W.yaml | --recording FILE [--loop 1])
 //       [--corrupt P] [--truncate P] [--bad-checksum P] [--noise P]
 //       [--vanish-at S --vanish-for S] [--seed N] [--duration-s S]

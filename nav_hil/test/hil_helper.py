@@ -135,11 +135,11 @@ def watchdog(out):
     procs = []
     try:
         procs.append(subprocess.Popen(['lcm-logger', '--lcm-url=' + URL, '--force', '--quiet', log]))
-        procs.append(subprocess.Popen(['rosrun', 'nav_drivers', 'mcu_emulator', '--lcm-url', URL,
+        procs.append(subprocess.Popen(['rosrun', 'nav_hil', 'mcu_emulator', '--lcm-url', URL,
                                        '--watchdog-s', '0.3'], env=env,
                                       stdout=open(os.path.join(out, 'emulator.log'), 'w'),
                                       stderr=subprocess.STDOUT))
-        launch = subprocess.Popen(['roslaunch', '-p', str(port), 'nav_drivers', 'bridge_only.launch',
+        launch = subprocess.Popen(['roslaunch', '-p', str(port), 'nav_hil', 'bridge_only.launch',
                                    'world:=' + WORLD, 'lcm_url:=' + URL], env=env,
                                   stdout=open(os.path.join(out, 'roslaunch.log'), 'w'),
                                   stderr=subprocess.STDOUT)
@@ -191,7 +191,7 @@ def route(out):
     live_dir = os.path.join(out, 'live')
     os.makedirs(live_dir, exist_ok=True)
     r = subprocess.run(['rosrun', 'nav_sim', 'run_scenario', '--world', WORLD, '--out', live_dir,
-                        '--launch', 'nav_drivers/hil_scenario.launch', '--record',
+                        '--launch', 'nav_hil/hil_scenario.launch', '--record',
                         '--real-time-factor', '1', '--timeout', '200', '--wall-timeout', '400',
                         '--arg', 'loss:=0.3', '--arg', 'lcm_log:=true'],
                        capture_output=True, text=True, timeout=600)
@@ -211,7 +211,7 @@ def route(out):
     port = free_port()
     env = ros_env(port)
     replay_bag = os.path.join(out, 'replay.bag')
-    launch = subprocess.Popen(['roslaunch', '-p', str(port), 'nav_drivers', 'bridge_only.launch',
+    launch = subprocess.Popen(['roslaunch', '-p', str(port), 'nav_hil', 'bridge_only.launch',
                                'world:=' + WORLD, 'lcm_url:=file://%s?speed=4' % log,
                                'max_packet_age_s:=0', 'send_commands:=false',
                                'launch_prefix:=bash -c "sleep 8; exec \\"$0\\" \\"$@\\""'],

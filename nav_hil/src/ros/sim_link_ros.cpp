@@ -8,8 +8,18 @@
 #include <chrono>
 #include <cmath>
 
-namespace nav_drivers {
+namespace nav_hil {
 namespace {
+
+using nav_drivers::Channels;
+using nav_drivers::decodeSimWheels;
+using nav_drivers::kMaxSonarCount;
+using nav_drivers::PacketError;
+using nav_drivers::SimWheels;
+using nav_drivers::SonarSweep;
+using nav_drivers::subscribeRaw;
+using nav_drivers::tag;
+using nav_drivers::toLcm;
 
 constexpr char kTag[] = "SIMLINK";
 
@@ -94,4 +104,4 @@ void SimLinkRos::onSonar(const sensor_msgs::Range& msg) {
   seen_.assign(seen_.size(), false);
 }
 
-}  // namespace nav_drivers
+}  // namespace nav_hil

@@ -1,6 +1,6 @@
 <!-- hil.launch plus nav_sim's scenario_monitor (metrics.json and PNGs into out_dir) and
      optionally an lcm-logger log of the link. Started by nav_sim's run_scenario with its
-     launch option set to nav_drivers/hil_scenario.launch; takes the arguments that
+     launch option set to nav_hil/hil_scenario.launch; takes the arguments that
      run_scenario passes to every scenario launch. -->
 <launch>
   <arg name="world"/>
@@ -13,7 +13,7 @@
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="loss" default="0.0"/>
   <arg name="lcm_log" default="false" doc="write out_dir/link.lcmlog with lcm-logger"/>
-  <include file="$(find nav_drivers)/launch/hil.launch">
+  <include file="$(find nav_hil)/launch/hil.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="method" value="$(arg method)"/>

@@ -7,7 +7,7 @@
   <arg name="send_commands" default="true"/>
   <arg name="launch_prefix" default=""/>
   <param name="/use_sim_time" value="false"/>
-  <include file="$(find nav_sim)/launch/manager.launch"/>
+  <include file="$(find nav_ros_util)/launch/manager.launch"/>
   <include file="$(find nav_drivers)/launch/bridge.launch">
     <arg name="world_file" value="$(arg world)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>

@@ -2,7 +2,7 @@
  * emulated on the PC over real LCM, written against the lcm-gen C types as the firmware
  * is. See mcu_model.h for the motor model and the watchdog.
  *
- *   rosrun nav_drivers mcu_emulator [--lcm-url URL] [--watchdog-s 0.3] [--loss 0.3] ...
+ *   rosrun nav_hil mcu_emulator [--lcm-url URL] [--watchdog-s 0.3] [--loss 0.3] ...
  *   (--help lists every option)
  *
  * Channels: receives NAV_MOTOR_CMD, publishes NAV_ENCODERS (100 Hz), NAV_MCU_STATUS

@@ -17,7 +17,7 @@
   <arg name="emulator" default="true" doc="false: start mcu_emulator yourself"/>
 
   <param name="/use_sim_time" value="true"/>
-  <include file="$(find nav_sim)/launch/manager.launch">
+  <include file="$(find nav_ros_util)/launch/manager.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="num_worker_threads" value="$(arg num_worker_threads)"/>
   </include>
@@ -39,10 +39,10 @@
     <remap from="odom" to="sim/odom"/>
     <remap from="sonar" to="sim/sonar"/>
   </node>
-  <node pkg="nodelet" type="nodelet" name="sim_link" args="load nav_drivers/SimLinkNodelet $(arg manager)" output="screen">
+  <node pkg="nodelet" type="nodelet" name="sim_link" args="load nav_hil/SimLinkNodelet $(arg manager)" output="screen">
     <param name="lcm_url" value="$(arg lcm_url)"/>
   </node>
-  <node if="$(arg emulator)" pkg="nav_drivers" type="mcu_emulator" name="mcu_emulator" output="screen"
+  <node if="$(arg emulator)" pkg="nav_hil" type="mcu_emulator" name="mcu_emulator" output="screen"
         args="--sim --lcm-url $(arg lcm_url) --loss $(arg loss) --seed $(arg seed) --watchdog-s $(arg watchdog_s)"/>
 
   <include file="$(find nav_drivers)/launch/bridge.launch">
@@ -50,17 +50,10 @@
     <arg name="world_file" value="$(arg world)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
   </include>
-  <include file="$(find nav_kalman)/launch/localizer.launch">
+  <include file="$(find nav_bringup)/launch/navigation.launch">
     <arg name="manager" value="$(arg manager)"/>
-    <arg name="world_file" value="$(arg world)"/>
-  </include>
-  <include file="$(find nav_tangent)/launch/planner.launch">
-    <arg name="manager" value="$(arg manager)"/>
-    <arg name="world_file" value="$(arg world)"/>
-    <arg name="route_from_world" value="true"/>
-  </include>
-  <param name="planner/method" value="$(arg method)"/>
-  <include file="$(find nav_fuzzy)/launch/controller.launch">
-    <arg name="manager" value="$(arg manager)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="method" value="$(arg method)"/>
+    <arg name="detector" value="false"/>
   </include>
 </launch>

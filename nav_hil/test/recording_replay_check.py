@@ -82,7 +82,7 @@ class RecordingReplayCheck(unittest.TestCase):
 
     def emulate(self, device, recording, link):
         self.emulators.append(subprocess.Popen(
-            ['rosrun', 'nav_drivers', 'sick_emulator', '--device', device, '--link', link,
+            ['rosrun', 'nav_hil', 'sick_emulator', '--device', device, '--link', link,
              '--recording', recording]))
 
     def test_the_drivers_publish_what_was_recorded(self):
@@ -134,4 +134,4 @@ class RecordingReplayCheck(unittest.TestCase):
 
 if __name__ == '__main__':
     rospy.init_node('recording_replay_check')
-    rostest.rosrun('nav_drivers', 'recording_replay_check', RecordingReplayCheck)
+    rostest.rosrun('nav_hil', 'recording_replay_check', RecordingReplayCheck)

@@ -19,7 +19,7 @@
 #include <thread>
 #include <vector>
 
-namespace nav_drivers {
+namespace nav_hil {
 
 class SimLinkRos {
  public:
@@ -47,4 +47,4 @@ class SimLinkRos {
   std::thread lcm_thread_;
 };
 
-}  // namespace nav_drivers
+}  // namespace nav_hil
