@@ -6,7 +6,8 @@
 #   - nothing found or linked OpenCV or nav_sim (CMake cache, and ldd of every installed
 #     library and program);
 #   - robot.launch and every file it includes resolve from the install space alone.
-# The build is unoptimised and without tests: it checks what gets built, not how fast.
+# The build is unoptimised, without tests and without the benchmarks (a robot PC needs
+# neither): it checks what gets built and installed, not how fast it runs.
 #
 #   scripts/robot_only_build.sh [WORKSPACE]     (default: a new temporary folder, removed)
 set -euo pipefail
@@ -34,7 +35,8 @@ start=${SECONDS}
 (
   cd "${ws}"
   catkin_make --only-pkg-with-deps nav_bringup \
-    -DCMAKE_BUILD_TYPE=None -DCATKIN_ENABLE_TESTING=OFF -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+    -DCMAKE_BUILD_TYPE=None -DCATKIN_ENABLE_TESTING=OFF -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON \
+    -DPYTHON_EXECUTABLE=/usr/bin/python3 \
     -j"${JOBS:-2}" install > "${ws}/build.log" 2>&1
 ) || { tail -40 "${ws}/build.log" >&2; fail "the robot set does not build alone (${ws}/build.log)"; }
 echo "[robot_only_build] built and installed in $((SECONDS - start)) s"

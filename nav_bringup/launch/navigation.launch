@@ -29,5 +29,6 @@
   <param name="planner/method" value="$(arg method)"/>
   <include file="$(find nav_fuzzy)/launch/controller.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="world_file" value="$(arg world)"/>
   </include>
 </launch>

@@ -51,5 +51,7 @@
   <!-- A NAV200 in positioning mode: the localizer uses its poses. A landmark-mode device:
        the localizer fuses the raw reflectors itself. -->
   <param name="localizer/nav200_pose_mode" value="$(eval 'always' if arg('nav200_protocol') == 'nav200' else 'never')"/>
-  <include file="$(find nav_description)/launch/description.launch"/>
+  <include file="$(find nav_description)/launch/description.launch">
+    <arg name="world" value="$(arg world)"/>
+  </include>
 </launch>

@@ -1,6 +1,7 @@
 # nav_drivers/LcmBridgeNodelet parameters (private namespace). Robot geometry and limits
 # (wheel radius and base, ticks per revolution, max wheel speed and acceleration) come
-# from the world file's robot section, as for every node of the stack.
+# from the world file's robot section, and the ultrasonic ring (count, cone, ranges) from
+# its sensors.sonar, as for every node of the stack.
 world_file: ""                  # required: nav_world file
 lcm_url: "udpm://239.255.76.67:7667?ttl=0"   # LCM provider; memq:// in tests, file:// replays
 control_rate_hz: 50.0           # Hz, [1, 1000]: motor commands sent at this rate
@@ -16,10 +17,6 @@ kp_per_mps: 0.8                 # duty per m/s of wheel speed error
 ki_per_m: 4.0                   # duty per metre of integrated speed error
 integral_limit: 0.3             # duty: bound of the integral term
 max_duty: 1.0                   # (0, 1]
-sonar_count: 12                 # transducers on the ultrasonic board, [0, 64]
-sonar_fov_rad: 0.5              # rad: cone of each transducer (sensor_msgs/Range)
-sonar_min_range_m: 0.05         # m
-sonar_max_range_m: 3.0          # m
 min_supply_voltage_v: 20.0      # V: diagnostics warning below
 odom_frame: odom
 base_frame: base_link

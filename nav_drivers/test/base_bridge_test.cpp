@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "paper_robot.h"
+
 namespace nav_drivers {
 namespace {
 
@@ -13,6 +15,8 @@ class BaseBridgeTest : public ::testing::Test {
   BaseBridgeTest() : bridge_(options()) {}
   static BridgeOptions options() {
     BridgeOptions o;
+    o.odometry = testing::paperOdometry();
+    o.control = testing::paperControl();
     o.sonar_count = 3;
     return o;
   }

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdint>
 
+#include "paper_robot.h"
+
 namespace nav_drivers {
 namespace {
 
 OdometryOptions options(int bits = 32) {
-  OdometryOptions o;
+  OdometryOptions o = testing::paperOdometry();
   o.counter_bits = bits;
   return o;
 }
@@ -100,10 +102,11 @@ TEST(EncoderOdometry, TimeMustIncrease) {
 }
 
 TEST(EncoderOdometry, BadOptionsThrowNamingTheField) {
-  OdometryOptions o;
+  OdometryOptions o = options();
   o.counter_bits = 8;
   EXPECT_THROW(EncoderOdometry{o}, std::invalid_argument);
-  o = OdometryOptions{};
+  EXPECT_THROW(EncoderOdometry{OdometryOptions{}}, std::invalid_argument);  // no geometry
+  o = options();
   o.wheel_radius_m = 0.0;
   try {
     EncoderOdometry odo(o);

@@ -4,11 +4,13 @@
 
 #include <cmath>
 
+#include "paper_robot.h"
+
 namespace nav_drivers {
 namespace {
 
 TEST(WheelController, FeedForwardInvertsTheMotorsSteadyState) {
-  WheelControlOptions o;
+  WheelControlOptions o = testing::paperControl();
   WheelController c(o);
   EXPECT_EQ(c.feedForward(0.0), 0.0);
   // speed = full * (duty - dead_band) / (1 - dead_band)  <=>  duty = ff(speed)
@@ -22,7 +24,7 @@ TEST(WheelController, FeedForwardInvertsTheMotorsSteadyState) {
 }
 
 TEST(WheelController, RampsAtTheAccelerationLimit) {
-  WheelControlOptions o;
+  WheelControlOptions o = testing::paperControl();
   o.max_accel_mps2 = 1.0;
   WheelController c(o);
   c.step(0.5, 0.0, 0.1);
@@ -34,7 +36,7 @@ TEST(WheelController, RampsAtTheAccelerationLimit) {
 }
 
 TEST(WheelController, DutyIsClampedAndTheIntegralDoesNotWindUp) {
-  WheelControlOptions o;
+  WheelControlOptions o = testing::paperControl();
   o.max_duty = 0.5;
   o.max_accel_mps2 = 100.0;
   WheelController c(o);
@@ -46,7 +48,7 @@ TEST(WheelController, DutyIsClampedAndTheIntegralDoesNotWindUp) {
 }
 
 TEST(WheelController, RestWithZeroTargetGivesZeroDuty) {
-  WheelController c(WheelControlOptions{});
+  WheelController c(testing::paperControl());
   EXPECT_EQ(c.step(0.0, 0.0, 0.02), 0.0);
   c.step(0.3, 0.0, 0.02);
   c.reset();
@@ -55,10 +57,10 @@ TEST(WheelController, RestWithZeroTargetGivesZeroDuty) {
 }
 
 TEST(WheelController, BadOptionsThrow) {
-  WheelControlOptions o;
+  WheelControlOptions o = testing::paperControl();
   o.dead_band = 1.0;
   EXPECT_THROW(WheelController{o}, std::invalid_argument);
-  o = WheelControlOptions{};
+  o = testing::paperControl();
   o.max_duty = 1.5;
   EXPECT_THROW(WheelController{o}, std::invalid_argument);
 }

@@ -7,18 +7,16 @@
 # Grid cells of the look-up table between consecutive membership breakpoints (1 .. 1000);
 # 40 keeps the table within 1 % of direct inference.
 table_cells_per_piece: 40
-# Wheel speed at the rim that the table's fastest cell (ZE/F) maps to (m/s, 0.01 .. 5).
-max_wheel_speed_mps: 0.5
-# Per-wheel acceleration limit (m/s^2, 0.01 .. 20).
-max_wheel_accel_mps2: 1.0
+# The robot's geometry and limits come from the world file (world_file: its robot
+# section's max_wheel_speed, the speed the table's fastest cell ZE/F maps to;
+# max_wheel_accel; wheel_base, for /cmd_vel), and from nowhere else.
+# world_file: ...
 # Distance along the plan to the point theta_E is measured to (m, 0.01 .. 2).
 lookahead_m: 0.15
 # The goal counts as reached within this distance (m, 0.001 .. 1).
 goal_tolerance_m: 0.02
 # Brake to arrive this close to the goal (m, <= goal_tolerance_m).
 stop_distance_m: 0.002
-# Wheel separation, for /cmd_vel (m, 0.05 .. 5).
-wheel_base_m: 0.40
 # pose: one control step per /pose message (the odometry rate, 100 Hz in the simulator;
 # the loop then runs as fast as the poses come); timer: at control_rate_hz.
 trigger: pose

@@ -2,9 +2,11 @@
 <launch>
   <arg name="manager" default="nav_manager"/>
   <arg name="fll_file" default="$(find nav_fuzzy)/fll/paper_controller.fll"/>
+  <arg name="world_file" doc="nav_world file: the robot's wheel base and wheel limits"/>
   <node pkg="nodelet" type="nodelet" name="controller"
         args="load nav_fuzzy/ControllerNodelet $(arg manager)" output="screen">
     <rosparam command="load" file="$(find nav_fuzzy)/config/controller.yaml"/>
     <param name="fll_file" value="$(arg fll_file)"/>
+    <param name="world_file" value="$(arg world_file)"/>
   </node>
 </launch>

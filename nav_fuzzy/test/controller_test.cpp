@@ -14,6 +14,14 @@ using Eigen::Vector2d;
 
 constexpr double kWheelBase = 0.40;
 
+/// The paper's robot (the shipped worlds' robot section): 0.5 m/s at the rim, 1 m/s^2.
+ControllerOptions paperRobot() {
+  ControllerOptions o;
+  o.max_wheel_speed_mps = 0.5;
+  o.max_wheel_accel_mps2 = 1.0;
+  return o;
+}
+
 class ControllerTest : public ::testing::Test {
  protected:
   FuzzyEngine* engine_ = &testing::shippedEngine();
@@ -95,7 +103,7 @@ TEST(HeadingError, PaperSignIsTheOppositeOfRep103) {
 }
 
 TEST_F(ControllerTest, FollowsLineArcLineAndStopsAtTheGoal) {
-  Controller controller(*table_, ControllerOptions{});
+  Controller controller(*table_, paperRobot());
   const auto path = lineArcLine();
   const DriveResult run = drive(controller, path, Pose2{0.0, 0.0, 0.0}, 30.0);
   std::cout << "time " << run.time_s << " s, final error " << run.final_error_m
@@ -113,7 +121,7 @@ TEST_F(ControllerTest, FollowsLineArcLineAndStopsAtTheGoal) {
 
 TEST_F(ControllerTest, DoesNotStopAtASharpCorner) {
   // The paper's method gives sharp corners (R -> c1 -> G); the FLC must round them.
-  Controller controller(*table_, ControllerOptions{});
+  Controller controller(*table_, paperRobot());
   const auto path = sampled({{0, 0}, {1.5, 0}, {2.2, 1.2}}, 0.02);
   const DriveResult run = drive(controller, path, Pose2{0.0, 0.0, 0.0}, 30.0);
   ASSERT_TRUE(run.reached);
@@ -122,7 +130,7 @@ TEST_F(ControllerTest, DoesNotStopAtASharpCorner) {
 }
 
 TEST_F(ControllerTest, TurnsTowardsAGoalBehind) {
-  Controller controller(*table_, ControllerOptions{});
+  Controller controller(*table_, paperRobot());
   const auto path = sampled({{0, 0}, {-1.0, 0.0}}, 0.02);
   const DriveResult run = drive(controller, path, Pose2{0.0, 0.0, 0.0}, 30.0);
   ASSERT_TRUE(run.reached);
@@ -130,7 +138,7 @@ TEST_F(ControllerTest, TurnsTowardsAGoalBehind) {
 }
 
 TEST_F(ControllerTest, StopsOnBadInputAndWithoutAPath) {
-  Controller controller(*table_, ControllerOptions{});
+  Controller controller(*table_, paperRobot());
   Command c = controller.step(Pose2{0, 0, 0}, 0.02);
   EXPECT_FALSE(c.active);
   EXPECT_EQ(c.left_mps, 0.0);
@@ -147,10 +155,11 @@ TEST_F(ControllerTest, StopsOnBadInputAndWithoutAPath) {
 }
 
 TEST_F(ControllerTest, OptionsAreValidated) {
-  ControllerOptions o;
+  ControllerOptions o = paperRobot();
   o.max_wheel_speed_mps = 0.0;
   EXPECT_THROW(Controller(*table_, o), ConfigError);
-  o = ControllerOptions{};
+  EXPECT_THROW(Controller(*table_, ControllerOptions{}), ConfigError);  // no robot limits
+  o = paperRobot();
   o.stop_distance_m = 0.05;  // larger than the goal tolerance
   EXPECT_THROW(Controller(*table_, o), ConfigError);
 }

@@ -41,6 +41,7 @@
   </node>
   <node pkg="nodelet" type="nodelet" name="sim_link" args="load nav_hil/SimLinkNodelet $(arg manager)" output="screen">
     <param name="lcm_url" value="$(arg lcm_url)"/>
+    <param name="world_file" value="$(arg world)"/>
   </node>
   <node if="$(arg emulator)" pkg="nav_hil" type="mcu_emulator" name="mcu_emulator" output="screen"
         args="--sim --lcm-url $(arg lcm_url) --loss $(arg loss) --seed $(arg seed) --watchdog-s $(arg watchdog_s)"/>

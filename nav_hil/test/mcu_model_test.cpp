@@ -105,7 +105,11 @@ TEST_F(McuModel, ClosedLoopWithTheBridgeHoldsTheSpeed) {
   params_.counter_bits = 16;  // and the odometry unwraps through several wraps
   params_.ticks_per_rev = 65536;
   mcu_init(&mcu_, &params_);
-  nav_drivers::BridgeOptions o;
+  nav_drivers::BridgeOptions o;  // the paper's robot, the emulated motor's counters
+  o.odometry.wheel_radius_m = 0.075;
+  o.odometry.wheel_base_m = 0.40;
+  o.control.max_speed_mps = 0.5;
+  o.control.max_accel_mps2 = 1.0;
   o.odometry.counter_bits = 16;
   o.odometry.encoder_ticks_per_rev = 65536;
   nav_drivers::BaseBridge bridge(o);

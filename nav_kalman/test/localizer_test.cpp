@@ -220,10 +220,13 @@ TEST(Localizer, RejectsBadAndStaleInput) {
 }
 
 TEST(Localizer, OptionsAreValidated) {
-  LocalizerOptions o;
+  SmallSim sim;
+  LocalizerOptions o = optionsFor(sim);
+  EXPECT_NO_THROW(Localizer{o});
   o.wheel_base_m = 0.0;
   EXPECT_THROW(Localizer{o}, ConfigError);
-  o = LocalizerOptions{};
+  EXPECT_THROW(Localizer{LocalizerOptions{}}, ConfigError);  // no geometry: the world's
+  o = optionsFor(sim);
   o.reflectors[-3] = Eigen::Vector2d(1, 1);
   EXPECT_THROW(Localizer{o}, ConfigError);
 }

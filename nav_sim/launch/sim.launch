@@ -46,6 +46,7 @@
 
   <!-- Detection places readings through the sensor frames: it needs them. -->
   <include file="$(find nav_description)/launch/description.launch">
+    <arg name="world" value="$(arg world)"/>
     <arg name="robot_state_publisher" value="$(eval arg('robot_state_publisher') or arg('obstacles') == 'detector')"/>
   </include>
 </launch>

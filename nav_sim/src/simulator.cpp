@@ -42,37 +42,15 @@ SimOptions simOptionsFromWorld(const nav_world::World& world, SimOptions o) {
     if (s != world.sensor_sections.end())
       nav_world::checkKeys(s->second, keys, {}, section, world.source);
   };
-  check("sonar", {"count", "fov_deg", "min_range", "max_range", "rate_hz", "mount_radius"});
-  check("lms291", {"rate_hz", "resolution_deg", "max_range", "noise_sigma", "x"});
   check("encoders", {"rate_hz", "slip_sigma"});
-  double count = o.sonar_count, fov_deg = o.sonar_fov_rad * 180.0 / kPi,
-         res_deg = o.lms_resolution_rad * 180.0 / kPi;
-  get("sonar", "count", &count);
-  get("sonar", "fov_deg", &fov_deg);
-  get("sonar", "min_range", &o.sonar_min_range_m);
-  get("sonar", "max_range", &o.sonar_max_range_m);
-  get("sonar", "rate_hz", &o.sonar_rate_hz);
-  get("sonar", "mount_radius", &o.sonar_mount_radius_m);
-  get("lms291", "rate_hz", &o.lms_rate_hz);
-  get("lms291", "resolution_deg", &res_deg);
-  get("lms291", "max_range", &o.lms_max_range_m);
-  get("lms291", "noise_sigma", &o.lms_noise_sigma_m);
-  get("lms291", "x", &o.lms_mount_x_m);
   get("encoders", "rate_hz", &o.encoder_rate_hz);
   get("encoders", "slip_sigma", &o.slip_sigma);
-  auto fail = [&](const std::string& what) {
-    throw nav_world::WorldError(world.source + ": sensors." + what);
-  };
-  if (count < 1 || count > 32 || count != std::floor(count))
-    fail("sonar: count must be a whole number 1 .. 32");
-  if (std::abs(res_deg - 0.5) > 1e-9 && std::abs(res_deg - 1.0) > 1e-9)
-    fail("lms291: resolution_deg must be 0.5 or 1");
-  res_deg = std::abs(res_deg - 0.5) <= 1e-9 ? 0.5 : 1.0;
-  if (o.encoder_rate_hz <= 0 || o.sonar_rate_hz <= 0 || o.lms_rate_hz <= 0)
-    fail("rates must be > 0");
-  o.sonar_count = static_cast<int>(count);
-  o.sonar_fov_rad = fov_deg * kPi / 180.0;
-  o.lms_resolution_rad = res_deg * kPi / 180.0;
+  if (!(o.encoder_rate_hz > 0)) {
+    throw nav_world::WorldError(world.source + ": sensors.encoders: rate_hz must be > 0");
+  }
+  if (!(o.slip_sigma >= 0)) {
+    throw nav_world::WorldError(world.source + ": sensors.encoders: slip_sigma must be >= 0");
+  }
   return o;
 }
 
@@ -192,13 +170,12 @@ double Simulator::castRay(const Eigen::Vector2d& from, double angle, double max_
   return best <= max_range ? best : kInf;
 }
 
-Pose2 sonarMount(const SimOptions& options, int i) {
-  const double a = -kPi / 2 + kPi * (i + 0.5) / options.sonar_count;
-  return {options.sonar_mount_radius_m * std::cos(a), options.sonar_mount_radius_m * std::sin(a),
-          a};
+Pose2 sonarMount(const nav_world::SonarConfig& sonar, int i) {
+  const nav_world::Pose2 m = nav_world::sonarMount(sonar, i);
+  return {m.x_m, m.y_m, m.yaw_rad};
 }
 
-Pose2 Simulator::sonarMount(int i) const { return nav_sim::sonarMount(options_, i); }
+Pose2 Simulator::sonarMount(int i) const { return nav_sim::sonarMount(world_.sonar, i); }
 
 void Simulator::nav200Head(double t0, double t1) {
   const double period = 1.0 / nav200_.rate_hz;
@@ -292,11 +269,11 @@ void Simulator::sensors(double t0, double t1) {
     next_pose_t_ += 1.0 / nav200_.rate_hz;
   }
   if (t1 + eps >= next_sonar_t_) {
-    for (int i = 0; i < options_.sonar_count; ++i) {
+    for (int i = 0; i < world_.sonar.count; ++i) {
       const Pose2 m = sonarMount(i);
       const double c = std::cos(truth_.yaw), s = std::sin(truth_.yaw);
       const Eigen::Vector2d p(truth_.x + c * m.x - s * m.y, truth_.y + s * m.x + c * m.y);
-      const double dir = truth_.yaw + m.yaw, half = 0.5 * options_.sonar_fov_rad;
+      const double dir = truth_.yaw + m.yaw, half = 0.5 * world_.sonar.fov_rad;
       // Cone model: the nearest echo within the cone (walls by three rays, circles whole).
       double range = std::min(
           {castRay(p, dir - half, kInf), castRay(p, dir, kInf), castRay(p, dir + half, kInf)});
@@ -311,32 +288,31 @@ void Simulator::sensors(double t0, double t1) {
         if (off <= half + std::asin(std::min(1.0, o.radius_m / dist)))
           range = std::min(range, dist - o.radius_m);
       }
-      if (range < options_.sonar_min_range_m)
+      if (range < world_.sonar.min_range_m)
         range = -kInf;
-      else if (range > options_.sonar_max_range_m)
+      else if (range > world_.sonar.max_range_m)
         range = kInf;
       sonar_out_.push_back({t1, i, range});
     }
-    next_sonar_t_ += 1.0 / options_.sonar_rate_hz;
+    next_sonar_t_ += 1.0 / world_.sonar.rate_hz;
   }
   if (t1 + eps >= next_laser_t_) {
     if (laser_on_) {
-      LaserScanData scan{t1, 1.0 / options_.lms_rate_hz, {}};
+      LaserScanData scan{t1, 1.0 / world_.laser.rate_hz, {}};
       const double c = std::cos(truth_.yaw), s = std::sin(truth_.yaw);
-      const Eigen::Vector2d p(truth_.x + c * options_.lms_mount_x_m,
-                              truth_.y + s * options_.lms_mount_x_m);
-      std::normal_distribution<double> noise(0.0, options_.lms_noise_sigma_m);
-      const int beams = static_cast<int>(std::lround(kPi / options_.lms_resolution_rad)) + 1;
+      const Eigen::Vector2d p(truth_.x + c * world_.laser.x_m, truth_.y + s * world_.laser.x_m);
+      std::normal_distribution<double> noise(0.0, world_.laser.noise_sigma_m);
+      const int beams = static_cast<int>(std::lround(kPi / world_.laser.resolution_rad)) + 1;
       scan.ranges.reserve(static_cast<size_t>(beams));
       for (int i = 0; i < beams; ++i) {
-        const double range = castRay(p, truth_.yaw - kPi / 2 + i * options_.lms_resolution_rad,
-                                     options_.lms_max_range_m);
+        const double range = castRay(p, truth_.yaw - kPi / 2 + i * world_.laser.resolution_rad,
+                                     world_.laser.max_range_m);
         scan.ranges.push_back(
             static_cast<float>(std::isfinite(range) ? range + noise(rng_) : range));
       }
       laser_out_.push_back(std::move(scan));
     }
-    next_laser_t_ += 1.0 / options_.lms_rate_hz;
+    next_laser_t_ += 1.0 / world_.laser.rate_hz;
   }
 }
 

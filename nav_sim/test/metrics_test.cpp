@@ -63,6 +63,8 @@ TEST(Metrics, DetectionFromAHandMadeRecord) {
   // The robot stands at the start facing +y; obstacle 1 (2.80, 2.25) is 1.3 m ahead.
   const auto world = fig9();
   ScenarioRecord r;
+  r.laser_mount_x_m = world.laser.x_m;  // 0.1 m: the world format's default
+  r.sonar_fov_rad = world.sonar.fov_rad;
   for (int i = 0; i <= 300; ++i) r.truth.push_back({0.01 * i, 2.55, 0.95, 1.5707963});
   // A scan at t = 1 s that ends 5 beams on obstacle 1's surface (and nothing else).
   ScanSample scan{1.0, -1.5707963, 3.14159265 / 180.0, std::vector<float>(181, INFINITY)};

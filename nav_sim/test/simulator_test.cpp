@@ -118,8 +118,17 @@ TEST(Simulator, SonarAndLaserFollowRep117) {
   // obstacle, (2.80, 2.25) r 0.20, lies 16 deg to the right, 1.23 m away: beam 74 (1 deg).
   const float obstacle = laser.front().ranges[74];
   EXPECT_NEAR(obstacle, 1.03f, 0.05f);
-  // Straight ahead it misses the obstacle and ends on the far wall, y = 5.5.
-  EXPECT_NEAR(laser.front().ranges[90], 4.45f, 0.05f);
+  // Straight ahead it misses the obstacle; the far wall (y = 5.5, 4.45 m) is beyond the
+  // world's 2 m scanner range (fig9.yaml, sensors.lms291): no return, +inf (REP 117).
+  EXPECT_TRUE(std::isinf(laser.front().ranges[90]) && laser.front().ranges[90] > 0);
+  // The simulator takes the scanner's range from the world: at 8 m the wall is there.
+  auto world = fig9();
+  world.laser.max_range_m = 8.0;
+  Simulator far(world, SimOptions{});
+  far.step(0.2);
+  const auto far_laser = far.takeLaser();
+  ASSERT_FALSE(far_laser.empty());
+  EXPECT_NEAR(far_laser.front().ranges[90], 4.45f, 0.05f);
 }
 
 }  // namespace

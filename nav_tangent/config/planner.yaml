@@ -1,12 +1,12 @@
-# nav_tangent/PlannerNodelet parameters. Every key is optional (defaults shown); an
-# unknown key, a wrong type or a value out of range stops the nodelet at start-up with a
-# message naming the key.
+# nav_tangent/PlannerNodelet parameters. Every key but world_file is optional (defaults
+# shown); an unknown key, a wrong type or a value out of range stops the nodelet at
+# start-up with a message naming the key.
 
 # exact: globally shortest path (tangent graph + A*); paper: the paper's greedy method.
 method: exact
-# r_R, the robot's safety radius: obstacles are inflated by it (m, 0.01 .. 2).
-robot_radius_m: 0.30
-# Extra inflation on top of robot_radius_m, room for tracking error (m, 0 .. 1).
+# r_R, the robot's safety radius by which obstacles are inflated, is the world file's
+# robot.radius (and nowhere else).
+# Extra inflation on top of r_R, room for tracking error (m, 0 .. 1).
 clearance_margin_m: 0.03
 # A robot at most this deep inside a collision circle (tracking error) is planned from
 # the nearest boundary point; deeper is an error (m, 0 .. 0.5).
@@ -19,7 +19,8 @@ map_frame: map
 path_spacing_m: 0.02
 # How long to wait for tf when a goal arrives in another frame (s, 0 .. 10).
 transform_timeout_s: 0.2
-# Optional world file (nav_world format): its known obstacles and room are used.
-world_file: ""
+# World file (nav_world format), required: the robot's radius, and the room, the known
+# obstacles and the route when it has them. The launch file sets it.
+# world_file: ...
 # Plan the world file's route (or goal) as soon as the first pose arrives.
 route_from_world: false

@@ -1,7 +1,7 @@
 <!-- Loads the Tangent planner into a running nodelet manager. -->
 <launch>
   <arg name="manager" default="nav_manager"/>
-  <arg name="world_file" default="" doc="nav_world file: known obstacles and room"/>
+  <arg name="world_file" doc="nav_world file: the robot's radius, the room, known obstacles, the route"/>
   <arg name="route_from_world" default="false"/>
   <node pkg="nodelet" type="nodelet" name="planner" args="load nav_tangent/PlannerNodelet $(arg manager)"
         output="screen">

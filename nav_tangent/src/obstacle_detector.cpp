@@ -218,10 +218,7 @@ void ObstacleDetector::addSighting(Track& track, const std::vector<RangeConstrai
   }
   const bool baseline_ok =
       track.from_laser || track.sonar_baseline_m >= options_.min_sonar_baseline_m;
-  if (!track.confirmed && track.hits >= options_.confirm_hits && baseline_ok) {
-    track.confirmed = true;
-    track.confirmed_s = stamp;
-  }
+  if (track.hits >= options_.confirm_hits && baseline_ok) track.confirmed = true;
 }
 
 Track* ObstacleDetector::associateCluster(const std::vector<Eigen::Vector2d>& points) {
@@ -307,7 +304,6 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
     Track t;
     t.id = next_id_++;
     t.circle = *fit;
-    t.first_seen_s = scan.stamp_s;
     t.last_view = origin;
     tracks_.push_back(std::move(t));
     hit.push_back(true);
@@ -393,7 +389,6 @@ bool ObstacleDetector::addSonar(const SonarInput& s) {
       Track t;
       t.id = next_id_++;
       t.circle = Circle{center, rho};
-      t.first_seen_s = s.stamp_s;
       t.last_view = origin;
       tracks_.push_back(std::move(t));
       ++stats_.tracks_created;
@@ -424,7 +419,6 @@ void ObstacleDetector::prune(double stamp) {
         if (!a.confirmed && (b.confirmed || a.hits >= options_.confirm_hits) &&
             (a.from_laser || a.sonar_baseline_m >= options_.min_sonar_baseline_m)) {
           a.confirmed = true;
-          a.confirmed_s = stamp;
         }
         tracks_.erase(tracks_.begin() + static_cast<long>(j));
       } else {

@@ -208,13 +208,15 @@ TEST(Planner, StartJustInsideIsMovedOutWithinTolerance) {
 }
 
 TEST(Planner, OptionsAreValidated) {
-  PlannerOptions o;
+  PlannerOptions o = options();
+  EXPECT_NO_THROW(Planner{o});
   o.robot_radius_m = 0.0;
   EXPECT_THROW(Planner{o}, ConfigError);
-  o = PlannerOptions{};
+  EXPECT_THROW(Planner{PlannerOptions{}}, ConfigError);  // no robot radius: the world's
+  o = options();
   o.clearance_margin_m = -0.1;
   EXPECT_THROW(Planner{o}, ConfigError);
-  o = PlannerOptions{};
+  o = options();
   o.tolerance_m = std::nan("");
   EXPECT_THROW(Planner{o}, ConfigError);
 }

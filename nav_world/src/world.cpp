@@ -179,15 +179,54 @@ std::vector<Reflector> readReflectors(const YAML::Node& node, const std::string&
 Nav200Config readNav200(const YAML::Node& node, const std::string& where) {
   const std::vector<std::string> keys{
       "x", "y", "yaw", "rate_hz", "max_range", "range_noise_pct", "bearing_noise_deg"};
-  const Mapping m(node, where, keys, keys);
+  std::vector<std::string> allowed = keys;
+  allowed.push_back("z");
+  const Mapping m(node, where, allowed, keys);
   Nav200Config c;
   c.x_m = m.number("x");
   c.y_m = m.number("y");
   c.yaw_rad = m.number("yaw");
+  if (m.has("z")) c.z_m = m.number("z");
   c.rate_hz = m.positive("rate_hz");
   c.max_range_m = m.positive("max_range");
   c.range_noise_pct = m.nonNegative("range_noise_pct");
   c.bearing_noise_deg = m.nonNegative("bearing_noise_deg");
+  return c;
+}
+
+SonarConfig readSonar(const YAML::Node& node, const std::string& where) {
+  const Mapping m(node, where,
+                  {"count", "fov_deg", "min_range", "max_range", "rate_hz", "mount_radius", "z"},
+                  {});
+  SonarConfig c;
+  if (m.has("count")) c.count = m.integer("count");
+  if (c.count < 1 || c.count > 32) m.fail("key 'count' must be a whole number 1 .. 32");
+  if (m.has("fov_deg")) c.fov_rad = m.positive("fov_deg") * kRadPerDeg;
+  if (m.has("min_range")) c.min_range_m = m.nonNegative("min_range");
+  if (m.has("max_range")) c.max_range_m = m.positive("max_range");
+  if (c.max_range_m <= c.min_range_m) m.fail("key 'max_range' must be greater than min_range");
+  if (m.has("rate_hz")) c.rate_hz = m.positive("rate_hz");
+  if (m.has("mount_radius")) c.mount_radius_m = m.nonNegative("mount_radius");
+  if (m.has("z")) c.z_m = m.number("z");
+  return c;
+}
+
+LaserConfig readLaser(const YAML::Node& node, const std::string& where) {
+  const Mapping m(node, where, {"x", "z", "rate_hz", "resolution_deg", "max_range", "noise_sigma"},
+                  {});
+  LaserConfig c;
+  if (m.has("x")) c.x_m = m.number("x");
+  if (m.has("z")) c.z_m = m.number("z");
+  if (m.has("rate_hz")) c.rate_hz = m.positive("rate_hz");
+  if (m.has("resolution_deg")) {
+    const double deg = m.number("resolution_deg");
+    if (std::abs(deg - 0.5) > 1e-9 && std::abs(deg - 1.0) > 1e-9) {
+      m.fail("key 'resolution_deg' must be 0.5 or 1");
+    }
+    c.resolution_rad = (std::abs(deg - 0.5) <= 1e-9 ? 0.5 : 1.0) * kRadPerDeg;
+  }
+  if (m.has("max_range")) c.max_range_m = m.positive("max_range");
+  if (m.has("noise_sigma")) c.noise_sigma_m = m.nonNegative("noise_sigma");
   return c;
 }
 
@@ -198,7 +237,11 @@ void readSensors(const YAML::Node& node, const std::string& where, World* world)
     const std::string sub = where + "." + name;
     if (name == "nav200") {
       world->nav200 = readNav200(kv.second, sub);
-    } else if (name == "sonar" || name == "lms291" || name == "encoders") {
+    } else if (name == "sonar") {
+      world->sonar = readSonar(kv.second, sub);
+    } else if (name == "lms291") {
+      world->laser = readLaser(kv.second, sub);
+    } else if (name == "encoders") {
       if (!kv.second.IsMap()) throw WorldError(sub + ": is not a mapping");
       std::vector<std::string> keys;
       for (const auto& item : kv.second) keys.push_back(item.first.as<std::string>());
@@ -281,6 +324,11 @@ World parseRoot(const YAML::Node& root, unsigned sections, unsigned optional_sec
 }
 
 }  // namespace
+
+Pose2 sonarMount(const SonarConfig& sonar, int i) {
+  const double a = -kPi / 2 + kPi * (i + 0.5) / sonar.count;
+  return {sonar.mount_radius_m * std::cos(a), sonar.mount_radius_m * std::sin(a), a};
+}
 
 bool Room::contains(const Eigen::Vector2d& p, double margin_m) const {
   return p.x() >= x_min_m + margin_m && p.x() <= x_max_m - margin_m &&

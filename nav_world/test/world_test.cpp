@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 namespace nav_world {
@@ -62,7 +63,10 @@ TEST(World, ReadsEverySection) {
   EXPECT_EQ(w.reflectors[1].id, 2);
   ASSERT_TRUE(w.nav200.has_value());
   EXPECT_DOUBLE_EQ(w.nav200->x_m, 0.1);
-  EXPECT_DOUBLE_EQ(w.sensor_sections.at("sonar").at("count"), 12.0);
+  EXPECT_EQ(w.sonar.count, 12);
+  EXPECT_DOUBLE_EQ(w.sonar.max_range_m, 3.0);
+  EXPECT_DOUBLE_EQ(w.sonar.mount_radius_m, 0.2);  // the format's default
+  EXPECT_DOUBLE_EQ(w.laser.x_m, 0.1);             // no lms291 section: the defaults
   ASSERT_EQ(w.disturbances.size(), 2u);
   // Sorted by time, degrees converted.
   EXPECT_EQ(w.disturbances[0].kind, Disturbance::Kind::kMeasurementOffset);
@@ -144,6 +148,31 @@ TEST(World, ShippedWorldsLoad) {
     EXPECT_TRUE(w.room.contains(w.goal(), w.robot.radius_m));
   }
   EXPECT_THROW(loadWorld("/nonexistent/world.yaml", kRoom), WorldError);
+}
+
+TEST(World, SonarAndLaserSectionsAreTypedAndChecked) {
+  const std::string yaml = replace(kMinimal, "sonar: {count: 12, max_range: 3.0}",
+                                   "sonar: {count: 4, fov_deg: 30, mount_radius: 0.25, z: 0.2}\n"
+                                   "  lms291: {x: 0.15, z: 0.5, resolution_deg: 0.5}");
+  const World w = parseWorld(yaml, kSensors);
+  EXPECT_EQ(w.sonar.count, 4);
+  EXPECT_NEAR(w.sonar.fov_rad, 30.0 * kPi / 180.0, 1e-12);
+  EXPECT_DOUBLE_EQ(w.sonar.z_m, 0.2);
+  EXPECT_DOUBLE_EQ(w.laser.x_m, 0.15);
+  EXPECT_NEAR(w.laser.resolution_rad, 0.5 * kPi / 180.0, 1e-12);
+  // Four transducers over the front 180 deg: at -67.5, -22.5, 22.5, 67.5 deg, 0.25 m out.
+  const Pose2 m0 = sonarMount(w.sonar, 0), m3 = sonarMount(w.sonar, 3);
+  EXPECT_NEAR(m0.yaw_rad, -67.5 * kPi / 180.0, 1e-12);
+  EXPECT_NEAR(m3.yaw_rad, 67.5 * kPi / 180.0, 1e-12);
+  EXPECT_NEAR(m3.x_m, 0.25 * std::cos(67.5 * kPi / 180.0), 1e-12);
+  EXPECT_NEAR(m3.y_m, 0.25 * std::sin(67.5 * kPi / 180.0), 1e-12);
+  expectError(replace(kMinimal, "count: 12", "count: 40"), kSensors,
+              "sensors.sonar: key 'count' must be a whole number 1 .. 32");
+  expectError(replace(kMinimal, "count: 12", "count: 12, range: 3"), kSensors,
+              "sensors.sonar: unknown key 'range'");
+  expectError(
+      replace(kMinimal, "sonar: {count: 12, max_range: 3.0}", "lms291: {resolution_deg: 2}"),
+      kSensors, "sensors.lms291: key 'resolution_deg' must be 0.5 or 1");
 }
 
 }  // namespace

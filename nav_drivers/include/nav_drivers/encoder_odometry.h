@@ -20,10 +20,11 @@
 namespace nav_drivers {
 
 struct OdometryOptions {
-  double wheel_radius_m = 0.075;
-  double wheel_base_m = 0.40;
-  int encoder_ticks_per_rev = 2048;  ///< counts per wheel revolution (after quadrature)
-  int counter_bits = 32;             ///< 16..32: where the counters wrap
+  // The robot's geometry: the world file's robot section (no defaults here).
+  double wheel_radius_m = 0.0;
+  double wheel_base_m = 0.0;
+  int encoder_ticks_per_rev = 0;  ///< counts per wheel revolution (after quadrature)
+  int counter_bits = 32;          ///< 16..32: where the counters wrap
   /// A sample whose wheel motion needs more than this rim speed is a corrupt or reset
   /// counter: it is dropped and the counters are taken as the new reference.
   double max_plausible_speed_mps = 1.5;

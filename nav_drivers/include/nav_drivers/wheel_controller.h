@@ -21,9 +21,9 @@ struct WheelControlOptions {
   double ki_per_m = 4.0;                ///< duty per metre of integrated speed error
   double integral_limit = 0.3;          ///< |ki * integral| at most this (duty)
   double max_duty = 1.0;                ///< in (0, 1]
-  double max_speed_mps = 0.5;
-  double max_accel_mps2 = 1.0;
-  void validate() const;  ///< throws std::invalid_argument naming the field
+  double max_speed_mps = 0.0;           ///< > 0: the world's robot.max_wheel_speed
+  double max_accel_mps2 = 0.0;          ///< > 0: the world's robot.max_wheel_accel
+  void validate() const;                ///< throws std::invalid_argument naming the field
 };
 
 class WheelController {

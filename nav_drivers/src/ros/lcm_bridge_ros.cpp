@@ -32,7 +32,9 @@ LcmBridgeRos::LcmBridgeRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   if (world_file.empty()) {
     throw nav_ros_util::ParamError("BRIDGE_PARAM: parameter world_file is required");
   }
-  const nav_world::World world = nav_world::loadWorld(world_file, nav_world::kRobot, 0);
+  // The ultrasonic ring (count, cone, ranges) is the world's sensors.sonar.
+  const nav_world::World world = nav_world::loadWorld(
+      world_file, nav_world::kRobot | nav_world::kSensors, nav_world::kSensors);
   BridgeOptions o;
   o.odometry.wheel_radius_m = world.robot.wheel_radius_m;
   o.odometry.wheel_base_m = world.robot.wheel_base_m;
@@ -53,7 +55,7 @@ LcmBridgeRos::LcmBridgeRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   o.encoder_timeout_s = p.number("encoder_timeout_s", o.encoder_timeout_s, 0.01, 10.0);
   o.status_timeout_s = p.number("status_timeout_s", o.status_timeout_s, 0.05, 60.0);
   o.max_packet_age_s = p.number("max_packet_age_s", o.max_packet_age_s, 0.0, 60.0);
-  o.sonar_count = p.integer("sonar_count", o.sonar_count, 0, kMaxSonarCount);
+  o.sonar_count = world.sonar.count;
   o.min_supply_voltage_v = p.number("min_supply_voltage_v", o.min_supply_voltage_v, 0.0, 100.0);
   const double rate_hz = p.number("control_rate_hz", 50.0, 1.0, 1000.0);
   control_period_s_ = 1.0 / rate_hz;
@@ -65,18 +67,15 @@ LcmBridgeRos::LcmBridgeRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   odom_frame_ = p.text("odom_frame", odom_frame_);
   base_frame_ = p.text("base_frame", base_frame_);
   publish_tf_ = p.boolean("publish_tf", true);
-  const double fov = p.number("sonar_fov_rad", 0.5, 0.01, 3.0);
-  const double min_range = p.number("sonar_min_range_m", 0.05, 0.0, 10.0);
-  const double max_range = p.number("sonar_max_range_m", 3.0, 0.01, 100.0);
   const std::string hardware_id = p.text("hardware_id", "motor-microcontroller");
   // false: listen only (replaying an lcm-logger log through a file:// URL)
   const bool send_commands = p.boolean("send_commands", true);
   p.rejectUnknown();
   for (int i = 0; i < o.sonar_count; ++i) {
-    sonar_frames_.push_back("sonar_" + std::to_string(i) + "_link");
-    sonar_fov_rad_.push_back(fov);
-    sonar_min_m_.push_back(min_range);
-    sonar_max_m_.push_back(max_range);
+    sonar_frames_.push_back(nav_world::frames::sonar(i));
+    sonar_fov_rad_.push_back(world.sonar.fov_rad);
+    sonar_min_m_.push_back(world.sonar.min_range_m);
+    sonar_max_m_.push_back(world.sonar.max_range_m);
   }
   bridge_ = std::make_unique<BaseBridge>(o);
 

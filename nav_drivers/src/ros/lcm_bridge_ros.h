@@ -8,6 +8,7 @@
 
 #include <nav_drivers/base_bridge.h>
 #include <nav_drivers/latency_stats.h>
+#include <nav_world/common.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
@@ -47,7 +48,7 @@ class LcmBridgeRos {
   ros::NodeHandle nh_;
   std::unique_ptr<lcm::LCM> lcm_;
   Channels channels_;
-  std::string odom_frame_ = "odom", base_frame_ = "base_link";
+  std::string odom_frame_ = nav_world::frames::kOdom, base_frame_ = nav_world::frames::kBaseLink;
   bool publish_tf_ = true;
   bool send_commands_ = true;
   double control_period_s_ = 0.02;

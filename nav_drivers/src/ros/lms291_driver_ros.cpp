@@ -31,7 +31,7 @@ Lms291DriverRos::Lms291DriverRos(const ros::NodeHandle& nh, const ros::NodeHandl
   reconnect_period_s_ = p.number("reconnect_period_s", 1.0, 0.05, 60.0);
   scan_time_s_ = p.number("scan_time_s", 1.0 / 75.0, 0.001, 1.0);
   range_max_m_ = p.number("range_max_m", 8.0, 0.1, 100.0);
-  frame_id_ = p.text("frame_id", "laser_link");
+  frame_id_ = p.text("frame_id", nav_world::frames::kLaser);
   p.rejectUnknown();
   ros::NodeHandle n(nh);
   scan_pub_ = n.advertise<sensor_msgs::LaserScan>("scan", 20);

@@ -4,6 +4,7 @@
 #include <nav_ros_util/ros/params.h>
 #include <nav_ros_util/ros/yaw.h>
 #include <nav_stack_msgs/ReflectorScan.h>
+#include <nav_world/common.h>
 #include <nav_world/world.h>
 
 #include <algorithm>
@@ -23,7 +24,7 @@ Nav200DriverRos::Nav200DriverRos(const ros::NodeHandle& nh, const ros::NodeHandl
     : updater_(nh, private_nh) {
   nav_ros_util::ParamLoader p(private_nh, "NAV200_PARAM");
   landmark_ = p.text("protocol", "nav200", {"nav200", "nav350_landmark"}) == "nav350_landmark";
-  sensor_frame_id_ = p.text("sensor_frame_id", "nav200_link");
+  sensor_frame_id_ = p.text("sensor_frame_id", sensor_frame_id_);
   revolution_s_ = p.number("revolution_s", 0.125, 0.0, 2.0);
   angle_offset_rad_ = p.number("angle_offset_rad", 0.0, -7.0, 7.0);
   use_device_ids_ = p.boolean("use_device_ids", false);
@@ -37,7 +38,7 @@ Nav200DriverRos::Nav200DriverRos(const ros::NodeHandle& nh, const ros::NodeHandl
   pose_sigma_rad_ = p.number("pose_sigma_rad", 0.002, 1e-6, 1.0);
   min_quality_ = p.integer("min_quality", 30, 0, 100);
   use_speed_ = p.boolean("use_speed", true);
-  frame_id_ = p.text("frame_id", "map");
+  frame_id_ = p.text("frame_id", nav_world::frames::kMap);
   const std::string world_file = p.text("world_file", "");
   p.rejectUnknown();
   if (!world_file.empty()) {

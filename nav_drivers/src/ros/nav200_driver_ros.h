@@ -23,6 +23,7 @@
 #include <nav_drivers/nav200_protocol.h>
 #include <nav_drivers/nav350_protocol.h>
 #include <nav_drivers/serial_port.h>
+#include <nav_world/common.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/Odometry.h>
@@ -74,7 +75,7 @@ class Nav200DriverRos {
   int min_quality_ = 30;
   bool use_speed_ = true;
   bool landmark_ = false;  ///< protocol nav350_landmark
-  std::string sensor_frame_id_ = "nav200_link";
+  std::string sensor_frame_id_ = nav_world::frames::kNav200;
   double revolution_s_ = 0.125, angle_offset_rad_ = 0.0;
   bool use_device_ids_ = false;
   int landmark_timeouts_ = 0;

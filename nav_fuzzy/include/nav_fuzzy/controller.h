@@ -21,8 +21,8 @@ namespace nav_fuzzy {
 using nav_world::ConfigError;  ///< thrown by validate(), naming the field
 
 struct ControllerOptions {
-  double max_wheel_speed_mps = 0.5;   ///< at the rim, > 0
-  double max_wheel_accel_mps2 = 1.0;  ///< per wheel, > 0
+  double max_wheel_speed_mps = 0.0;   ///< at the rim, > 0: the world's robot section
+  double max_wheel_accel_mps2 = 0.0;  ///< per wheel, > 0: the world's robot section
   double lookahead_m = 0.15;          ///< distance along the path to the steering target
   double goal_tolerance_m = 0.02;     ///< the goal counts as reached within this
   double stop_distance_m = 0.002;     ///< brake to arrive this close to the goal

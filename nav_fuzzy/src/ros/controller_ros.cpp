@@ -2,6 +2,7 @@
 
 #include <nav_ros_util/ros/params.h>
 #include <nav_stack_msgs/WheelSpeeds.h>
+#include <nav_world/world.h>
 
 #include <cmath>
 
@@ -18,21 +19,32 @@ ControllerRosOptions ControllerRos::loadOptions(const ros::NodeHandle& private_n
   o.fll_file = p.text("fll_file", "");
   if (o.fll_file.empty())
     throw nav_ros_util::ParamError("FUZZY_PARAM: parameter fll_file is required");
-  o.table_cells_per_piece = p.integer("table_cells_per_piece", 40, 1, 1000);
-  o.controller.max_wheel_speed_mps = p.number("max_wheel_speed_mps", 0.5, 0.01, 5.0);
-  o.controller.max_wheel_accel_mps2 = p.number("max_wheel_accel_mps2", 1.0, 0.01, 20.0);
-  o.controller.lookahead_m = p.number("lookahead_m", 0.15, 0.01, 2.0);
-  o.controller.goal_tolerance_m = p.number("goal_tolerance_m", 0.02, 0.001, 1.0);
-  o.controller.stop_distance_m = p.number("stop_distance_m", 0.002, 0.0001, 1.0);
-  o.wheel_base_m = p.number("wheel_base_m", 0.40, 0.05, 5.0);
-  o.control_rate_hz = p.number("control_rate_hz", 50.0, 1.0, 1000.0);
-  o.trigger = p.text("trigger", "pose", {"pose", "timer"});
-  o.pose_timeout_s = p.number("pose_timeout_s", 0.5, 0.01, 10.0);
-  o.predicted_pose_timeout_s = p.number("predicted_pose_timeout_s", 0.2, 0.0, 10.0);
-  o.plan_timeout_s = p.number("plan_timeout_s", 0.0, 0.0, 3600.0);
-  o.map_frame = p.text("map_frame", "map");
-  o.base_frame = p.text("base_frame", "base_link");
+  o.world_file = p.text("world_file", "");
+  if (o.world_file.empty())
+    throw nav_ros_util::ParamError("FUZZY_PARAM: parameter world_file is required");
+  o.table_cells_per_piece = p.integer("table_cells_per_piece", o.table_cells_per_piece, 1, 1000);
+  auto& c = o.controller;
+  c.lookahead_m = p.number("lookahead_m", c.lookahead_m, 0.01, 2.0);
+  c.goal_tolerance_m = p.number("goal_tolerance_m", c.goal_tolerance_m, 0.001, 1.0);
+  c.stop_distance_m = p.number("stop_distance_m", c.stop_distance_m, 0.0001, 1.0);
+  o.control_rate_hz = p.number("control_rate_hz", o.control_rate_hz, 1.0, 1000.0);
+  o.trigger = p.text("trigger", o.trigger, {"pose", "timer"});
+  o.pose_timeout_s = p.number("pose_timeout_s", o.pose_timeout_s, 0.01, 10.0);
+  o.predicted_pose_timeout_s =
+      p.number("predicted_pose_timeout_s", o.predicted_pose_timeout_s, 0.0, 10.0);
+  o.plan_timeout_s = p.number("plan_timeout_s", o.plan_timeout_s, 0.0, 3600.0);
+  o.map_frame = p.text("map_frame", o.map_frame);
+  o.base_frame = p.text("base_frame", o.base_frame);
   p.rejectUnknown();
+  // The robot's geometry and limits: the world file's robot section, nowhere else.
+  try {
+    const auto world = nav_world::loadWorld(o.world_file, nav_world::kRobot);
+    c.max_wheel_speed_mps = world.robot.max_wheel_speed_mps;
+    c.max_wheel_accel_mps2 = world.robot.max_wheel_accel_mps2;
+    o.wheel_base_m = world.robot.wheel_base_m;
+  } catch (const nav_world::WorldError& e) {
+    throw nav_ros_util::ParamError(std::string("FUZZY_WORLD: ") + e.what());
+  }
   try {
     o.controller.validate();
   } catch (const ConfigError& e) {

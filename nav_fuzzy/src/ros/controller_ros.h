@@ -13,6 +13,8 @@
 #include <optional>
 #include <string>
 
+#include <nav_world/common.h>
+
 #include "nav_fuzzy/controller.h"
 
 namespace nav_fuzzy {
@@ -20,15 +22,16 @@ namespace nav_fuzzy {
 struct ControllerRosOptions {
   ControllerOptions controller;
   std::string fll_file;
+  std::string world_file;  ///< the robot's wheel base and wheel limits (robot section)
   int table_cells_per_piece = 40;
-  double wheel_base_m = 0.40;
+  double wheel_base_m = 0.0;      ///< from world_file
   double control_rate_hz = 50.0;  ///< timer trigger; also the staleness check rate
   std::string trigger = "pose";   ///< "pose": a step per /pose message; "timer": at control_rate_hz
   double pose_timeout_s = 0.5;    ///< no fresh pose for longer: stop
   double predicted_pose_timeout_s = 0.2;  ///< steer on /pose_predicted while this fresh
   double plan_timeout_s = 0.0;            ///< 0: a plan does not expire
-  std::string map_frame = "map";
-  std::string base_frame = "base_link";
+  std::string map_frame = nav_world::frames::kMap;
+  std::string base_frame = nav_world::frames::kBaseLink;
 };
 
 class ControllerRos {

@@ -4,6 +4,8 @@
 #include <nav_drivers/lcm_raw.h>
 #include <nav_ros_util/ros/params.h>
 #include <nav_stack_msgs/WheelSpeeds.h>
+#include <nav_world/common.h>
+#include <nav_world/world.h>
 
 #include <chrono>
 #include <cmath>
@@ -13,7 +15,6 @@ namespace {
 
 using nav_drivers::Channels;
 using nav_drivers::decodeSimWheels;
-using nav_drivers::kMaxSonarCount;
 using nav_drivers::PacketError;
 using nav_drivers::SimWheels;
 using nav_drivers::SonarSweep;
@@ -23,21 +24,7 @@ using nav_drivers::toLcm;
 
 constexpr char kTag[] = "SIMLINK";
 
-/// Transducer index from "sonar_<i>_link"; -1 when the frame is not of that form.
-int sonarIndex(const std::string& frame) {
-  const std::string prefix = "sonar_", suffix = "_link";
-  if (frame.size() <= prefix.size() + suffix.size() || frame.compare(0, prefix.size(), prefix) ||
-      frame.compare(frame.size() - suffix.size(), suffix.size(), suffix)) {
-    return -1;
-  }
-  const std::string digits =
-      frame.substr(prefix.size(), frame.size() - prefix.size() - suffix.size());
-  if (digits.empty() || digits.size() > 3 ||
-      digits.find_first_not_of("0123456789") != std::string::npos) {
-    return -1;
-  }
-  return std::stoi(digits);
-}
+using nav_world::frames::sonarIndex;
 
 }  // namespace
 
@@ -46,7 +33,13 @@ SimLinkRos::SimLinkRos(const ros::NodeHandle& nh, const ros::NodeHandle& private
   const std::string url = p.text("lcm_url", "udpm://239.255.76.67:7667?ttl=0");
   wheels_channel_ = p.text("sim_wheels_channel", Channels{}.sim_wheels);
   sonar_channel_ = p.text("sim_sonar_channel", Channels{}.sim_sonar);
-  sonar_count_ = p.integer("sonar_count", 12, 1, kMaxSonarCount);
+  const std::string world_file = p.text("world_file", "");
+  if (world_file.empty()) {
+    throw nav_ros_util::ParamError("SIMLINK_PARAM: parameter world_file is required");
+  }
+  // The ring's size is the world's sensors.sonar, as for the simulator and the bridge.
+  sonar_count_ =
+      nav_world::loadWorld(world_file, nav_world::kSensors, nav_world::kSensors).sonar.count;
   p.rejectUnknown();
   sweep_.assign(static_cast<size_t>(sonar_count_), std::numeric_limits<double>::infinity());
   seen_.assign(static_cast<size_t>(sonar_count_), false);

@@ -35,7 +35,7 @@ class SimLinkRos {
   ros::NodeHandle nh_;
   std::unique_ptr<lcm::LCM> lcm_;
   std::string wheels_channel_, sonar_channel_;
-  int sonar_count_ = 12;
+  int sonar_count_ = 0;  ///< the world's sensors.sonar.count
   ros::Publisher wheel_pub_;
   ros::Subscriber sonar_sub_;
   std::mutex mutex_;  ///< guards sweep_, seen_, sweep_seq_

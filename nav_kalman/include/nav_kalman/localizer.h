@@ -28,9 +28,9 @@ namespace nav_kalman {
 using nav_world::ConfigError;  ///< thrown by validate(), naming the field
 
 struct LocalizerOptions {
-  double wheel_radius_m = 0.075;
-  double wheel_base_m = 0.40;
-  Mount mount;                                     ///< nav200_link in base_link
+  double wheel_radius_m = 0.0;  ///< > 0: the world's robot section (nav_kalman::fromWorld)
+  double wheel_base_m = 0.0;    ///< > 0: the world's robot section
+  Mount mount;                  ///< nav200_link in base_link
   std::map<int, Eigen::Vector2d> reflectors;       ///< id -> map position (m)
   double range_sigma_fraction = 0.03 / 1.7320508;  ///< sigma of range / range (+-3 % uniform)
   double range_sigma_min_m = 0.002;

@@ -1,6 +1,7 @@
 #include "pipeline.h"
 
 #include <nav_ros_util/ros/params.h>
+#include <nav_world/common.h>
 #include <nav_world/world.h>
 
 #include <Eigen/Dense>
@@ -91,7 +92,7 @@ std::optional<LocalizerPipeline::Output> LocalizerPipeline::onJointState(
 }
 
 void LocalizerPipeline::onScan(const nav_stack_msgs::ReflectorScan& msg) {
-  if (msg.header.frame_id != "nav200_link") {
+  if (msg.header.frame_id != nav_world::frames::kNav200) {
     reject("KALMAN_BAD_SCAN: reflector scan in frame '" + msg.header.frame_id +
            "', expected nav200_link");
     return;

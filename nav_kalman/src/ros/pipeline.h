@@ -4,6 +4,7 @@
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_stack_msgs/ReflectorScan.h>
+#include <nav_world/common.h>
 #include <ros/node_handle.h>
 #include <sensor_msgs/JointState.h>
 
@@ -17,8 +18,8 @@ namespace nav_kalman {
 
 struct PipelineOptions {
   LocalizerOptions localizer;
-  std::string map_frame = "map";
-  std::string odom_frame = "odom";
+  std::string map_frame = nav_world::frames::kMap;
+  std::string odom_frame = nav_world::frames::kOdom;
   std::string left_joint = "left_wheel_joint";
   std::string right_joint = "right_wheel_joint";
   double prediction_horizon_s = 0.02;  ///< /pose_predicted: the paper's (k+1), one control step

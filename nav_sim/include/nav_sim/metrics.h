@@ -50,10 +50,10 @@ struct ScenarioRecord {
   std::vector<DetectionSnapshot> detections;  ///< every /obstacles message, in order
   std::vector<ScanSample> scans;              ///< every /scan message, in order
   std::vector<SonarSample> sonar;             ///< every /sonar message, in order
-  double laser_mount_x_m = 0.1;               ///< laser_link ahead of base_link
+  double laser_mount_x_m = 0.0;               ///< laser_link ahead of base_link (world)
   /// Mounts of the sonar ring on base_link (x, y, yaw), by index; cone full angle.
   std::vector<Eigen::Vector3d> sonar_mounts;
-  double sonar_fov_rad = 0.5;
+  double sonar_fov_rad = 0.0;  ///< the world's sensors.sonar
   double sight_range_m = 6.0;  ///< sightings count up to this range
 };
 

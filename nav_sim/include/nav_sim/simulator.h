@@ -28,31 +28,18 @@ struct SimOptions {
   bool nav200_report_ids = true;       ///< landmark mode labels reflectors (else id = -1)
   double nav200_pose_sigma_m = 0.005;  ///< positioning mode pose noise
   double nav200_pose_sigma_rad = 0.002;
-  // Ultrasonic ring over the front 180 deg
-  int sonar_count = 12;
-  double sonar_fov_rad = 0.5;  ///< full cone angle of each transducer
-  double sonar_min_range_m = 0.05;
-  double sonar_max_range_m = 3.0;
-  double sonar_rate_hz = 10.0;
-  double sonar_mount_radius_m = 0.2;
-  // LMS291: 180 deg in front
-  double lms_rate_hz = 75.0;
-  double lms_resolution_rad = 3.14159265358979 / 180.0;
-  double lms_max_range_m = 8.0;
-  double lms_noise_sigma_m = 0.01;
-  double lms_mount_x_m = 0.1;
-  // Obstacles become known when this close to the robot (front half): the oracle
-  // stand-in for obstacle detection (ultrasonic/LMS291 detection is a separate issue).
+  // The sensors' geometry, rates, ranges and noise are the world's (sensors.sonar,
+  // sensors.lms291, sensors.nav200: nav_world::World), not options.
+  // The obstacle oracle (obstacle_oracle, hardware in the loop): obstacles become known
+  // when this close to the robot (front half), instead of nav_tangent's detection.
   double sighting_range_m = 1.0;
   // Hardware in the loop: the commands are the true rim speeds of emulated motors (which
   // have their own dynamics), applied as they are, without the acceleration limit.
   bool wheels_follow_command = false;
 };
 
-/// `base` with the simulator's own keys of sensors.sonar (count, fov_deg, min_range,
-/// max_range, rate_hz, mount_radius), sensors.lms291 (rate_hz, resolution_deg 0.5 or 1,
-/// max_range, noise_sigma, x) and sensors.encoders (rate_hz, slip_sigma) read from the
-/// world; throws nav_world::WorldError naming a bad key.
+/// `base` with the simulator's own keys of sensors.encoders (rate_hz, slip_sigma) read
+/// from the world; throws nav_world::WorldError naming a bad key.
 SimOptions simOptionsFromWorld(const nav_world::World& world, SimOptions base);
 
 struct Pose2 {
@@ -92,8 +79,8 @@ struct LaserScanData {
   std::vector<float> ranges;  ///< REP 117; beam i at -pi/2 + i * resolution
 };
 
-/// Mount of sonar i on base_link (x, y, yaw): the ring over the front 180 deg.
-Pose2 sonarMount(const SimOptions& options, int i);
+/// Mount of sonar i on base_link (x, y, yaw): nav_world::sonarMount.
+Pose2 sonarMount(const nav_world::SonarConfig& sonar, int i);
 
 class Simulator {
  public:

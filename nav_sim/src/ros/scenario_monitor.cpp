@@ -10,6 +10,8 @@
 #include <nav_ros_util/ros/params.h>
 #include <nav_ros_util/ros/yaw.h>
 #include <nav_stack_msgs/CircleObstacleArray.h>
+#include <nav_world/common.h>
+#include <nav_world/world.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/Range.h>
@@ -63,12 +65,11 @@ class Monitor {
     bool unknown = false;
     for (const auto& o : world_.obstacles) unknown = unknown || !o.known;
     if (unknown) {
-      const auto sim = nav_sim::simOptionsFromWorld(world_, nav_sim::SimOptions{});
-      record_.laser_mount_x_m = sim.lms_mount_x_m;
-      record_.sonar_fov_rad = sim.sonar_fov_rad;
-      for (int i = 0; i < sim.sonar_count; ++i) {
-        const nav_sim::Pose2 m = nav_sim::sonarMount(sim, i);
-        record_.sonar_mounts.emplace_back(m.x, m.y, m.yaw);
+      record_.laser_mount_x_m = world_.laser.x_m;
+      record_.sonar_fov_rad = world_.sonar.fov_rad;
+      for (int i = 0; i < world_.sonar.count; ++i) {
+        const nav_world::Pose2 m = nav_world::sonarMount(world_.sonar, i);
+        record_.sonar_mounts.emplace_back(m.x_m, m.y_m, m.yaw_rad);
       }
       subs_.push_back(nh.subscribe("sonar", 1000, &Monitor::onSonar, this));
       subs_.push_back(nh.subscribe("obstacles", 100, &Monitor::onObstacles, this));
@@ -153,15 +154,8 @@ class Monitor {
   }
 
   void onSonar(const sensor_msgs::Range& msg) {
-    // Transducer index from the frame "sonar_<i>_link".
-    const std::string& f = msg.header.frame_id;
-    if (f.rfind("sonar_", 0) != 0) return;
-    int index = -1;
-    try {
-      index = std::stoi(f.substr(6));
-    } catch (const std::exception&) {
-      return;
-    }
+    const int index = nav_world::frames::sonarIndex(msg.header.frame_id);
+    if (index < 0) return;
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
     record_.sonar.push_back({msg.header.stamp.toSec(), index, msg.range});

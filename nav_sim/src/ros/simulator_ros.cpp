@@ -6,6 +6,7 @@
 #include <nav_ros_util/ros/yaw.h>
 #include <nav_stack_msgs/CircleObstacleArray.h>
 #include <nav_stack_msgs/ReflectorScan.h>
+#include <nav_world/common.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
@@ -275,7 +276,7 @@ void SimulatorRos::publishOutputs() {
   for (const auto& s : sim_->takeScans()) {
     nav_stack_msgs::ReflectorScan msg;
     msg.header.stamp = ros::Time(std::max(s.stamp_s, 1e-6));
-    msg.header.frame_id = "nav200_link";
+    msg.header.frame_id = nav_world::frames::kNav200;
     msg.scan_time = static_cast<float>(s.scan_time_s);
     msg.range.assign(s.range_m.begin(), s.range_m.end());
     msg.bearing.assign(s.bearing_rad.begin(), s.bearing_rad.end());
@@ -301,11 +302,11 @@ void SimulatorRos::publishOutputs() {
   for (const auto& s : sim_->takeSonar()) {
     sensor_msgs::Range r;
     r.header.stamp = ros::Time(s.t_s);
-    r.header.frame_id = "sonar_" + std::to_string(s.index) + "_link";
+    r.header.frame_id = nav_world::frames::sonar(s.index);
     r.radiation_type = sensor_msgs::Range::ULTRASOUND;
-    r.field_of_view = static_cast<float>(sim_->options().sonar_fov_rad);
-    r.min_range = static_cast<float>(sim_->options().sonar_min_range_m);
-    r.max_range = static_cast<float>(sim_->options().sonar_max_range_m);
+    r.field_of_view = static_cast<float>(sim_->world().sonar.fov_rad);
+    r.min_range = static_cast<float>(sim_->world().sonar.min_range_m);
+    r.max_range = static_cast<float>(sim_->world().sonar.max_range_m);
     r.range = static_cast<float>(s.range_m);
     sonar_pub_.publish(r);
   }
@@ -314,15 +315,15 @@ void SimulatorRos::publishOutputs() {
     // The simulated scan takes all its beams at one instant (t_s), so it is stamped then,
     // with time_increment 0; the LMS291 driver stamps a real sweep at its middle.
     scan.header.stamp = ros::Time(std::max(l.t_s, 1e-6));
-    scan.header.frame_id = "laser_link";
+    scan.header.frame_id = nav_world::frames::kLaser;
     scan.angle_min = static_cast<float>(-M_PI / 2);
-    scan.angle_increment = static_cast<float>(sim_->options().lms_resolution_rad);
+    scan.angle_increment = static_cast<float>(sim_->world().laser.resolution_rad);
     scan.angle_max = static_cast<float>(
         scan.angle_min + scan.angle_increment * static_cast<float>(l.ranges.size() - 1));
     scan.scan_time = static_cast<float>(l.scan_time_s);
     scan.time_increment = 0.0f;
     scan.range_min = 0.1f;
-    scan.range_max = static_cast<float>(sim_->options().lms_max_range_m);
+    scan.range_max = static_cast<float>(sim_->world().laser.max_range_m);
     scan.ranges = l.ranges;
     scan_pub_.publish(scan);
   }

@@ -4,6 +4,7 @@
 
 #include <geometry_msgs/Twist.h>
 #include <nav_stack_msgs/WheelSpeeds.h>
+#include <nav_world/common.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -46,7 +47,8 @@ class SimulatorRos {
   int start_subscribers_ = 1;  ///< subscribers of /joint_states and the NAV200 to wait for (a
                                ///< recorder too)  ///< lock-step mode before a controller engages
                                ///< ///< wait this long for the stack before starting the clock
-  std::string odom_frame_ = "odom", base_frame_ = "base_link", map_frame_ = "map";
+  std::string odom_frame_ = nav_world::frames::kOdom, base_frame_ = nav_world::frames::kBaseLink,
+              map_frame_ = nav_world::frames::kMap;
   ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_,
       nav200_pose_pub_, sonar_pub_, obstacles_pub_, world_pub_;
   std::vector<ros::Subscriber> subs_;

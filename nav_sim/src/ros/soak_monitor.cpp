@@ -15,6 +15,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <nav_ros_util/ros/params.h>
+#include <nav_world/common.h>
 #include <nav_world/world.h>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
@@ -81,7 +82,7 @@ class SoakMonitor {
     disturbed_this_lap_ = false;
     if (laps_ == 0) return;  // the planner plans the first lap from the world file
     nav_msgs::Path route;
-    route.header.frame_id = "map";
+    route.header.frame_id = nav_world::frames::kMap;
     route.header.stamp = ros::Time(t_s);
     for (const auto& w : world_.route) {
       geometry_msgs::PoseStamped pose;

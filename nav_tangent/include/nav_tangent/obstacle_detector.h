@@ -109,7 +109,7 @@ struct Track {
   int misses = 0;  ///< in a row
   bool confirmed = false;
   bool from_laser = false;  ///< has at least one laser sighting
-  double first_seen_s = 0.0, last_seen_s = 0.0, confirmed_s = 0.0;
+  double last_seen_s = 0.0;
   std::deque<RangeConstraint> constraints;
   Eigen::Vector2d last_view = Eigen::Vector2d::Zero();  ///< sensor at the last kept view
   int sonar_views = 0;
@@ -147,9 +147,6 @@ class ObstacleDetector {
   const DetectorOptions& options() const { return options_; }
 
  private:
-  struct Cluster {
-    std::vector<Eigen::Vector2d> points;
-  };
   bool inRoomInterior(const Eigen::Vector2d& p) const;
   bool onKnownObstacle(const Eigen::Vector2d& p) const;
   double wallRangeInCone(const Eigen::Vector2d& from, double axis, double half_fov) const;

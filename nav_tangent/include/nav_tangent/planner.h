@@ -57,7 +57,7 @@ using nav_world::ConfigError;  ///< thrown by validate(), naming the field
 
 struct PlannerOptions {
   Method method = Method::kExact;
-  double robot_radius_m = 0.30;     ///< r_R, > 0
+  double robot_radius_m = 0.0;      ///< r_R, > 0: the world's robot section
   double clearance_margin_m = 0.0;  ///< added to every collision circle, >= 0
   double tolerance_m = 1e-9;        ///< geometric tolerance of the clearance tests, > 0
   /// A start at most this deep inside a collision circle (tracking error near a

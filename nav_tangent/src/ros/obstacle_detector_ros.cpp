@@ -3,6 +3,7 @@
 #include <nav_ros_util/ros/params.h>
 #include <nav_ros_util/ros/yaw.h>
 #include <nav_stack_msgs/CircleObstacleArray.h>
+#include <nav_world/common.h>
 #include <nav_world/world.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -21,7 +22,7 @@ DetectorRosOptions ObstacleDetectorRos::loadOptions(const ros::NodeHandle& priva
   nav_ros_util::ParamLoader p(private_nh, "OBSTACLES_PARAM");
   DetectorRosOptions o;
   DetectorOptions& d = o.detector;
-  o.map_frame = p.text("map_frame", "map");
+  o.map_frame = p.text("map_frame", o.map_frame);
   o.world_file = p.text("world_file", "");
   o.use_laser = p.boolean("use_laser", true);
   o.use_sonar = p.boolean("use_sonar", true);

@@ -14,6 +14,8 @@
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <nav_world/common.h>
+
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -25,7 +27,7 @@ namespace nav_tangent {
 
 struct DetectorRosOptions {
   DetectorOptions detector;
-  std::string map_frame = "map";
+  std::string map_frame = nav_world::frames::kMap;
   std::string world_file;  ///< optional: the room's walls and the known obstacles
   bool use_laser = true;
   bool use_sonar = true;

@@ -42,22 +42,30 @@ visualization_msgs::Marker circleMarker(const Circle& c, int id, const std::stri
 PlannerRosOptions PlannerRos::loadOptions(const ros::NodeHandle& private_nh) {
   nav_ros_util::ParamLoader p(private_nh, "TANGENT_PARAM");
   PlannerRosOptions o;
+  auto& pl = o.planner;
   const std::string method = p.text("method", "exact", {"exact", "paper"});
-  o.planner.method = method == "exact" ? Method::kExact : Method::kPaper;
-  o.planner.robot_radius_m = p.number("robot_radius_m", 0.30, 0.01, 2.0);
-  o.planner.clearance_margin_m = p.number("clearance_margin_m", 0.0, 0.0, 1.0);
-  o.planner.start_inside_tolerance_m = p.number("start_inside_tolerance_m", 0.05, 0.0, 0.5);
-  o.planner.paper_max_corners = p.integer("paper_max_corners", 64, 1, 10000);
-  o.map_frame = p.text("map_frame", "map");
-  o.path_spacing_m = p.number("path_spacing_m", 0.02, 0.001, 0.02);
-  o.transform_timeout_s = p.number("transform_timeout_s", 0.2, 0.0, 10.0);
+  pl.method = method == "exact" ? Method::kExact : Method::kPaper;
+  pl.clearance_margin_m = p.number("clearance_margin_m", pl.clearance_margin_m, 0.0, 1.0);
+  pl.start_inside_tolerance_m =
+      p.number("start_inside_tolerance_m", pl.start_inside_tolerance_m, 0.0, 0.5);
+  pl.paper_max_corners = p.integer("paper_max_corners", pl.paper_max_corners, 1, 10000);
+  o.map_frame = p.text("map_frame", o.map_frame);
+  o.path_spacing_m = p.number("path_spacing_m", o.path_spacing_m, 0.001, 0.02);
+  o.transform_timeout_s = p.number("transform_timeout_s", o.transform_timeout_s, 0.0, 10.0);
   o.world_file = p.text("world_file", "");
-  o.route_from_world = p.boolean("route_from_world", false);
+  o.route_from_world = p.boolean("route_from_world", o.route_from_world);
   p.rejectUnknown();
-  if (!o.world_file.empty()) {
+  if (o.world_file.empty()) {
+    throw nav_ros_util::ParamError(
+        "TANGENT_PARAM: parameter world_file is required (the robot's radius, the room, the "
+        "known obstacles)");
+  }
+  {
     using namespace nav_world;
-    const World w =
-        loadWorld(o.world_file, kRoom | kObstacles | kGoal | kStart, kRoom | kGoal | kStart);
+    const World w = loadWorld(o.world_file, kRobot | kRoom | kObstacles | kGoal | kStart,
+                              kRoom | kGoal | kStart);
+    // r_R: the world file's robot section, nowhere else.
+    pl.robot_radius_m = w.robot.radius_m;
     for (const auto& ob : w.obstacles) {
       if (ob.known) o.known_obstacles.push_back(Circle{ob.center_m, ob.radius_m});
     }

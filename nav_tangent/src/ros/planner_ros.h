@@ -12,6 +12,8 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <nav_world/common.h>
+
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -24,11 +26,11 @@ namespace nav_tangent {
 
 struct PlannerRosOptions {
   PlannerOptions planner;
-  std::string map_frame = "map";
+  std::string map_frame = nav_world::frames::kMap;
   double path_spacing_m = 0.02;
   double transform_timeout_s = 0.2;
-  std::string world_file;               ///< optional: known obstacles and room from the world
-  bool route_from_world = false;        ///< plan the world's route once the first pose arrives
+  std::string world_file;         ///< the robot's radius, the room, the known obstacles, the route
+  bool route_from_world = false;  ///< plan the world's route once the first pose arrives
   std::vector<Circle> known_obstacles;  ///< from world_file (raw)
   std::vector<Eigen::Vector2d> world_route;
 };

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace nav_world {
 
@@ -33,5 +34,36 @@ class ConfigError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+/// The stack's frame names (REP 105; ../shared/SPEC.md, "Frames"), in one place. The nodes'
+/// frame parameters default to these; the URDF generator names its links with them.
+namespace frames {
+constexpr char kMap[] = "map";
+constexpr char kOdom[] = "odom";
+constexpr char kBaseLink[] = "base_link";
+constexpr char kNav200[] = "nav200_link";
+constexpr char kLaser[] = "laser_link";
+constexpr char kLeftWheel[] = "left_wheel";
+constexpr char kRightWheel[] = "right_wheel";
+
+/// "sonar_<i>_link", transducer i of the ultrasonic ring (0 = rightmost).
+inline std::string sonar(int i) { return "sonar_" + std::to_string(i) + "_link"; }
+
+/// The transducer index of a frame named by sonar(i); -1 for any other name.
+inline int sonarIndex(const std::string& frame) {
+  const std::string prefix = "sonar_", suffix = "_link";
+  if (frame.size() <= prefix.size() + suffix.size() || frame.compare(0, prefix.size(), prefix) ||
+      frame.compare(frame.size() - suffix.size(), suffix.size(), suffix)) {
+    return -1;
+  }
+  const std::string digits =
+      frame.substr(prefix.size(), frame.size() - prefix.size() - suffix.size());
+  if (digits.empty() || digits.size() > 3 ||
+      digits.find_first_not_of("0123456789") != std::string::npos) {
+    return -1;
+  }
+  return std::stoi(digits);
+}
+}  // namespace frames
 
 }  // namespace nav_world

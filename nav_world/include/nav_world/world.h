@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "nav_world/common.h"
+
 namespace nav_world {
 
 /// Thrown for a world file that cannot be used: unreadable, bad YAML, a missing or
@@ -24,6 +26,13 @@ namespace nav_world {
 class WorldError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+struct Pose2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;  ///< REP 103: counter-clockwise from the map x axis
+  Eigen::Vector2d position() const { return {x_m, y_m}; }
 };
 
 struct Room {
@@ -44,13 +53,6 @@ struct Robot {
   double max_wheel_accel_mps2 = 0.0;
 };
 
-struct Pose2 {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double yaw_rad = 0.0;  ///< REP 103: counter-clockwise from the map x axis
-  Eigen::Vector2d position() const { return {x_m, y_m}; }
-};
-
 struct Obstacle {
   Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
   double radius_m = 0.0;  ///< r_B, not inflated
@@ -67,11 +69,40 @@ struct Nav200Config {
   double x_m = 0.0;
   double y_m = 0.0;
   double yaw_rad = 0.0;
+  double z_m = 1.2;  ///< height of the scanning head (tf and the URDF only)
   double rate_hz = 8.0;
   double max_range_m = 28.0;
   double range_noise_pct = 0.0;  ///< uniform +-pct of the range
   double bearing_noise_deg = 0.0;
 };
+
+/// sensors.sonar: the ultrasonic ring, `count` transducers spread evenly over the front
+/// 180 deg at `mount_radius_m` from the robot's centre, each looking outwards. The values
+/// here are the world format's defaults for keys a file leaves out (nav_world/README.md);
+/// no other place in the stack holds the ring's geometry.
+struct SonarConfig {
+  int count = 12;        ///< 1 .. 32
+  double fov_rad = 0.5;  ///< full cone angle of each transducer (key fov_deg)
+  double min_range_m = 0.05;
+  double max_range_m = 3.0;
+  double rate_hz = 10.0;  ///< sweeps per second
+  double mount_radius_m = 0.2;
+  double z_m = 0.3;  ///< height (tf and the URDF only)
+};
+
+/// sensors.lms291: the laser scanner, on the robot's axis `x_m` ahead of the centre,
+/// looking forwards, 180 deg. Defaults as for SonarConfig.
+struct LaserConfig {
+  double x_m = 0.1;
+  double z_m = 0.4;  ///< height (tf and the URDF only)
+  double rate_hz = 75.0;
+  double resolution_rad = kPi / 180.0;  ///< 0.5 or 1 deg (key resolution_deg)
+  double max_range_m = 8.0;
+  double noise_sigma_m = 0.01;
+};
+
+/// Where transducer i (0 = rightmost, count - 1 = leftmost) sits on base_link.
+Pose2 sonarMount(const SonarConfig& sonar, int i);
 
 struct Disturbance {
   enum class Kind { kMeasurementOffset, kPoseJump };
@@ -108,8 +139,10 @@ struct World {
   std::vector<Obstacle> obstacles;
   std::vector<Reflector> reflectors;
   std::optional<Nav200Config> nav200;  ///< sensors.nav200, when present
-  /// The other sensors.* subsections (sonar, lms291, encoders: the simulator's own
-  /// keys), as numbers by key; their reader checks them with checkKeys().
+  SonarConfig sonar;                   ///< sensors.sonar (the defaults when absent)
+  LaserConfig laser;                   ///< sensors.lms291 (the defaults when absent)
+  /// sensors.encoders (the simulator's own keys: rate_hz, slip_sigma), as numbers by key;
+  /// their reader checks them with checkKeys().
   std::map<std::string, std::map<std::string, double>> sensor_sections;
   std::vector<Disturbance> disturbances;
   unsigned sections_read = 0;  ///< the sections found and read (Section bits)
