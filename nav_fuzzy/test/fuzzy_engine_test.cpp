@@ -30,7 +30,7 @@ std::string editedCopy(const std::string& from, const std::string& to, const std
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  const std::string path = ::testing::TempDir() + "/" + name + ".fll";
+  std::string path = ::testing::TempDir() + "/" + name + ".fll";
   std::ofstream(path) << text;
   return path;
 }

@@ -180,7 +180,7 @@ Nav200Config readNav200(const YAML::Node& node, const std::string& where) {
   const std::vector<std::string> keys{
       "x", "y", "yaw", "rate_hz", "max_range", "range_noise_pct", "bearing_noise_deg"};
   std::vector<std::string> allowed = keys;
-  allowed.push_back("z");
+  allowed.emplace_back("z");
   const Mapping m(node, where, allowed, keys);
   Nav200Config c;
   c.x_m = m.number("x");
