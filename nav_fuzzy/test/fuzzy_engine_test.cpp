@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -52,17 +51,23 @@ const std::array<std::array<const char*, 3>, 7> kTable1 = {{
 /// Every cell where the engine's rule base differs from Table 1, as "theta/D: want X, has Y"
 /// (a cell with no rule, or with more than one, counts as different).
 std::vector<std::string> table1Differences(const FuzzyEngine& engine) {
-  const std::regex form(
-      R"(if theta_E is (\w+) and D_G is (\w+) then S_L is (\w+) and S_R is (\w+))");
   std::map<std::pair<std::string, std::string>, std::vector<std::string>> cells;
   std::vector<std::string> out;
   for (const auto& rule : engine.rules()) {
-    std::smatch m;
-    if (!std::regex_match(rule, m, form)) {
+    // "if theta_E is X and D_G is Y then S_L is A and S_R is B": 16 words, X Y A B at
+    // 3, 7, 11, 15. (No std::regex: GCC 12 warns inside it under -fsanitize=address.)
+    std::istringstream in(rule);
+    std::vector<std::string> w;
+    for (std::string word; in >> word;) w.push_back(word);
+    const std::vector<std::string> form = {"if",   "theta_E", "is", "", "and", "D_G", "is", "",
+                                           "then", "S_L",     "is", "", "and", "S_R", "is", ""};
+    bool ok = w.size() == form.size();
+    for (size_t k = 0; ok && k < form.size(); ++k) ok = form[k].empty() || w[k] == form[k];
+    if (!ok) {
       out.push_back("not a Table 1 rule: " + rule);
       continue;
     }
-    cells[{m[1], m[2]}].push_back(m[3].str() + " " + m[4].str());
+    cells[{w[3], w[7]}].push_back(w[11] + " " + w[15]);
   }
   for (size_t i = 0; i < kThetaTerms.size(); ++i) {
     for (size_t j = 0; j < kDistanceTerms.size(); ++j) {
