@@ -200,7 +200,7 @@ SonarConfig readSonar(const YAML::Node& node, const std::string& where) {
                   {});
   SonarConfig c;
   if (m.has("count")) c.count = m.integer("count");
-  if (c.count < 1 || c.count > 32) m.fail("key 'count' must be a whole number 1 .. 32");
+  if (c.count < 0 || c.count > 32) m.fail("key 'count' must be a whole number 0 .. 32");
   if (m.has("fov_deg")) c.fov_rad = m.positive("fov_deg") * kRadPerDeg;
   if (m.has("min_range")) c.min_range_m = m.nonNegative("min_range");
   if (m.has("max_range")) c.max_range_m = m.positive("max_range");

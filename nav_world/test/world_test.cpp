@@ -167,7 +167,11 @@ TEST(World, SonarAndLaserSectionsAreTypedAndChecked) {
   EXPECT_NEAR(m3.x_m, 0.25 * std::cos(67.5 * kPi / 180.0), 1e-12);
   EXPECT_NEAR(m3.y_m, 0.25 * std::sin(67.5 * kPi / 180.0), 1e-12);
   expectError(replace(kMinimal, "count: 12", "count: 40"), kSensors,
-              "sensors.sonar: key 'count' must be a whole number 1 .. 32");
+              "sensors.sonar: key 'count' must be a whole number 0 .. 32");
+  expectError(replace(kMinimal, "count: 12", "count: -1"), kSensors,
+              "sensors.sonar: key 'count' must be a whole number 0 .. 32");
+  // 0: a robot without the ultrasonic board (the LCM bridge then publishes no /sonar).
+  EXPECT_EQ(parseWorld(replace(kMinimal, "count: 12", "count: 0"), kSensors).sonar.count, 0);
   expectError(replace(kMinimal, "count: 12", "count: 12, range: 3"), kSensors,
               "sensors.sonar: unknown key 'range'");
   expectError(

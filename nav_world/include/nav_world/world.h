@@ -81,7 +81,7 @@ struct Nav200Config {
 /// here are the world format's defaults for keys a file leaves out (nav_world/README.md);
 /// no other place in the stack holds the ring's geometry.
 struct SonarConfig {
-  int count = 12;        ///< 1 .. 32
+  int count = 12;        ///< 0 .. 32 (0: no ultrasonic ring)
   double fov_rad = 0.5;  ///< full cone angle of each transducer (key fov_deg)
   double min_range_m = 0.05;
   double max_range_m = 3.0;
