@@ -115,7 +115,9 @@ TEST(Localizer, RecoversFromAPoseJumpByTriangulation) {
   }
   ASSERT_GT(recovered_at, 0.0) << "never back under 2 cm";
   std::cout << "back under 2 cm " << recovered_at - jump_t << " s after the jump" << std::endl;
-  EXPECT_LT(recovered_at - jump_t, 1.0);
+  // The target (../shared/SPEC.md) and the README's claim: back within 0.5 s (measured
+  // 0.385 s: three 8 Hz scans).
+  EXPECT_LE(recovered_at - jump_t, 0.5);
   EXPECT_GE(loc.stats().recoveries, 1);
 }
 
