@@ -33,7 +33,7 @@ add_custom_target(${PROJECT_NAME}_lcm_gen DEPENDS ${lcm_cpp_headers})
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}
+  LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_ros
   CATKIN_DEPENDS ${CATKIN_DEPS}
 )
 # The .lcm files in the devel space too, where nav_hil finds them (as in the install space).
@@ -44,27 +44,36 @@ file(COPY lcm DESTINATION ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINAT
 include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS} ${LCM_CPP_ROOT})
 
 # ROS-free core: packets and translators, odometry, wheel control, the bridge logic, the
-# NAV200 and LMS2xx serial protocols (their libFuzzer targets: scripts/fuzz.sh).
+# NAV200, NAV350 and LMS2xx serial protocols (their libFuzzer targets: scripts/fuzz.sh),
+# the NAV200 and NAV350 sessions over a byte port.
 add_library(${PROJECT_NAME}
   src/base_bridge.cpp
+  src/device_session.cpp
   src/encoder_odometry.cpp
   src/latency_stats.cpp
   src/lcm_packets.cpp
   src/lms2xx_protocol.cpp
   src/nav200_protocol.cpp
   src/nav350_protocol.cpp
+  src/nav350_session.cpp
+  src/nav200_session.cpp
   src/recording.cpp
   src/serial_port.cpp
   src/wheel_controller.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
-target_link_libraries(${PROJECT_NAME} ${LCM_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} ${nav_world_LIBRARIES} ${LCM_LIBRARIES})
 add_dependencies(${PROJECT_NAME} ${PROJECT_NAME}_lcm_gen)
+
+# The base's and the NAV200's outputs as ROS messages, for the bridge, the NAV200 driver
+# and the simulator (include/nav_drivers/ros/conversions.h).
+add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_lcm_gen)
 
 # ROS side: the bridge and the serial driver nodelets. (The device emulators and the
 # hardware-in-the-loop link are nav_hil's, on the workstation side.)
 add_library(${PROJECT_NAME}_nodelet
-  src/ros/conversions.cpp
   src/ros/lcm_bridge_nodelet.cpp
   src/ros/lcm_bridge_ros.cpp
   src/ros/lms291_driver_nodelet.cpp
@@ -72,11 +81,11 @@ add_library(${PROJECT_NAME}_nodelet
   src/ros/nav200_driver_nodelet.cpp
   src/ros/nav200_driver_ros.cpp
 )
-target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES}
-  ${LCM_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${PROJECT_NAME}
+  ${catkin_LIBRARIES} ${LCM_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -90,16 +99,14 @@ install(PROGRAMS scripts/bag_to_recording scripts/lcm_logger
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name base_bridge encoder_odometry latency_stats lcm_packets lms2xx_protocol
-      nav200_protocol nav350_protocol recording wheel_controller)
+      nav200_protocol nav200_session nav350_protocol nav350_session recording wheel_controller)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()
   catkin_add_gtest(${PROJECT_NAME}_lcm_memq_test test/lcm_memq_test.cpp)
   target_link_libraries(${PROJECT_NAME}_lcm_memq_test ${PROJECT_NAME} GTest::gtest_main)
-  catkin_add_gtest(${PROJECT_NAME}_conversions_test test/conversions_test.cpp
-    src/ros/conversions.cpp)
-  target_include_directories(${PROJECT_NAME}_conversions_test PRIVATE src/ros)
-  target_link_libraries(${PROJECT_NAME}_conversions_test ${PROJECT_NAME} ${catkin_LIBRARIES}
+  catkin_add_gtest(${PROJECT_NAME}_conversions_test test/conversions_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_conversions_test ${PROJECT_NAME}_ros ${catkin_LIBRARIES}
     GTest::gtest_main)
   add_dependencies(${PROJECT_NAME}_conversions_test ${catkin_EXPORTED_TARGETS})
   # The drivers against the device emulators (pseudo-terminals, LCM): nav_hil's tests.

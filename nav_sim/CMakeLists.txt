@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(nav_sim)
 
 set(CATKIN_DEPS
-  geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib roscpp rosgraph_msgs
+  geometry_msgs nav_drivers nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib roscpp rosgraph_msgs
   sensor_msgs std_msgs tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)

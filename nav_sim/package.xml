@@ -14,6 +14,7 @@
 
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
+  <depend>nav_drivers</depend>
   <depend>nav_kalman</depend>
   <depend>nav_msgs</depend>
   <depend>nav_ros_util</depend>

@@ -1,4 +1,4 @@
-#include "conversions.h"
+#include <nav_drivers/ros/conversions.h>
 
 #include <gtest/gtest.h>
 #include <nav_drivers/nav_lcm/mcu_status_t.hpp>
@@ -41,6 +41,22 @@ TEST(Conversions, OdometryAndItsTransformAgree) {
   EXPECT_EQ(t.child_frame_id, "base_link");
   EXPECT_DOUBLE_EQ(t.transform.translation.y, 2.0);
   EXPECT_DOUBLE_EQ(t.transform.rotation.z, o.pose.pose.orientation.z);
+}
+
+TEST(Conversions, APlanarPoseHasItsSigmasAndUnknownZRollPitch) {
+  const auto m = toPoseWithCovariance(1.0, -2.0, M_PI, 0.01, 0.002, ros::Time(3.0), "map");
+  EXPECT_EQ(m.header.frame_id, "map");
+  EXPECT_EQ(m.header.stamp, ros::Time(3.0));
+  EXPECT_DOUBLE_EQ(m.pose.pose.position.y, -2.0);
+  EXPECT_NEAR(std::abs(m.pose.pose.orientation.z), 1.0, 1e-12);
+  const auto& c = m.pose.covariance;
+  EXPECT_DOUBLE_EQ(c[0], 1e-4);   // x
+  EXPECT_DOUBLE_EQ(c[7], 1e-4);   // y
+  EXPECT_DOUBLE_EQ(c[35], 4e-6);  // yaw
+  EXPECT_GE(c[14], 1e6);          // z, roll, pitch: not measured
+  EXPECT_GE(c[21], 1e6);
+  EXPECT_GE(c[28], 1e6);
+  EXPECT_DOUBLE_EQ(c[1], 0.0);  // no correlations claimed
 }
 
 TEST(Conversions, RangeFollowsRep117) {

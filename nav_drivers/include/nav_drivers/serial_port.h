@@ -2,9 +2,12 @@
 // whole writes. Used by the NAV200 and LMS291 drivers; works the same on a pseudo-terminal.
 #pragma once
 
+#include <nav_drivers/byte_port.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace nav_drivers {
@@ -33,6 +36,25 @@ class SerialPort {
  private:
   int fd_ = -1;
   std::string path_;
+};
+
+/// A SerialPort at a fixed path and baud rate as a session's BytePort.
+class SerialLink final : public BytePort {
+ public:
+  SerialLink(std::string path, int baud) : path_(std::move(path)), baud_(baud) {}
+  void open() override { port_.open(path_, baud_); }
+  void close() override { port_.close(); }
+  bool isOpen() const override { return port_.isOpen(); }
+  std::vector<uint8_t> read(size_t max, int timeout_ms) override {
+    return port_.read(max, timeout_ms);
+  }
+  bool write(const std::vector<uint8_t>& bytes) override { return port_.write(bytes); }
+  std::string name() const override { return path_; }
+
+ private:
+  std::string path_;
+  int baud_;
+  SerialPort port_;
 };
 
 }  // namespace nav_drivers

@@ -1,6 +1,6 @@
-#include "conversions.h"
-
+#include <nav_drivers/ros/conversions.h>
 #include <nav_ros_util/ros/yaw.h>
+#include <nav_world/common.h>
 #include <nav_drivers/nav_lcm/mcu_status_t.hpp>
 
 #include <cstdio>
@@ -10,7 +10,7 @@ namespace nav_drivers {
 sensor_msgs::JointState toJointState(const OdometryState& s, const ros::Time& stamp) {
   sensor_msgs::JointState js;
   js.header.stamp = stamp;
-  js.name = {"left_wheel_joint", "right_wheel_joint"};
+  js.name = {nav_world::frames::kLeftWheelJoint, nav_world::frames::kRightWheelJoint};
   js.position = {s.left_rad, s.right_rad};
   js.velocity = {s.left_radps, s.right_radps};
   return js;
@@ -39,6 +39,24 @@ geometry_msgs::TransformStamped toTransform(const nav_msgs::Odometry& odom) {
   t.transform.translation.z = odom.pose.pose.position.z;
   t.transform.rotation = odom.pose.pose.orientation;
   return t;
+}
+
+geometry_msgs::PoseWithCovarianceStamped toPoseWithCovariance(double x_m, double y_m,
+                                                              double yaw_rad, double sigma_m,
+                                                              double sigma_rad,
+                                                              const ros::Time& stamp,
+                                                              const std::string& frame) {
+  constexpr double kUnknown = 1e6;  // z, roll, pitch: a planar sensor does not measure them
+  geometry_msgs::PoseWithCovarianceStamped msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  msg.pose.pose.position.x = x_m;
+  msg.pose.pose.position.y = y_m;
+  msg.pose.pose.orientation = nav_ros_util::yawToQuaternion(yaw_rad);
+  msg.pose.covariance[0] = msg.pose.covariance[7] = sigma_m * sigma_m;
+  msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] = kUnknown;
+  msg.pose.covariance[35] = sigma_rad * sigma_rad;
+  return msg;
 }
 
 sensor_msgs::Range toRange(double range_m, const ros::Time& stamp, const std::string& frame,

@@ -1,6 +1,6 @@
 #include "lcm_bridge_ros.h"
 
-#include "conversions.h"
+#include <nav_drivers/ros/conversions.h>
 
 #include <nav_drivers/lcm_raw.h>
 #include <nav_ros_util/ros/params.h>

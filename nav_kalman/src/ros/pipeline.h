@@ -20,8 +20,8 @@ struct PipelineOptions {
   LocalizerOptions localizer;
   std::string map_frame = nav_world::frames::kMap;
   std::string odom_frame = nav_world::frames::kOdom;
-  std::string left_joint = "left_wheel_joint";
-  std::string right_joint = "right_wheel_joint";
+  std::string left_joint = nav_world::frames::kLeftWheelJoint;
+  std::string right_joint = nav_world::frames::kRightWheelJoint;
   double prediction_horizon_s = 0.02;  ///< /pose_predicted: the paper's (k+1), one control step
   /// /nav200/pose: "always" applied (a NAV200 in positioning mode), "fallback" only while
   /// no reflector scan came for fallback_after_s (depends on arrival order: a bag replay

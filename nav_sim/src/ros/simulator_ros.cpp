@@ -1,6 +1,7 @@
 #include "simulator_ros.h"
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_drivers/ros/conversions.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_ros_util/ros/params.h>
 #include <nav_ros_util/ros/yaw.h>
@@ -239,29 +240,21 @@ void SimulatorRos::publishOutputs() {
   const auto& world = sim_->world();
   for (const auto& w : sim_->takeWheels()) {
     const ros::Time stamp(w.t_s);
-    sensor_msgs::JointState js;
-    js.header.stamp = stamp;
-    js.name = {"left_wheel_joint", "right_wheel_joint"};
-    js.position = {w.left_rad, w.right_rad};
-    js.velocity = {w.left_radps, w.right_radps};
-    joint_pub_.publish(js);
-    nav_msgs::Odometry odom;
-    odom.header.stamp = stamp;
-    odom.header.frame_id = odom_frame_;
-    odom.child_frame_id = base_frame_;
-    odom.pose.pose.position.x = w.odom.x;
-    odom.pose.pose.position.y = w.odom.y;
-    odom.pose.pose.orientation = nav_ros_util::yawToQuaternion(w.odom.yaw);
-    odom.twist.twist.linear.x = w.v_mps;
-    odom.twist.twist.angular.z = w.omega_radps;
+    nav_drivers::OdometryState o;
+    o.t_s = w.t_s;
+    o.left_rad = w.left_rad;
+    o.right_rad = w.right_rad;
+    o.left_radps = w.left_radps;
+    o.right_radps = w.right_radps;
+    o.x_m = w.odom.x;
+    o.y_m = w.odom.y;
+    o.yaw_rad = w.odom.yaw;
+    o.v_mps = w.v_mps;
+    o.omega_radps = w.omega_radps;
+    joint_pub_.publish(nav_drivers::toJointState(o, stamp));
+    const nav_msgs::Odometry odom = nav_drivers::toOdometry(o, stamp, odom_frame_, base_frame_);
     odom_pub_.publish(odom);
-    geometry_msgs::TransformStamped t;
-    t.header = odom.header;
-    t.child_frame_id = base_frame_;
-    t.transform.translation.x = w.odom.x;
-    t.transform.translation.y = w.odom.y;
-    t.transform.rotation = odom.pose.pose.orientation;
-    if (publish_odom_tf_) tf_.sendTransform(t);
+    if (publish_odom_tf_) tf_.sendTransform(nav_drivers::toTransform(odom));
     nav_msgs::Odometry truth;
     truth.header.stamp = stamp;
     truth.header.frame_id = map_frame_;
@@ -285,29 +278,15 @@ void SimulatorRos::publishOutputs() {
   }
   for (const auto& pose : sim_->takePoses()) {
     if (pose.quality == 0) continue;  // invalid: the device reports no position
-    geometry_msgs::PoseWithCovarianceStamped msg;
-    msg.header.stamp = ros::Time(pose.t_s);
-    msg.header.frame_id = map_frame_;
-    msg.pose.pose.position.x = pose.sensor.x;
-    msg.pose.pose.position.y = pose.sensor.y;
-    msg.pose.pose.orientation = nav_ros_util::yawToQuaternion(pose.sensor.yaw);
-    const double sxy = sim_->options().nav200_pose_sigma_m,
-                 sth = sim_->options().nav200_pose_sigma_rad;
-    msg.pose.covariance[0] = msg.pose.covariance[7] = sxy * sxy;
-    msg.pose.covariance[35] = sth * sth;
-    msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] =
-        1e6;  // z, roll, pitch unknown
-    nav200_pose_pub_.publish(msg);
+    nav200_pose_pub_.publish(nav_drivers::toPoseWithCovariance(
+        pose.sensor.x, pose.sensor.y, pose.sensor.yaw, sim_->options().nav200_pose_sigma_m,
+        sim_->options().nav200_pose_sigma_rad, ros::Time(pose.t_s), map_frame_));
   }
   for (const auto& s : sim_->takeSonar()) {
-    sensor_msgs::Range r;
-    r.header.stamp = ros::Time(s.t_s);
-    r.header.frame_id = nav_world::frames::sonar(s.index);
-    r.radiation_type = sensor_msgs::Range::ULTRASOUND;
-    r.field_of_view = static_cast<float>(sim_->world().sonar.fov_rad);
-    r.min_range = static_cast<float>(sim_->world().sonar.min_range_m);
-    r.max_range = static_cast<float>(sim_->world().sonar.max_range_m);
-    r.range = static_cast<float>(s.range_m);
+    const auto& sonar = sim_->world().sonar;
+    const sensor_msgs::Range r =
+        nav_drivers::toRange(s.range_m, ros::Time(s.t_s), nav_world::frames::sonar(s.index),
+                             sonar.fov_rad, sonar.min_range_m, sonar.max_range_m);
     sonar_pub_.publish(r);
   }
   for (const auto& l : sim_->takeLaser()) {

@@ -45,6 +45,9 @@ constexpr char kNav200[] = "nav200_link";
 constexpr char kLaser[] = "laser_link";
 constexpr char kLeftWheel[] = "left_wheel";
 constexpr char kRightWheel[] = "right_wheel";
+/// The wheels' joints (the URDF names a link's joint "<link>_joint"): /joint_states.
+constexpr char kLeftWheelJoint[] = "left_wheel_joint";
+constexpr char kRightWheelJoint[] = "right_wheel_joint";
 
 /// "sonar_<i>_link", transducer i of the ultrasonic ring (0 = rightmost).
 inline std::string sonar(int i) { return "sonar_" + std::to_string(i) + "_link"; }

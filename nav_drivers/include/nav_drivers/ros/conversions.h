@@ -1,6 +1,9 @@
-// Conversions between the bridge core's plain types and ROS messages.
+// The base's and the NAV200's outputs as ROS messages, one set for every producer: the
+// LCM bridge and the NAV200 driver on the robot, the simulator on the workstation
+// (library nav_drivers_ros). Frames and joint names as in nav_world/common.h.
 #pragma once
 
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/JointState.h>
@@ -8,7 +11,7 @@
 
 #include <string>
 
-#include "nav_drivers/encoder_odometry.h"
+#include <nav_drivers/encoder_odometry.h>
 
 namespace nav_drivers {
 
@@ -19,6 +22,13 @@ nav_msgs::Odometry toOdometry(const OdometryState& s, const ros::Time& stamp,
                               const std::string& odom_frame, const std::string& base_frame);
 /// The odometry's pose as the odom -> base_link transform.
 geometry_msgs::TransformStamped toTransform(const nav_msgs::Odometry& odom);
+/// A planar pose (the NAV200's in map) with its sigmas: covariance x, y = sigma_m^2,
+/// yaw = sigma_rad^2, z, roll and pitch unknown (1e6).
+geometry_msgs::PoseWithCovarianceStamped toPoseWithCovariance(double x_m, double y_m,
+                                                              double yaw_rad, double sigma_m,
+                                                              double sigma_rad,
+                                                              const ros::Time& stamp,
+                                                              const std::string& frame);
 /// One transducer's reading, REP 117: +inf no echo, -inf closer than the minimum.
 sensor_msgs::Range toRange(double range_m, const ros::Time& stamp, const std::string& frame,
                            double fov_rad, double min_m, double max_m);
