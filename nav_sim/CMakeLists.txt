@@ -2,8 +2,8 @@ cmake_minimum_required(VERSION 3.10)
 project(nav_sim)
 
 set(CATKIN_DEPS
-  geometry_msgs nav_drivers nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib roscpp rosgraph_msgs
-  sensor_msgs std_msgs tf2_ros visualization_msgs)
+  geometry_msgs nav_drivers nav_msgs nav_ros_util nav_stack_msgs nav_tangent nav_world nodelet
+  pluginlib roscpp rosgraph_msgs sensor_msgs std_msgs tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -26,7 +26,7 @@ add_library(${PROJECT_NAME}
   src/soak.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
-target_link_libraries(${PROJECT_NAME} ${nav_world_LIBRARIES} ${OpenCV_LIBS})
+target_link_libraries(${PROJECT_NAME} ${nav_tangent_LIBRARIES} ${nav_world_LIBRARIES} ${OpenCV_LIBS})
 
 # ROS side: the simulator nodelet and the scenario monitor.
 add_library(${PROJECT_NAME}_nodelet

@@ -19,6 +19,7 @@
   <depend>nav_msgs</depend>
   <depend>nav_ros_util</depend>
   <depend>nav_stack_msgs</depend>
+  <depend>nav_tangent</depend>
   <depend>nav_world</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
@@ -34,7 +35,6 @@
   <exec_depend>nav_bringup</exec_depend>
   <exec_depend>nav_description</exec_depend>
   <exec_depend>nav_fuzzy</exec_depend>
-  <exec_depend>nav_tangent</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rviz</exec_depend>

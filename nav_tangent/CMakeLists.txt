@@ -30,6 +30,7 @@ add_library(${PROJECT_NAME}
   src/path.cpp
   src/planner.cpp
   src/replanner.cpp
+  src/time_limit.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
 target_link_libraries(${PROJECT_NAME} PUBLIC ${nav_world_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
@@ -59,7 +60,7 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name geometry obstacle_detector planner replanner)
+  foreach(name geometry obstacle_detector planner replanner time_limit)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()

@@ -21,9 +21,9 @@ def fmt(v, unit='', scale=1.0, digits=3):
 
 notes = []
 print()
-print('%-44s %-8s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
-    'scenario', 'reached', 'time s', 'x ideal', 'final mm', 'loc rms mm', 'loc max mm', 'clear cm',
-    'recovery s', 'RTF'))
+print('%-44s %-8s %-9s %-9s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
+    'scenario', 'reached', 'time s', 'x ideal', 'x limit', 'xtrk mm', 'final mm', 'loc rms mm',
+    'loc max mm', 'clear cm', 'recovery s', 'RTF'))
 for key, name, _ in rows:
     path = os.path.join(out, key, 'metrics.json')
     if not os.path.exists(path):
@@ -35,8 +35,9 @@ for key, name, _ in rows:
     if not m['reached']:
         notes.append('%s: not reached: %s' % (name, m.get('end_reason', '?')))
     rec = ', '.join('%.2f' % r for r in m.get('recovery_s', [])) or '-'
-    print('%-44s %-8s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
+    print('%-44s %-8s %-9s %-9s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
         name, 'yes' if m['reached'] else 'NO', fmt(m['time_to_goal_s'], digits=2), fmt(m['time_ratio'], digits=2),
+        fmt(m.get('time_ratio_to_limit'), digits=2), fmt(m.get('cross_track_max_m'), scale=1000, digits=0),
         fmt(m['final_position_error_m'], scale=1000, digits=1), fmt(m['loc_rms_m'], scale=1000, digits=2),
         fmt(m['loc_max_m'], scale=1000, digits=2),
         fmt(m['min_clearance_m'], scale=100, digits=1), rec, fmt(m['real_time_factor'], digits=1)))
@@ -67,4 +68,7 @@ for key, name, paper in rows:
 print()
 print('Targets (../shared/SPEC.md): goal within 2 cm; never touch a collision circle (clear >= 0);')
 print('time <= 1.15 x ideal (planned length / max wheel speed); recovery <= 0.5 s; >= 50x real time.')
+print('x limit: time over the minimum time of the executed plan under the wheel limits (stop and')
+print('turn at heading jumps); xtrk: the worst distance of the true position from the plan in force')
+print('(issue 18 targets x limit <= 1.10 and xtrk <= 20 mm; not met yet by the paper controller).')
 print('Images and metrics.json: %s/<scenario>/' % out)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include <nav_tangent/time_limit.h>
 #include <nav_world/common.h>
 
 namespace nav_sim {
@@ -211,6 +212,77 @@ std::vector<std::pair<double, double>> localizationErrors(const ScenarioRecord& 
   return out;
 }
 
+namespace {
+
+/// Distance from p to the segment a-b.
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                         const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double f = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + f * ab - p).norm();
+}
+
+/// How far behind and ahead of the last nearest piece the next search looks (pieces of
+/// 2 cm: 1 m back, 5 m ahead; a sample is 10 ms, at most a few millimetres of travel).
+constexpr int kSearchBack = 50, kSearchAhead = 250;
+
+}  // namespace
+
+void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Metrics* m) {
+  m->cross_track_max_m = m->cross_track_rms_m = 0.0;
+  m->time_limit_s = m->time_ratio_to_limit = std::numeric_limits<double>::quiet_NaN();
+  if (r.plans.empty() || r.plan_times_s.size() != r.plans.size()) return;
+  const double t_end = r.reached ? r.reached_t_s : std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Vector2d> executed;
+  size_t plan = 0;  // in force
+  int at = 0;       // the piece of it nearest to the robot
+  double sum2 = 0.0;
+  long n = 0;
+  for (const auto& s : r.truth) {
+    if (s.t_s < r.plan_times_s.front() || s.t_s > t_end) continue;
+    while (plan + 1 < r.plans.size() && r.plan_times_s[plan + 1] <= s.t_s) {
+      // Executed: the plan up to the robot's progress along it, then the next plan.
+      const auto& done = r.plans[plan];
+      executed.insert(executed.end(), done.begin(),
+                      done.begin() + std::min<long>(at + 1, static_cast<long>(done.size())));
+      ++plan;
+      at = 0;
+    }
+    const auto& pts = r.plans[plan];
+    if (pts.empty()) continue;
+    const Eigen::Vector2d p(s.x, s.y);
+    double best = (pts.front() - p).norm();
+    int best_at = 0;
+    const int last = static_cast<int>(pts.size()) - 2;
+    for (int j = std::max(0, at - kSearchBack); j <= std::min(last, at + kSearchAhead); ++j) {
+      const double d =
+          distanceToSegment(p, pts[static_cast<size_t>(j)], pts[static_cast<size_t>(j) + 1]);
+      if (d < best) {
+        best = d;
+        best_at = j;
+      }
+    }
+    at = best_at;
+    sum2 += best * best;
+    ++n;
+    if (best > m->cross_track_max_m) {
+      m->cross_track_max_m = best;
+      m->cross_track_max_t_s = s.t_s;
+      m->cross_track_max_at = p;
+    }
+  }
+  if (n > 0) m->cross_track_rms_m = std::sqrt(sum2 / static_cast<double>(n));
+  executed.insert(executed.end(), r.plans[plan].begin(), r.plans[plan].end());
+  if (!r.reached || executed.size() < 2) return;
+  nav_tangent::MotionLimits limits;
+  limits.wheel_base_m = world.robot.wheel_base_m;
+  limits.max_wheel_speed_mps = world.robot.max_wheel_speed_mps;
+  limits.max_wheel_accel_mps2 = world.robot.max_wheel_accel_mps2;
+  m->time_limit_s = nav_tangent::minimumTime(executed, limits);
+  if (m->time_limit_s > 0.0) m->time_ratio_to_limit = m->time_to_goal_s / m->time_limit_s;
+}
+
 Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
   Metrics m;
   m.reached = r.reached;
@@ -263,6 +335,7 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
   }
   detectionMetrics(world, r, &m);
   slowdownMetrics(world, r, &m);
+  trackingMetrics(world, r, &m);
   m.real_time_factor = r.wall_s > 0.0 ? r.sim_s / r.wall_s : 0.0;
   if (r.planned_length_m > 0.0 && m.reached) {
     m.time_ratio = m.time_to_goal_s / (r.planned_length_m / world.robot.max_wheel_speed_mps);
@@ -294,6 +367,11 @@ std::string toJson(const Metrics& m) {
   s << "  \"path_length_m\": " << number(m.path_length_m) << ",\n";
   s << "  \"planned_length_m\": " << number(m.planned_length_m) << ",\n";
   s << "  \"time_ratio\": " << number(m.time_ratio) << ",\n";
+  s << "  \"time_limit_s\": " << number(m.time_limit_s) << ",\n";
+  s << "  \"time_ratio_to_limit\": " << number(m.time_ratio_to_limit) << ",\n";
+  s << "  \"cross_track_max_m\": " << number(m.cross_track_max_m) << ",\n";
+  s << "  \"cross_track_rms_m\": " << number(m.cross_track_rms_m) << ",\n";
+  s << "  \"cross_track_max_t_s\": " << number(m.cross_track_max_t_s) << ",\n";
   s << "  \"final_position_error_m\": " << number(m.final_position_error_m) << ",\n";
   s << "  \"min_clearance_m\": " << number(m.min_clearance_m) << ",\n";
   s << "  \"loc_rms_m\": " << number(m.loc_rms_m) << ",\n";

@@ -114,6 +114,19 @@ bool writePathImage(const nav_world::World& world, const ScenarioRecord& record,
     }
   }
   drawMarkers(c, world);
+  // The worst distance from the plan in force: a ring round the point, its value beside.
+  Metrics tracking;
+  trackingMetrics(world, record, &tracking);
+  if (tracking.cross_track_max_m > 0.0) {
+    const cv::Point at = c.px(tracking.cross_track_max_at.x(), tracking.cross_track_max_at.y());
+    const cv::Scalar red(0, 0, 220);
+    cv::circle(c.image, at, 9, red, 2, cv::LINE_AA);
+    char text[64];
+    std::snprintf(text, sizeof(text), "max cross-track %.0f mm at %.1f s",
+                  tracking.cross_track_max_m * 1000.0, tracking.cross_track_max_t_s);
+    cv::putText(c.image, text, at + cv::Point(12, -10), cv::FONT_HERSHEY_SIMPLEX, 0.4, red, 1,
+                cv::LINE_AA);
+  }
   legend(c.image, 0, "plan (earlier plans light)", cv::Scalar(255, 140, 0));
   legend(c.image, 1, "true trajectory", cv::Scalar(0, 0, 0));
   legend(c.image, 2, "estimated (EKF)", cv::Scalar(0, 0, 255));

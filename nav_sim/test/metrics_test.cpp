@@ -2,6 +2,7 @@
 #include "nav_sim/render.h"
 
 #include <gtest/gtest.h>
+#include <nav_tangent/time_limit.h>
 
 #include <cmath>
 #include <fstream>
@@ -57,6 +58,64 @@ TEST(Metrics, FromAHandMadeRecord) {
   EXPECT_TRUE(writePathImage(world, r, dir + "/fig9_handmade_path.png"));
   EXPECT_TRUE(writeErrorPlot(world, r, dir + "/fig9_handmade_error.png"));
   EXPECT_TRUE(std::ifstream(dir + "/fig9_occupancy.png").good());
+}
+
+std::vector<Eigen::Vector2d> line(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  std::vector<Eigen::Vector2d> out;
+  const int n = static_cast<int>(std::ceil((b - a).norm() / 0.02));
+  for (int i = 0; i <= n; ++i) out.push_back(a + (b - a) * i / n);
+  return out;
+}
+
+TEST(Metrics, TrackingAgainstThePlanInForce) {
+  const auto world = fig9();
+  ScenarioRecord r;
+  // Plan A east along y = 0; at t = 5 s, plan B north from (1, 0). The robot 10 mm off
+  // A, then 3 mm off B.
+  r.plans = {line({0, 0}, {4, 0}), line({1, 0}, {1, 3})};
+  r.plan_times_s = {0.0, 5.0};
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = 0.01 * i;
+    if (i < 500) {
+      r.truth.push_back({t, 0.2 * t, 0.01, 0.0});
+    } else {
+      r.truth.push_back({t, 1.003, 0.2 * (t - 5.0), 0.0});
+    }
+  }
+  r.reached = true;
+  r.reached_t_s = 20.0;
+  r.planned_length_m = 4.0;
+  const Metrics m = computeMetrics(world, r);
+  EXPECT_NEAR(m.cross_track_max_m, 0.01, 1e-9);
+  EXPECT_LT(m.cross_track_max_t_s, 5.0);
+  EXPECT_NEAR(m.cross_track_rms_m, std::sqrt((500 * 1e-4 + 1501 * 9e-6) / 2001), 1e-9);
+  // Executed: A up to x = 1 (where B came), a quarter turn on the spot, B.
+  nav_tangent::Path executed;
+  executed.segments = {nav_tangent::Segment::line({0, 0}, {1, 0}),
+                       nav_tangent::Segment::line({1, 0}, {1, 3})};
+  nav_tangent::MotionLimits limits;
+  limits.wheel_base_m = world.robot.wheel_base_m;
+  limits.max_wheel_speed_mps = world.robot.max_wheel_speed_mps;
+  limits.max_wheel_accel_mps2 = world.robot.max_wheel_accel_mps2;
+  const double expected = nav_tangent::minimumTime(executed, limits);
+  EXPECT_NEAR(m.time_limit_s, expected, 0.01 * expected);
+  EXPECT_NEAR(m.time_ratio_to_limit, 20.0 / m.time_limit_s, 1e-9);
+  const std::string json = toJson(m);
+  EXPECT_NE(json.find("\"cross_track_max_m\": 0.01"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"time_ratio_to_limit\": "), std::string::npos);
+  EXPECT_TRUE(writePathImage(world, r, std::string(NAV_SIM_ARTIFACT_DIR) + "/tracking.png"));
+}
+
+TEST(Metrics, NoTimeLimitWhenNotReached) {
+  const auto world = fig9();
+  ScenarioRecord r;
+  r.plans = {line({0, 0}, {4, 0})};
+  r.plan_times_s = {0.0};
+  for (int i = 0; i <= 100; ++i) r.truth.push_back({0.01 * i, 0.002 * i, 0.02, 0.0});
+  const Metrics m = computeMetrics(world, r);
+  EXPECT_NEAR(m.cross_track_max_m, 0.02, 1e-9);
+  EXPECT_TRUE(std::isnan(m.time_limit_s));
+  EXPECT_NE(toJson(m).find("\"time_limit_s\": null"), std::string::npos);
 }
 
 TEST(Metrics, DetectionFromAHandMadeRecord) {

@@ -83,6 +83,14 @@ struct Metrics {
   double real_time_factor = 0.0;
   int replans = 0;
   double time_ratio = 0.0;  ///< time_to_goal / (planned length / max wheel speed)
+  // Tracking: the true position against the plan being executed at that instant.
+  double cross_track_max_m = 0.0, cross_track_rms_m = 0.0;
+  double cross_track_max_t_s = 0.0;  ///< where the worst one was
+  Eigen::Vector2d cross_track_max_at = Eigen::Vector2d::Zero();
+  /// The minimum time of the executed plan under the world's wheel limits
+  /// (nav_tangent::minimumTime: stop and turn where the heading jumps), and
+  /// time_to_goal / time_limit. NaN when not reached.
+  double time_limit_s = 0.0, time_ratio_to_limit = 0.0;
   // Obstacle detection
   std::vector<ObstacleMetrics> obstacles;
   int obstacles_sighted = 0, obstacles_detected = 0;
@@ -105,6 +113,13 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& reco
 std::string toJson(const Metrics& m);
 /// text as a JSON string literal, quotes included.
 std::string jsonQuoted(const std::string& text);
+
+/// The tracking figures of `m` (cross_track_*, time_limit_s, time_ratio_to_limit) from
+/// the true trajectory and the plans: each truth sample from the first plan to the stop
+/// against the plan in force at its stamp (the last one published before it), measured
+/// to that plan's polyline near the robot's progress along it. The executed plan is each
+/// plan up to where the robot was when the next one came, then the next.
+void trackingMetrics(const nav_world::World& world, const ScenarioRecord& record, Metrics* m);
 
 /// Position error (m) of each estimate against the truth interpolated at its stamp.
 std::vector<std::pair<double, double>> localizationErrors(const ScenarioRecord& record);

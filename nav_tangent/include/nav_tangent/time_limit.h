@@ -1,0 +1,43 @@
+// The minimum time to drive a path (ROS-free): the physical limit a controller is
+// measured against. A differential drive with wheel base b, each wheel |v| <= v_max and
+// |a| <= a_max, from rest to rest: on a line the centre may run at v_max; on an arc of
+// radius R the outer wheel runs (1 + b / 2R) times the centre speed, so the centre's speed
+// and acceleration limits are v_max and a_max over that factor; where the heading jumps
+// (a corner between two pieces) the robot stops and turns on the spot, its wheels at
+// +-v (angular speed 2 v / b) under the same limits. Changes of curvature with a
+// continuous heading (line into arc) cost nothing beyond the lower limit.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "nav_tangent/path.h"
+
+namespace nav_tangent {
+
+struct MotionLimits {
+  double wheel_base_m = 0.0;          ///< > 0
+  double max_wheel_speed_mps = 0.0;   ///< > 0, at the rim
+  double max_wheel_accel_mps2 = 0.0;  ///< > 0
+  /// Throws nav_world::ConfigError naming the field.
+  void validate() const;
+};
+
+/// Time (s) of a turn on the spot through |angle_rad| from rest to rest.
+double turnInPlaceTime(double angle_rad, const MotionLimits& limits);
+
+/// Minimum time (s) along `path` from rest to rest. Heading jumps between segments above
+/// 1e-6 rad are stops with a turn on the spot. ds_m: the integration step (the error of
+/// the profile is of the order of ds / length).
+double minimumTime(const Path& path, const MotionLimits& limits, double ds_m = 0.002);
+
+/// The same for a path known only by its points (a nav_msgs/Path as published, 2 cm
+/// apart): the curvature at each point from the circle through it and its neighbours; a
+/// heading change above corner_rad at one point is a corner (stop and turn). With
+/// points 2 cm apart an arc of radius R turns 0.02 / R rad per point, so the default
+/// (0.2 rad) takes arcs down to R = 0.1 m as arcs.
+double minimumTime(const std::vector<Eigen::Vector2d>& points, const MotionLimits& limits,
+                   double corner_rad = 0.2);
+
+}  // namespace nav_tangent

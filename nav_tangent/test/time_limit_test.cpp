@@ -1,0 +1,103 @@
+// minimumTime against closed forms (b = 0.5 m, wheels at most 0.5 m/s and 0.5 m/s^2): a
+// line with and without a cruise, an arc at the wheel-limited speed, a corner as a stop
+// and a turn on the spot, a line into a tangent arc (braking ahead of it, no stop), and
+// the same paths given only by their 2 cm points.
+#include "nav_tangent/time_limit.h"
+
+#include <gtest/gtest.h>
+#include <nav_world/common.h>
+
+#include <cmath>
+
+namespace nav_tangent {
+namespace {
+
+using Eigen::Vector2d;
+using nav_world::kPi;
+
+MotionLimits limits() {
+  MotionLimits l;
+  l.wheel_base_m = 0.5;
+  l.max_wheel_speed_mps = 0.5;
+  l.max_wheel_accel_mps2 = 0.5;
+  return l;
+}
+
+Path pathOf(std::initializer_list<Segment> segments) {
+  Path p;
+  p.segments = segments;
+  return p;
+}
+
+constexpr double kTol = 0.01;  // s: the 2 mm profile step
+
+TEST(TimeLimit, ALineWithACruise) {
+  // 1 s to 0.5 m/s over 0.25 m, 1.5 m at 0.5 m/s (3 s), 1 s to rest.
+  EXPECT_NEAR(minimumTime(pathOf({Segment::line({0, 0}, {2, 0})}), limits()), 5.0, kTol);
+}
+
+TEST(TimeLimit, AShortLineIsATriangle) {
+  // Never at full speed: t = 2 sqrt(L / a).
+  EXPECT_NEAR(minimumTime(pathOf({Segment::line({0, 0}, {0.2, 0})}), limits()),
+              2.0 * std::sqrt(0.2 / 0.5), kTol);
+}
+
+TEST(TimeLimit, AnArcRunsAtTheOuterWheelsLimit) {
+  // R = 1: the outer wheel at 1 + 0.5 / 2 = 1.25 times the centre: the centre at most 0.4
+  // m/s and 0.4 m/s^2 (0.2 m and 1 s to speed, the same to rest).
+  const double len = kPi;
+  const double expected = 2.0 * 1.0 + (len - 0.4) / 0.4;
+  EXPECT_NEAR(minimumTime(pathOf({Segment::arc({0, 0}, 1.0, 0.0, kPi)}), limits()), expected, kTol);
+  // Clockwise the same.
+  EXPECT_NEAR(minimumTime(pathOf({Segment::arc({0, 0}, 1.0, 0.0, -kPi)}), limits()), expected,
+              kTol);
+}
+
+TEST(TimeLimit, TurnOnTheSpot) {
+  // omega <= 2 v / b = 2 rad/s, its rate <= 2 rad/s^2: pi/2 is a triangle, 3 rad cruises.
+  EXPECT_NEAR(turnInPlaceTime(kPi / 2, limits()), 2.0 * std::sqrt(kPi / 4), 1e-12);
+  EXPECT_NEAR(turnInPlaceTime(-3.0, limits()), 3.0 / 2.0 + 1.0, 1e-12);
+  EXPECT_EQ(turnInPlaceTime(0.0, limits()), 0.0);
+}
+
+TEST(TimeLimit, ACornerIsAStopAndATurn) {
+  const Path p = pathOf({Segment::line({0, 0}, {2, 0}), Segment::line({2, 0}, {2, 2})});
+  const double expected = 5.0 + turnInPlaceTime(kPi / 2, limits()) + 5.0;
+  EXPECT_NEAR(minimumTime(p, limits()), expected, kTol);
+}
+
+TEST(TimeLimit, ALineIntoATangentArcBrakesAheadOfItWithoutStopping) {
+  // Line 2 m, then a quarter circle R = 1 turning left: 1 s to 0.5 m/s (0.25 m), braking
+  // to the arc's 0.4 m/s over 0.09 m (0.2 s), the rest of the line (1.66 m) at 0.5 m/s;
+  // on the arc 0.4 m/s and 1 s to rest over its last 0.2 m.
+  const Path p =
+      pathOf({Segment::line({0, 0}, {2, 0}), Segment::arc({2, 1}, 1.0, -kPi / 2, kPi / 2)});
+  const double expected = 1.0 + 1.66 / 0.5 + 0.2 + (kPi / 2 - 0.2) / 0.4 + 1.0;
+  EXPECT_NEAR(minimumTime(p, limits()), expected, kTol);
+}
+
+TEST(TimeLimit, ThePointsOfAPathGiveItsTime) {
+  const Path corner = pathOf({Segment::line({0, 0}, {2, 0}), Segment::line({2, 0}, {2, 2})});
+  const Path bend =
+      pathOf({Segment::line({0, 0}, {2, 0}), Segment::arc({2, 1}, 1.0, -kPi / 2, kPi / 2),
+              Segment::arc({4, 1}, 1.0, kPi, -kPi / 2), Segment::line({4, 2}, {5, 2})});
+  for (const Path* p : {&corner, &bend}) {
+    const double exact = minimumTime(*p, limits());
+    EXPECT_NEAR(minimumTime(p->sample(0.02), limits()), exact, 0.01 * exact);
+  }
+}
+
+TEST(TimeLimit, EmptyAndDegeneratePaths) {
+  EXPECT_EQ(minimumTime(Path{}, limits()), 0.0);
+  EXPECT_EQ(minimumTime(std::vector<Vector2d>{{1, 1}, {1, 1}}, limits()), 0.0);
+}
+
+TEST(TimeLimit, LimitsAreChecked) {
+  MotionLimits l = limits();
+  l.max_wheel_accel_mps2 = 0.0;
+  EXPECT_THROW(minimumTime(Path{}, l), nav_world::ConfigError);
+  EXPECT_THROW(minimumTime(Path{}, limits(), 0.0), nav_world::ConfigError);
+}
+
+}  // namespace
+}  // namespace nav_tangent
