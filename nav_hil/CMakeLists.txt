@@ -45,9 +45,21 @@ add_executable(mcu_emulator emulator/mcu_emulator.c)
 target_link_libraries(mcu_emulator ${PROJECT_NAME}_mcu_model ${PROJECT_NAME}_lcm_c
   ${LCM_LIBRARIES} m)
 
-# The NAV200 / NAV350 / LMS291 emulator on a pseudo-terminal, fed by nav_sim's simulator.
+# The NAV200 / NAV350 / LMS291 emulator on a pseudo-terminal, fed by nav_sim's simulator:
+# its parts (command line, pty, faults, the three device loops) and the program around them.
+add_library(${PROJECT_NAME}_sick_emulator_parts STATIC
+  emulator/device_loop.cpp
+  emulator/emulator_options.cpp
+  emulator/fault_injector.cpp
+  emulator/lms291_device.cpp
+  emulator/nav200_device.cpp
+  emulator/nav350_device.cpp
+  emulator/pseudo_terminal.cpp
+)
+target_link_libraries(${PROJECT_NAME}_sick_emulator_parts ${catkin_LIBRARIES} util)
+add_dependencies(${PROJECT_NAME}_sick_emulator_parts ${catkin_EXPORTED_TARGETS})
 add_executable(sick_emulator emulator/sick_emulator.cpp)
-target_link_libraries(sick_emulator ${catkin_LIBRARIES} util)
+target_link_libraries(sick_emulator ${PROJECT_NAME}_sick_emulator_parts ${catkin_LIBRARIES})
 add_dependencies(sick_emulator ${catkin_EXPORTED_TARGETS})
 
 # The hardware-in-the-loop link (SimLinkNodelet).
