@@ -14,6 +14,16 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// A laser fit whose radius (m) is within this of max_radius_m was held at the bound: the
+/// cluster is not round (a wall or furniture), no track.
+constexpr double kAtMaxRadiusM = 1e-6;
+/// A track not seen by a scan can be missed only when its near surface is at least this
+/// far (m) beyond the scan's range_min_m ...
+constexpr double kMissMinRangeMarginM = 0.05;
+/// ... and no further than this fraction (dimensionless) of the usable laser range
+/// (min(range_max_m, laser_max_range_m)).
+constexpr double kMissMaxRangeFraction = 0.9;
+
 using nav_world::wrapPi;
 
 bool finitePose(const SensorPose& p) {
@@ -246,11 +256,34 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
   ++stats_.scans;
   const Eigen::Vector2d origin(scan.sensor.x, scan.sensor.y);
   const double max_range = std::min(scan.range_max_m, options_.laser_max_range_m);
+  // (1) The hits inside the room, in clusters of neighbours.
+  const auto clusters = clusterScan(scan, origin, max_range);
+  // (2) Each cluster joins the track whose circle it lies on, or (3) starts a new one;
+  // seen[k]: track k got a sighting from this scan (one entry per track throughout).
+  std::vector<bool> seen(tracks_.size(), false);
+  for (const auto& points : clusters) {
+    ++stats_.clusters;
+    std::vector<RangeConstraint> data;
+    data.reserve(points.size());
+    for (const auto& p : points) data.push_back({p, 0.0, options_.laser_sigma_m});
+    if (Track* t = associateCluster(points)) {
+      seen[static_cast<size_t>(t - tracks_.data())] = true;
+      addSighting(*t, data, scan.stamp_s, true, origin);
+    } else if (startLaserTrack(points, data, scan.stamp_s, origin)) {
+      seen.push_back(true);
+    }
+  }
+  // (4) The tracks not seen that a beam went past: a miss each.
+  countMisses(scan, origin, max_range, seen);
+  prune(scan.stamp_s);
+  return true;
+}
+
+std::vector<std::vector<Eigen::Vector2d>> ObstacleDetector::clusterScan(
+    const LaserScanInput& scan, const Eigen::Vector2d& origin, double max_range_m) {
   const auto beam_angle = [&](size_t i) {
     return scan.sensor.yaw + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
   };
-
-  // Clusters of neighbouring hits inside the room.
   std::vector<std::vector<Eigen::Vector2d>> clusters;
   std::vector<Eigen::Vector2d> current;
   const auto close = [&] {
@@ -260,7 +293,7 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
   };
   for (size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r < scan.range_min_m || r > max_range) {
+    if (!std::isfinite(r) || r < scan.range_min_m || r > max_range_m) {
       close();
       continue;
     }
@@ -275,49 +308,52 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
     current.push_back(p);
   }
   close();
+  return clusters;
+}
 
-  std::vector<bool> hit(tracks_.size(), false);
-  for (const auto& points : clusters) {
-    ++stats_.clusters;
-    std::vector<RangeConstraint> data;
-    data.reserve(points.size());
-    for (const auto& p : points) data.push_back({p, 0.0, options_.laser_sigma_m});
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (const auto& p : points) mean += p;
-    mean /= static_cast<double>(points.size());
-    if (Track* t = associateCluster(points)) {
-      const auto index = static_cast<size_t>(t - tracks_.data());
-      if (index < hit.size()) hit[index] = true;
-      addSighting(*t, data, scan.stamp_s, true, origin);
-      continue;
-    }
-    // A new track: the centre lies beyond the visible arc, seen from the sensor.
-    const double chord = (points.back() - points.front()).norm();
-    const double rho = std::clamp(0.5 * chord, options_.min_radius_m, options_.max_radius_m);
-    const Eigen::Vector2d away = (mean - origin).normalized();
-    const auto fit = fitCircle(data, Circle{mean + rho * away, rho}, options_);
-    if (!fit || fit->radius >= options_.max_radius_m - 1e-6 ||
-        (fit->center - origin).norm() <= (mean - origin).norm()) {
-      ++stats_.rejected_fits;  // not round, too big (a wall or furniture), or a concave arc
-      continue;
-    }
-    Track t;
-    t.id = next_id_++;
-    t.circle = *fit;
-    t.last_view = origin;
-    tracks_.push_back(std::move(t));
-    hit.push_back(true);
-    ++stats_.tracks_created;
-    addSighting(tracks_.back(), data, scan.stamp_s, true, origin);
+bool ObstacleDetector::startLaserTrack(const std::vector<Eigen::Vector2d>& points,
+                                       const std::vector<RangeConstraint>& data, double stamp,
+                                       const Eigen::Vector2d& origin) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  // The initial circle: radius half the arc's chord (clamped to the bounds), the centre
+  // beyond the arc's mean point, seen from the sensor.
+  const double chord = (points.back() - points.front()).norm();
+  const double rho = std::clamp(0.5 * chord, options_.min_radius_m, options_.max_radius_m);
+  const Eigen::Vector2d away = (mean - origin).normalized();
+  const auto fit = fitCircle(data, Circle{mean + rho * away, rho}, options_);
+  if (!fit || fit->radius >= options_.max_radius_m - kAtMaxRadiusM ||
+      (fit->center - origin).norm() <= (mean - origin).norm()) {
+    ++stats_.rejected_fits;  // not round, too big (a wall or furniture), or a concave arc
+    return false;
   }
+  startTrack(*fit, data, stamp, true, origin);
+  return true;
+}
 
-  // Misses: the beam towards a track's near surface went on past it.
+void ObstacleDetector::startTrack(const Circle& circle, const std::vector<RangeConstraint>& data,
+                                  double stamp, bool laser, const Eigen::Vector2d& view) {
+  Track t;
+  t.id = next_id_++;
+  t.circle = circle;
+  t.last_view = view;
+  tracks_.push_back(std::move(t));
+  ++stats_.tracks_created;
+  addSighting(tracks_.back(), data, stamp, laser, view);
+}
+
+void ObstacleDetector::countMisses(const LaserScanInput& scan, const Eigen::Vector2d& origin,
+                                   double max_range_m, const std::vector<bool>& seen) {
+  // A miss: the beam towards a track's near surface went on past it.
   for (size_t k = 0; k < tracks_.size(); ++k) {
-    if (hit[k]) continue;
+    if (seen[k]) continue;
     Track& t = tracks_[k];
     const Eigen::Vector2d d = t.circle.center - origin;
     const double near = d.norm() - t.circle.radius;
-    if (near < scan.range_min_m + 0.05 || near > 0.9 * max_range) continue;
+    if (near < scan.range_min_m + kMissMinRangeMarginM ||
+        near > kMissMaxRangeFraction * max_range_m)
+      continue;
     const double bearing = wrapPi(std::atan2(d.y(), d.x()) - scan.sensor.yaw - scan.angle_min_rad);
     const double beam = (bearing < 0 ? bearing + kTwoPi : bearing) / scan.angle_increment_rad;
     const long i = std::lround(beam);
@@ -326,8 +362,6 @@ bool ObstacleDetector::addScan(const LaserScanInput& scan) {
     if (std::isnan(r) || r == -kInf) continue;  // no information
     if (r == kInf || r > near + options_.miss_tolerance_m) ++t.misses;
   }
-  prune(scan.stamp_s);
-  return true;
 }
 
 bool ObstacleDetector::addSonar(const SonarInput& s) {
@@ -385,15 +419,7 @@ bool ObstacleDetector::addSonar(const SonarInput& s) {
     const double rho = options_.prior_radius_m;
     const Eigen::Vector2d axis(std::cos(s.sensor.yaw), std::sin(s.sensor.yaw));
     const Eigen::Vector2d center = origin + (s.range_m + rho) * axis;
-    if (inRoomInterior(center)) {
-      Track t;
-      t.id = next_id_++;
-      t.circle = Circle{center, rho};
-      t.last_view = origin;
-      tracks_.push_back(std::move(t));
-      ++stats_.tracks_created;
-      addSighting(tracks_.back(), data, s.stamp_s, false, origin);
-    }
+    if (inRoomInterior(center)) startTrack(Circle{center, rho}, data, s.stamp_s, false, origin);
   }
   prune(s.stamp_s);
   return true;

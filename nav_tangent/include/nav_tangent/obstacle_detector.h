@@ -152,7 +152,28 @@ class ObstacleDetector {
   double wallRangeInCone(const Eigen::Vector2d& from, double axis, double half_fov) const;
   void addSighting(Track& track, const std::vector<RangeConstraint>& data, double stamp, bool laser,
                    const Eigen::Vector2d& view);
+  /// addScan (1): the scan's hits (ranges in [range_min_m, max_range_m]) inside the room and
+  /// off the known obstacles (the others counted as wall hits), in the map frame, split
+  /// where neighbours are more than cluster_gap_m apart; clusters of fewer than
+  /// min_cluster_points dropped.
+  std::vector<std::vector<Eigen::Vector2d>> clusterScan(const LaserScanInput& scan,
+                                                        const Eigen::Vector2d& origin,
+                                                        double max_range_m);
+  /// addScan (2): the track whose circle the points lie closest to (the smallest mean
+  /// |distance from the centre - radius|, under association_gate_m), or nullptr.
   Track* associateCluster(const std::vector<Eigen::Vector2d>& points);
+  /// addScan (3): a new track from a cluster no track took, seen from `origin`. False (and
+  /// a rejected fit counted) when the fit fails, wants max_radius_m or is concave.
+  bool startLaserTrack(const std::vector<Eigen::Vector2d>& points,
+                       const std::vector<RangeConstraint>& data, double stamp,
+                       const Eigen::Vector2d& origin);
+  /// Appends a new track on `circle` with its first sighting (laser or sonar, from `view`).
+  void startTrack(const Circle& circle, const std::vector<RangeConstraint>& data, double stamp,
+                  bool laser, const Eigen::Vector2d& view);
+  /// addScan (4): a miss for each track not `seen` (one entry per track) whose near
+  /// surface the beam towards it went past by miss_tolerance_m.
+  void countMisses(const LaserScanInput& scan, const Eigen::Vector2d& origin, double max_range_m,
+                   const std::vector<bool>& seen);
   void refit(Track& track) const;
   void prune(double stamp);
 
