@@ -13,7 +13,8 @@ std::vector<uint8_t> FaultInjector::apply(std::vector<uint8_t> bytes, size_t che
     for (int i = 0; i < n; ++i) out.push_back(static_cast<uint8_t>(rng_()));
     ++noise_;
   }
-  if (!bytes.empty() && u(rng_) < o_.corrupt) {
+  // A byte after the first (the start byte stays, so the parser sees a damaged telegram).
+  if (bytes.size() > 1 && u(rng_) < o_.corrupt) {
     bytes[std::uniform_int_distribution<size_t>(1, bytes.size() - 1)(rng_)] ^= 0x5A;
     ++corrupted_;
   }
