@@ -12,50 +12,114 @@ namespace {
 /// interval that ends at it (from the previous station), and the turn on the spot there.
 struct Station {
   double s_m = 0.0;
-  double curvature_radpm = 0.0;  ///< |1/R| of the interval before this station
-  double turn_rad = 0.0;         ///< > 0: stop here and turn by this much
+  double curvature_radpm = 0.0;  ///< signed 1/R of the interval before this station
+  double turn_rad = 0.0;         ///< signed; non-zero: stop here and turn by this much
 };
 
 /// The centre's speed and acceleration limits under curvature k: the outer wheel runs
-/// (1 + b k / 2) times the centre.
-double wheelFactor(double k, const MotionLimits& l) { return 1.0 + l.wheel_base_m * k / 2.0; }
+/// (1 + b |k| / 2) times the centre.
+double wheelFactor(double k, const MotionLimits& l) {
+  return 1.0 + l.wheel_base_m * std::abs(k) / 2.0;
+}
 
-/// Rest to rest through the stations: the forward pass (accelerate) and the backward pass
-/// (brake), each interval's speed and acceleration limited by its curvature; stops at the
-/// first and last station and at every turn; the turns' own time added.
-double profileTime(const std::vector<Station>& st, const MotionLimits& l) {
+/// The fastest speeds at the stations: the forward pass (accelerate from v_start) and
+/// the backward pass (brake to rest at the end), each interval's speed and acceleration
+/// limited by its curvature; stops at every turn.
+std::vector<double> stationSpeeds(const std::vector<Station>& st, const MotionLimits& l,
+                                  double v_start, bool accelerate = true) {
   const size_t n = st.size();
-  if (n < 2) return 0.0;
-  std::vector<double> cap(n, 0.0);  // the speed limit at each station
+  std::vector<double> v(n, 0.0);
   for (size_t i = 0; i < n; ++i) {
     double c = l.max_wheel_speed_mps;
     if (i > 0) c = std::min(c, l.max_wheel_speed_mps / wheelFactor(st[i].curvature_radpm, l));
     if (i + 1 < n) {
       c = std::min(c, l.max_wheel_speed_mps / wheelFactor(st[i + 1].curvature_radpm, l));
     }
-    if (i == 0 || i + 1 == n || st[i].turn_rad > 0.0) c = 0.0;
-    cap[i] = c;
+    if (i + 1 == n || st[i].turn_rad != 0.0) c = 0.0;
+    if (i == 0) c = std::min(c, std::max(0.0, v_start));
+    v[i] = c;
   }
   auto accel = [&](size_t i) {  // of the interval i-1 -> i
     return l.max_wheel_accel_mps2 / wheelFactor(st[i].curvature_radpm, l);
   };
-  std::vector<double> v = cap;
-  for (size_t i = 1; i < n; ++i) {
+  for (size_t i = 1; accelerate && i < n; ++i) {
     const double ds = st[i].s_m - st[i - 1].s_m;
     v[i] = std::min(v[i], std::sqrt(v[i - 1] * v[i - 1] + 2.0 * accel(i) * ds));
   }
   for (size_t i = n - 1; i-- > 0;) {
     const double ds = st[i + 1].s_m - st[i].s_m;
-    v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * accel(i + 1) * ds));
+    // From the start speed on, braking harder than the limit is not possible: the first
+    // station keeps v_start (the controller brakes at the limit from there).
+    if (i > 0) v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + 2.0 * accel(i + 1) * ds));
   }
+  return v;
+}
+
+/// The fastest time over ds from speed v0 to v1 with acceleration a and speed cap:
+/// accelerate to the peak the distance allows (at most the cap), cruise, brake. (Two
+/// stops close together, as a replan can leave, are not crossed at "the mean of 0 and 0".)
+double intervalTime(double ds, double v0, double v1, double a, double cap) {
+  if (ds <= 0.0) return 0.0;
+  const double peak =
+      std::max({std::min(cap, std::sqrt((2.0 * a * ds + v0 * v0 + v1 * v1) / 2.0)), v0, v1});
+  if (peak <= 0.0) return 0.0;
+  const double ramps_m = (2.0 * peak * peak - v0 * v0 - v1 * v1) / (2.0 * a);
+  return (2.0 * peak - v0 - v1) / a + std::max(0.0, ds - ramps_m) / peak;
+}
+
+/// Rest to rest through the stations, the turns' own time added.
+double profileTime(const std::vector<Station>& st, const MotionLimits& l) {
+  if (st.size() < 2) return 0.0;
+  const std::vector<double> v = stationSpeeds(st, l, 0.0);
   double t = 0.0;
-  for (size_t i = 1; i < n; ++i) {
-    const double ds = st[i].s_m - st[i - 1].s_m;
-    // Constant acceleration between stations: the mean speed is the mean of the ends.
-    if (ds > 0.0) t += 2.0 * ds / std::max(v[i - 1] + v[i], 1e-12);
+  for (size_t i = 1; i < st.size(); ++i) {
+    const double factor = wheelFactor(st[i].curvature_radpm, l);
+    t += intervalTime(st[i].s_m - st[i - 1].s_m, v[i - 1], v[i], l.max_wheel_accel_mps2 / factor,
+                      l.max_wheel_speed_mps / factor);
     t += turnInPlaceTime(st[i].turn_rad, l);
   }
   return t;
+}
+
+/// Stations at a path's points: each point's heading change and the curvature of the
+/// circle through it and its neighbours; above corner_rad a corner.
+std::vector<Station> pointStations(const std::vector<Eigen::Vector2d>& points, double corner_rad,
+                                   const std::vector<size_t>& joins = {}) {
+  std::vector<Eigen::Vector2d> p;  // without repeated points: they carry no direction
+  std::vector<bool> join;          // of p
+  for (size_t k = 0; k < points.size(); ++k) {
+    const bool is_join = std::find(joins.begin(), joins.end(), k) != joins.end();
+    if (p.empty() || (points[k] - p.back()).norm() > 1e-9) {
+      p.push_back(points[k]);
+      join.push_back(is_join);
+    } else if (is_join) {
+      join.back() = true;
+    }
+  }
+  if (p.size() < 2) return {};
+  const size_t n = p.size();
+  std::vector<double> turn(n, 0.0), curvature(n, 0.0);  // at each inner point, signed
+  for (size_t i = 1; i + 1 < n; ++i) {
+    const Eigen::Vector2d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
+    if (join[i]) continue;  // no corner, no bend
+    turn[i] = nav_world::wrapPi(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()));
+    // The circle through three points: k = 2 sin(turn) / |p[i+1] - p[i-1]|.
+    curvature[i] = 2.0 * std::sin(turn[i]) / (p[i + 1] - p[i - 1]).norm();
+  }
+  std::vector<Station> st(n);
+  for (size_t i = 1; i < n; ++i) {
+    st[i].s_m = st[i - 1].s_m + (p[i] - p[i - 1]).norm();
+    // An interval on an arc: the curvature of its end that is no corner and bends most.
+    double k = 0.0;
+    for (const size_t e : {i - 1, i}) {
+      if (std::abs(turn[e]) <= corner_rad && std::abs(curvature[e]) > std::abs(k)) {
+        k = curvature[e];
+      }
+    }
+    st[i].curvature_radpm = k;
+    if (std::abs(turn[i]) > corner_rad) st[i].turn_rad = turn[i];
+  }
+  return st;
 }
 
 /// The heading of a segment at its start (at_end false) or its end.
@@ -103,11 +167,12 @@ double minimumTime(const Path& path, const MotionLimits& limits, double ds_m) {
     if (len <= 0.0) continue;
     if (prev != nullptr) {
       // The heading jump from the previous piece: a stop and a turn at its end.
-      const double jump =
-          std::abs(nav_world::wrapPi(headingOf(seg, false) - headingOf(*prev, true)));
-      if (jump > 1e-6) st.back().turn_rad = jump;
+      const double jump = nav_world::wrapPi(headingOf(seg, false) - headingOf(*prev, true));
+      if (std::abs(jump) > 1e-6) st.back().turn_rad = jump;
     }
-    const double k = seg.type == Segment::Type::kArc ? 1.0 / seg.radius : 0.0;
+    const double k = seg.type != Segment::Type::kArc ? 0.0
+                     : seg.sweep_rad >= 0.0          ? 1.0 / seg.radius
+                                                     : -1.0 / seg.radius;
     const int steps = std::max(1, static_cast<int>(std::ceil(len / ds_m)));
     for (int i = 1; i <= steps; ++i) {
       Station station;
@@ -122,33 +187,26 @@ double minimumTime(const Path& path, const MotionLimits& limits, double ds_m) {
 }
 
 double minimumTime(const std::vector<Eigen::Vector2d>& points, const MotionLimits& limits,
-                   double corner_rad) {
+                   double corner_rad, const std::vector<size_t>& joins) {
   limits.validate();
-  // Drop repeated points: they carry no direction.
-  std::vector<Eigen::Vector2d> p;
-  for (const auto& q : points) {
-    if (p.empty() || (q - p.back()).norm() > 1e-9) p.push_back(q);
+  return profileTime(pointStations(points, corner_rad, joins), limits);
+}
+
+std::vector<ProfilePoint> speedProfile(const std::vector<Eigen::Vector2d>& points,
+                                       const MotionLimits& limits, double corner_rad,
+                                       double v_start_mps, bool accelerate) {
+  limits.validate();
+  const auto st = pointStations(points, corner_rad);
+  if (st.empty()) return {};
+  const auto v = stationSpeeds(st, limits, v_start_mps, accelerate);
+  std::vector<ProfilePoint> out(st.size());
+  for (size_t i = 0; i < st.size(); ++i) {
+    out[i].s_m = st[i].s_m;
+    out[i].speed_mps = v[i];
+    out[i].curvature_radpm = i + 1 < st.size() ? st[i + 1].curvature_radpm : 0.0;
+    out[i].turn_rad = st[i].turn_rad;
   }
-  if (p.size() < 2) return 0.0;
-  const size_t n = p.size();
-  std::vector<double> turn(n, 0.0), curvature(n, 0.0);  // at each inner point
-  for (size_t i = 1; i + 1 < n; ++i) {
-    const Eigen::Vector2d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
-    turn[i] = std::abs(nav_world::wrapPi(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x())));
-    // The circle through three points: k = 2 sin(turn) / |p[i+1] - p[i-1]|.
-    curvature[i] = 2.0 * std::sin(turn[i]) / (p[i + 1] - p[i - 1]).norm();
-  }
-  std::vector<Station> st(n);
-  for (size_t i = 1; i < n; ++i) {
-    st[i].s_m = st[i - 1].s_m + (p[i] - p[i - 1]).norm();
-    // An interval on an arc: the curvature of its ends that are not corners.
-    double k = 0.0;
-    if (turn[i - 1] <= corner_rad) k = std::max(k, curvature[i - 1]);
-    if (turn[i] <= corner_rad) k = std::max(k, curvature[i]);
-    st[i].curvature_radpm = k;
-    if (turn[i] > corner_rad) st[i].turn_rad = turn[i];
-  }
-  return profileTime(st, limits);
+  return out;
 }
 
 }  // namespace nav_tangent

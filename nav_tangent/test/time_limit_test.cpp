@@ -87,6 +87,74 @@ TEST(TimeLimit, ThePointsOfAPathGiveItsTime) {
   }
 }
 
+TEST(TimeLimit, TheSpeedProfileAlongPoints) {
+  const Path p =
+      pathOf({Segment::line({0, 0}, {2, 0}), Segment::arc({2, 1}, 1.0, -kPi / 2, kPi / 2),
+              Segment::line({3, 1}, {3, 3})});
+  const auto profile = speedProfile(p.sample(0.02), limits());
+  ASSERT_GT(profile.size(), 100U);
+  EXPECT_EQ(profile.front().speed_mps, 0.0);
+  EXPECT_EQ(profile.back().speed_mps, 0.0);
+  for (const auto& q : profile) {
+    if (q.s_m > 0.5 && q.s_m < 1.8) {  // the line
+      EXPECT_NEAR(q.speed_mps, 0.5, 1e-9) << q.s_m;
+    }
+    if (q.s_m > 2.1 && q.s_m < 3.4) {  // the arc: R = 1, left, the centre at 0.4 m/s
+      EXPECT_NEAR(q.speed_mps, 0.4, 1e-9) << q.s_m;
+      EXPECT_NEAR(q.curvature_radpm, 1.0, 0.01) << q.s_m;
+    }
+    EXPECT_LE(q.speed_mps, std::sqrt(2.0 * 0.5 * q.s_m) + 1e-9);  // from rest at 0.5 m/s^2
+    EXPECT_EQ(q.turn_rad, 0.0);
+  }
+}
+
+TEST(TimeLimit, TheProfileStopsAtCornersAndMayStartMoving) {
+  const Path p = pathOf({Segment::line({0, 0}, {2, 0}), Segment::line({2, 0}, {2, -2})});
+  const auto profile = speedProfile(p.sample(0.02), limits(), 0.2, 0.3);
+  EXPECT_DOUBLE_EQ(profile.front().speed_mps, 0.3);
+  int corners = 0;
+  for (const auto& q : profile) {
+    if (q.turn_rad == 0.0) continue;
+    ++corners;
+    EXPECT_NEAR(q.s_m, 2.0, 1e-9);
+    EXPECT_NEAR(q.turn_rad, -kPi / 2, 1e-9);  // clockwise
+    EXPECT_EQ(q.speed_mps, 0.0);
+  }
+  EXPECT_EQ(corners, 1);
+}
+
+TEST(TimeLimit, TheBrakingEnvelopeDoesNotSpeedUpFromStops) {
+  const Path p = pathOf({Segment::line({0, 0}, {2, 0}), Segment::line({2, 0}, {2, -2})});
+  const auto envelope = speedProfile(p.sample(0.02), limits(), 0.2, 0.5, false);
+  for (const auto& q : envelope) {
+    const double to_stop = std::max(0.0, q.s_m <= 2.0 + 1e-9 ? 2.0 - q.s_m : 4.0 - q.s_m);
+    // Full speed right after the corner, braking at the limit into the corner and the end.
+    EXPECT_NEAR(q.speed_mps, std::min(0.5, std::sqrt(2.0 * 0.5 * to_stop)), 1e-9) << q.s_m;
+  }
+}
+
+TEST(TimeLimit, TwoCornersCloseTogether) {
+  // A 1 cm leg between two corners (as a replan can leave): rest to rest over it takes
+  // 2 sqrt(0.01 / 0.5) s, not forever.
+  const Path p = pathOf({Segment::line({0, 0}, {1, 0}), Segment::line({1, 0}, {1, 0.01}),
+                         Segment::line({1, 0.01}, {2, 0.01})});
+  const double one_metre = 2.0 * 1.0 + 0.5 / 0.5;  // 0.25 m up, 0.5 m at 0.5 m/s, 0.25 m down
+  const double expected =
+      2.0 * one_metre + 2.0 * std::sqrt(0.01 / 0.5) + 2.0 * turnInPlaceTime(kPi / 2, limits());
+  EXPECT_NEAR(minimumTime(p, limits()), expected, kTol);
+  EXPECT_NEAR(minimumTime(p.sample(0.02), limits()), expected, 0.01 * expected);
+}
+
+TEST(TimeLimit, AJoinIsNoCorner) {
+  const Path p = pathOf({Segment::line({0, 0}, {2, 0}), Segment::line({2, 0}, {2, 2})});
+  const auto pts = p.sample(0.02);
+  const size_t corner = 100;  // (2, 0)
+  ASSERT_NEAR((pts[corner] - Vector2d(2, 0)).norm(), 0.0, 1e-12);
+  // Without the stop and the turn, the corner point is passed at full speed.
+  const double joined = minimumTime(pts, limits(), 0.2, {corner});
+  EXPECT_NEAR(joined, 2.0 * 1.0 + 3.5 / 0.5, 0.01 * joined);  // 4 m: 0.25 m up and down
+}
+
 TEST(TimeLimit, EmptyAndDegeneratePaths) {
   EXPECT_EQ(minimumTime(Path{}, limits()), 0.0);
   EXPECT_EQ(minimumTime(std::vector<Vector2d>{{1, 1}, {1, 1}}, limits()), 0.0);

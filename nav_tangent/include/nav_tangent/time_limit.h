@@ -24,6 +24,26 @@ struct MotionLimits {
   void validate() const;
 };
 
+/// One point of a speed profile along a path's points.
+struct ProfilePoint {
+  double s_m = 0.0;              ///< arc length along the points
+  double speed_mps = 0.0;        ///< the fastest centre speed here (0 at stops)
+  double curvature_radpm = 0.0;  ///< signed (+ = left) of the piece from here to the next
+  double turn_rad = 0.0;         ///< signed: a corner here, stop and turn on the spot
+};
+
+/// The fastest profile along `points` under `limits` that ends at rest, stops at every
+/// corner (a heading change above corner_rad at one point) and starts at v_start_mps (0
+/// from rest; a plan taken over while moving starts at the current speed, braking at the
+/// limit where the path asks for less). Curvature from the circle through each point and
+/// its neighbours. Repeated points are dropped; fewer than two points: empty.
+/// accelerate false: the braking envelope only (the speed limits and the braking into
+/// every stop and arc, no speeding up from a stop: a controller's acceleration limit
+/// does that in time, from wherever the robot really is).
+std::vector<ProfilePoint> speedProfile(const std::vector<Eigen::Vector2d>& points,
+                                       const MotionLimits& limits, double corner_rad = 0.2,
+                                       double v_start_mps = 0.0, bool accelerate = true);
+
 /// Time (s) of a turn on the spot through |angle_rad| from rest to rest.
 double turnInPlaceTime(double angle_rad, const MotionLimits& limits);
 
@@ -37,7 +57,9 @@ double minimumTime(const Path& path, const MotionLimits& limits, double ds_m = 0
 /// heading change above corner_rad at one point is a corner (stop and turn). With
 /// points 2 cm apart an arc of radius R turns 0.02 / R rad per point, so the default
 /// (0.2 rad) takes arcs down to R = 0.1 m as arcs.
+/// joins: indices of points where a new plan joins an executed path (a replan while
+/// moving): neither a corner nor a bend there, the robot steers onto the new plan.
 double minimumTime(const std::vector<Eigen::Vector2d>& points, const MotionLimits& limits,
-                   double corner_rad = 0.2);
+                   double corner_rad = 0.2, const std::vector<size_t>& joins = {});
 
 }  // namespace nav_tangent
