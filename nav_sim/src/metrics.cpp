@@ -226,28 +226,49 @@ double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 /// How far behind and ahead of the last nearest piece the next search looks (pieces of
 /// 2 cm: 1 m back, 5 m ahead; a sample is 10 ms, at most a few millimetres of travel).
 constexpr int kSearchBack = 50, kSearchAhead = 250;
+/// The robot steers by its estimate: while that settles (the first 2 s, as for the
+/// localization figures) and after a disturbance until it recovers, the truth is off
+/// the plan by the estimate's error. The undisturbed cross-track leaves those out (s).
+constexpr double kSettleS = 2.0;
+constexpr double kDisturbedS = 2.0;
+/// Where a new plan joins the executed path, its points this close are left out (m).
+constexpr double kJunctionM = 0.02;
 
 }  // namespace
 
 void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Metrics* m) {
-  m->cross_track_max_m = m->cross_track_rms_m = 0.0;
+  m->cross_track_max_m = m->cross_track_rms_m = m->cross_track_max_undisturbed_m = 0.0;
   m->time_limit_s = m->time_ratio_to_limit = std::numeric_limits<double>::quiet_NaN();
   if (r.plans.empty() || r.plan_times_s.size() != r.plans.size()) return;
   const double t_end = r.reached ? r.reached_t_s : std::numeric_limits<double>::infinity();
   std::vector<Eigen::Vector2d> executed;
-  size_t plan = 0;  // in force
-  int at = 0;       // the piece of it nearest to the robot
+  size_t plan = 0;            // in force
+  int at = 0;                 // the piece of it nearest to the robot
+  std::vector<size_t> joins;  // where a plan joined the executed path
+  size_t junction_from = 0;   // the first point of the plan in force on the executed path
   double sum2 = 0.0;
   long n = 0;
   for (const auto& s : r.truth) {
     if (s.t_s < r.plan_times_s.front() || s.t_s > t_end) continue;
     while (plan + 1 < r.plans.size() && r.plan_times_s[plan + 1] <= s.t_s) {
-      // Executed: the plan up to the robot's progress along it, then the next plan.
+      // Executed: the plan up to the robot's progress along it (the start of the piece
+      // it was on, behind it), then the next plan from where it leads on (its points
+      // within 2 cm of the junction dropped: the robot's few millimetres off the old
+      // plan are no corner).
       const auto& done = r.plans[plan];
-      executed.insert(executed.end(), done.begin(),
-                      done.begin() + std::min<long>(at + 1, static_cast<long>(done.size())));
+      const size_t upto = std::min(static_cast<size_t>(at) + 1, done.size());
+      for (size_t k = junction_from; k < upto; ++k) executed.push_back(done[k]);
       ++plan;
       at = 0;
+      const auto& next = r.plans[plan];
+      size_t from = 0;
+      while (!executed.empty() && from + 1 < next.size() &&
+             (next[from] - executed.back()).norm() < kJunctionM) {
+        ++from;
+      }
+      junction_from = from;
+      // Both ends of the junction's chord: no corner and no bend at either.
+      if (!executed.empty()) joins.insert(joins.end(), {executed.size() - 1, executed.size()});
     }
     const auto& pts = r.plans[plan];
     if (pts.empty()) continue;
@@ -266,6 +287,13 @@ void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Met
     at = best_at;
     sum2 += best * best;
     ++n;
+    const bool disturbed =
+        s.t_s < kSettleS || std::any_of(world.disturbances.begin(), world.disturbances.end(),
+                                        [&](const nav_world::Disturbance& d) {
+                                          return s.t_s >= d.t_s && s.t_s < d.t_s + kDisturbedS;
+                                        });
+    if (!disturbed)
+      m->cross_track_max_undisturbed_m = std::max(m->cross_track_max_undisturbed_m, best);
     if (best > m->cross_track_max_m) {
       m->cross_track_max_m = best;
       m->cross_track_max_t_s = s.t_s;
@@ -273,13 +301,15 @@ void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Met
     }
   }
   if (n > 0) m->cross_track_rms_m = std::sqrt(sum2 / static_cast<double>(n));
-  executed.insert(executed.end(), r.plans[plan].begin(), r.plans[plan].end());
+  for (size_t k = junction_from; k < r.plans[plan].size(); ++k) {
+    executed.push_back(r.plans[plan][k]);
+  }
   if (!r.reached || executed.size() < 2) return;
   nav_tangent::MotionLimits limits;
   limits.wheel_base_m = world.robot.wheel_base_m;
   limits.max_wheel_speed_mps = world.robot.max_wheel_speed_mps;
   limits.max_wheel_accel_mps2 = world.robot.max_wheel_accel_mps2;
-  m->time_limit_s = nav_tangent::minimumTime(executed, limits);
+  m->time_limit_s = nav_tangent::minimumTime(executed, limits, 0.2, joins);
   if (m->time_limit_s > 0.0) m->time_ratio_to_limit = m->time_to_goal_s / m->time_limit_s;
 }
 
@@ -371,6 +401,7 @@ std::string toJson(const Metrics& m) {
   s << "  \"time_ratio_to_limit\": " << number(m.time_ratio_to_limit) << ",\n";
   s << "  \"cross_track_max_m\": " << number(m.cross_track_max_m) << ",\n";
   s << "  \"cross_track_rms_m\": " << number(m.cross_track_rms_m) << ",\n";
+  s << "  \"cross_track_max_undisturbed_m\": " << number(m.cross_track_max_undisturbed_m) << ",\n";
   s << "  \"cross_track_max_t_s\": " << number(m.cross_track_max_t_s) << ",\n";
   s << "  \"final_position_error_m\": " << number(m.final_position_error_m) << ",\n";
   s << "  \"min_clearance_m\": " << number(m.min_clearance_m) << ",\n";

@@ -2,7 +2,6 @@
 #include "nav_sim/render.h"
 
 #include <gtest/gtest.h>
-#include <nav_tangent/time_limit.h>
 
 #include <cmath>
 #include <fstream>
@@ -63,7 +62,7 @@ TEST(Metrics, FromAHandMadeRecord) {
 std::vector<Eigen::Vector2d> line(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   std::vector<Eigen::Vector2d> out;
   const int n = static_cast<int>(std::ceil((b - a).norm() / 0.02));
-  for (int i = 0; i <= n; ++i) out.push_back(a + (b - a) * i / n);
+  for (int i = 0; i <= n; ++i) out.emplace_back(a + (b - a) * i / n);
   return out;
 }
 
@@ -88,22 +87,39 @@ TEST(Metrics, TrackingAgainstThePlanInForce) {
   const Metrics m = computeMetrics(world, r);
   EXPECT_NEAR(m.cross_track_max_m, 0.01, 1e-9);
   EXPECT_LT(m.cross_track_max_t_s, 5.0);
+  EXPECT_NEAR(m.cross_track_max_undisturbed_m, 0.01, 1e-9);  // after 2 s: still 10 mm off A
   EXPECT_NEAR(m.cross_track_rms_m, std::sqrt((500 * 1e-4 + 1501 * 9e-6) / 2001), 1e-9);
-  // Executed: A up to x = 1 (where B came), a quarter turn on the spot, B.
-  nav_tangent::Path executed;
-  executed.segments = {nav_tangent::Segment::line({0, 0}, {1, 0}),
-                       nav_tangent::Segment::line({1, 0}, {1, 3})};
-  nav_tangent::MotionLimits limits;
-  limits.wheel_base_m = world.robot.wheel_base_m;
-  limits.max_wheel_speed_mps = world.robot.max_wheel_speed_mps;
-  limits.max_wheel_accel_mps2 = world.robot.max_wheel_accel_mps2;
-  const double expected = nav_tangent::minimumTime(executed, limits);
+  // Executed: A up to x = 1 (where B came), then B; the junction is no corner (the robot
+  // could not know B before): 4 m from rest to rest, t = L / v + v / a.
+  const double v = world.robot.max_wheel_speed_mps, a = world.robot.max_wheel_accel_mps2;
+  ASSERT_GE(4.0, v * v / a);  // long enough to reach full speed
+  const double expected = 4.0 / v + v / a;
   EXPECT_NEAR(m.time_limit_s, expected, 0.01 * expected);
   EXPECT_NEAR(m.time_ratio_to_limit, 20.0 / m.time_limit_s, 1e-9);
   const std::string json = toJson(m);
   EXPECT_NE(json.find("\"cross_track_max_m\": 0.01"), std::string::npos) << json;
   EXPECT_NE(json.find("\"time_ratio_to_limit\": "), std::string::npos);
   EXPECT_TRUE(writePathImage(world, r, std::string(NAV_SIM_ARTIFACT_DIR) + "/tracking.png"));
+}
+
+TEST(Metrics, CrossTrackAfterADisturbanceIsAlsoGivenWithout) {
+  auto world = fig9();
+  nav_world::Disturbance d;
+  d.t_s = 3.0;
+  world.disturbances = {d};
+  ScenarioRecord r;
+  r.plans = {line({0, 0}, {4, 0})};
+  r.plan_times_s = {0.0};
+  // 3 cm off in the first second (the estimate settling), 5 cm off for 1 s after the
+  // disturbance, 4 mm off otherwise.
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = 0.01 * i;
+    const double off = t < 1.0 ? 0.03 : t >= 3.0 && t < 4.0 ? 0.05 : 0.004;
+    r.truth.push_back({t, 0.2 * t, off, 0.0});
+  }
+  const Metrics m = computeMetrics(world, r);
+  EXPECT_NEAR(m.cross_track_max_m, 0.05, 1e-9);
+  EXPECT_NEAR(m.cross_track_max_undisturbed_m, 0.004, 1e-9);
 }
 
 TEST(Metrics, NoTimeLimitWhenNotReached) {

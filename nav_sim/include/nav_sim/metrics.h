@@ -86,6 +86,9 @@ struct Metrics {
   // Tracking: the true position against the plan being executed at that instant.
   double cross_track_max_m = 0.0, cross_track_rms_m = 0.0;
   double cross_track_max_t_s = 0.0;  ///< where the worst one was
+  /// The worst outside the first 2 s and the 2 s after each disturbance: the windows in
+  /// which the estimate the robot steers by settles (as for loc_rms_m, loc_max_m).
+  double cross_track_max_undisturbed_m = 0.0;
   Eigen::Vector2d cross_track_max_at = Eigen::Vector2d::Zero();
   /// The minimum time of the executed plan under the world's wheel limits
   /// (nav_tangent::minimumTime: stop and turn where the heading jumps), and
@@ -118,7 +121,8 @@ std::string jsonQuoted(const std::string& text);
 /// the true trajectory and the plans: each truth sample from the first plan to the stop
 /// against the plan in force at its stamp (the last one published before it), measured
 /// to that plan's polyline near the robot's progress along it. The executed plan is each
-/// plan up to where the robot was when the next one came, then the next.
+/// plan up to where the robot was when the next one came, then the next; where they join
+/// is neither a corner nor a bend (the robot could not know the new plan before).
 void trackingMetrics(const nav_world::World& world, const ScenarioRecord& record, Metrics* m);
 
 /// Position error (m) of each estimate against the truth interpolated at its stamp.
