@@ -54,9 +54,9 @@ add_library(${PROJECT_NAME}
   src/lcm_packets.cpp
   src/lms2xx_protocol.cpp
   src/nav200_protocol.cpp
+  src/nav200_session.cpp
   src/nav350_protocol.cpp
   src/nav350_session.cpp
-  src/nav200_session.cpp
   src/recording.cpp
   src/serial_port.cpp
   src/wheel_controller.cpp
@@ -85,7 +85,7 @@ target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${PROJECT_NAME
   ${catkin_LIBRARIES} ${LCM_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

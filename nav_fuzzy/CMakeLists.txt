@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.10)
 project(nav_fuzzy)
 
 set(CATKIN_DEPS
-  diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet pluginlib roscpp)
+  diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_tangent nav_world
+  nodelet pluginlib roscpp)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -25,7 +26,8 @@ add_library(${PROJECT_NAME}
   src/lookup_table.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
-target_link_libraries(${PROJECT_NAME} ${FUZZYLITE_LIBRARIES})
+# nav_tangent: the speed profile along the plan (time_limit.h).
+target_link_libraries(${PROJECT_NAME} ${nav_tangent_LIBRARIES} ${FUZZYLITE_LIBRARIES})
 
 # rosrun nav_fuzzy table [--fll F] --csv
 add_executable(${PROJECT_NAME}_table src/table_main.cpp)

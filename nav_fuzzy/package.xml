@@ -18,6 +18,7 @@
   <depend>nav_msgs</depend>
   <depend>nav_ros_util</depend>
   <depend>nav_stack_msgs</depend>
+  <depend>nav_tangent</depend>
   <depend>nav_world</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>

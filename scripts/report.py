@@ -10,6 +10,9 @@ rows = [
     ('fig9', "Fig. 9: two obstacles, found on the way", 'avoids both, reaches the goal; +-2 cm (Fig. 12)'),
     ('fig7', "Fig. 7: long run, disturbances at 100/200 s", 'back in 2 s; +-1 cm without noise, +-2 cm on hardware'),
     ('large_room', "12 x 8 m room, 24 obstacles found on the way", '(not in the paper)'),
+    ('fig8_paper', "Fig. 8, the paper's controller alone", '(the paper: Fig. 5)'),
+    ('fig9_paper', "Fig. 9, the paper's controller alone", '(the paper: Fig. 5)'),
+    ('fig7_paper', "Fig. 7, the paper's controller alone", '(the paper: Fig. 5)'),
 ]
 
 
@@ -37,7 +40,8 @@ for key, name, _ in rows:
     rec = ', '.join('%.2f' % r for r in m.get('recovery_s', [])) or '-'
     print('%-44s %-8s %-9s %-9s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
         name, 'yes' if m['reached'] else 'NO', fmt(m['time_to_goal_s'], digits=2), fmt(m['time_ratio'], digits=2),
-        fmt(m.get('time_ratio_to_limit'), digits=2), fmt(m.get('cross_track_max_m'), scale=1000, digits=0),
+        fmt(m.get('time_ratio_to_limit'), digits=2),
+        fmt(m.get('cross_track_max_undisturbed_m'), scale=1000, digits=0),
         fmt(m['final_position_error_m'], scale=1000, digits=1), fmt(m['loc_rms_m'], scale=1000, digits=2),
         fmt(m['loc_max_m'], scale=1000, digits=2),
         fmt(m['min_clearance_m'], scale=100, digits=1), rec, fmt(m['real_time_factor'], digits=1)))
@@ -70,5 +74,6 @@ print('Targets (../shared/SPEC.md): goal within 2 cm; never touch a collision ci
 print('time <= 1.15 x ideal (planned length / max wheel speed); recovery <= 0.5 s; >= 50x real time.')
 print('x limit: time over the minimum time of the executed plan under the wheel limits (stop and')
 print('turn at heading jumps); xtrk: the worst distance of the true position from the plan in force')
-print('(issue 18 targets x limit <= 1.10 and xtrk <= 20 mm; not met yet by the paper controller).')
+print('(track, the default controller: x limit <= 1.10 and xtrk <= 20 mm outside the 2 s after a')
+print('disturbance, when the robot steers by a wrong estimate; the paper\'s controller for comparison).')
 print('Images and metrics.json: %s/<scenario>/' % out)

@@ -8,6 +8,7 @@
   <arg name="manager" default="nav_manager"/>
   <arg name="world" doc="nav_world file: reflector map, room, known obstacles, robot, route"/>
   <arg name="method" default="exact" doc="planner: exact | paper"/>
+  <arg name="controller" default="track" doc="controller: track | paper"/>
   <arg name="route_from_world" default="true" doc="plan the world's route once localized"/>
   <arg name="detector" default="true" doc="false: obstacles come from elsewhere (an oracle)"/>
   <arg name="use_laser" default="true" doc="detection uses the LMS291 /scan (and /sonar)"/>
@@ -30,5 +31,6 @@
   <include file="$(find nav_fuzzy)/launch/controller.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world_file" value="$(arg world)"/>
+    <arg name="mode" value="$(arg controller)"/>
   </include>
 </launch>

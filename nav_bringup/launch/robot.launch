@@ -10,6 +10,7 @@
   <arg name="manager" default="nav_manager"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
   <arg name="method" default="exact" doc="planner: exact | paper"/>
+  <arg name="controller" default="track" doc="controller: track | paper"/>
   <arg name="route_from_world" default="true" doc="plan the world's route once localized"/>
   <arg name="num_worker_threads" default="4"/>
   <arg name="nav200_port" default="/dev/ttyS0"/>
@@ -45,6 +46,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="method" value="$(arg method)"/>
+    <arg name="controller" value="$(arg controller)"/>
     <arg name="route_from_world" value="$(arg route_from_world)"/>
     <arg name="use_laser" value="$(arg lms291)"/>
   </include>

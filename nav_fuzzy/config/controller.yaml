@@ -11,7 +11,19 @@ table_cells_per_piece: 40
 # section's max_wheel_speed, the speed the table's fastest cell ZE/F maps to;
 # max_wheel_accel; wheel_base, for /cmd_vel), and from nowhere else.
 # world_file: ...
-# Distance along the plan to the point theta_E is measured to (m, 0.01 .. 2).
+# track: a speed profile along the plan from the wheels' limits (full speed on lines, the
+# wheel-limited speed on arcs, braking ahead of arcs, corners and the goal), the plan's
+# curvature fed forward, the fuzzy table in the loop for the corrections, a stop and a
+# turn on the spot at corners. paper: the paper's controller alone (Fig. 5).
+mode: track
+# track: a heading change of the plan above this at one of its points (2 cm apart) is a
+# corner: stop and turn on the spot (rad, 0.01 .. 3).
+corner_rad: 0.2
+# track: the profile's share of the wheels' speed and acceleration, the rest left for the
+# corrections (0.1 .. 1).
+profile_margin: 1.0
+# Distance along the plan to the point theta_E is measured to (m, 0.01 .. 2; track: on
+# the plan's tangent at the robot's projection).
 lookahead_m: 0.15
 # The goal counts as reached within this distance (m, 0.001 .. 1).
 goal_tolerance_m: 0.02

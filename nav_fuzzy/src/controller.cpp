@@ -17,7 +17,32 @@ double limitStep(double target, double current, double max_step) {
   return current + std::clamp(target - current, -max_step, max_step);
 }
 
+/// track: the least speed asked for while a stop is still ahead (m/s), so that the last
+/// millimetres before a corner or the goal (where the profile's speed goes to 0) and the
+/// first ones after a stop are driven, not crept forever.
+constexpr double kCreepMps = 0.02;
+/// track: a corner counts as reached within this distance along the plan (m).
+constexpr double kCornerArriveM = 0.002;
+/// track: the share of the wheels' acceleration the turn on the spot brakes with: the
+/// braking curve sampled at the control rate needs some room, or the turn overshoots.
+constexpr double kTurnBrakeShare = 0.9;
+/// track: the share of the wheels' acceleration the last braking into a stop (a corner,
+/// the goal) asks for: motors lag their commands, and braking at the full limit then
+/// overshoots the stop.
+constexpr double kStopBrakeShare = 0.8;
+/// track: how far ahead (s at the current speed) the curvature is fed forward: about
+/// half the time the wheels take to change to an arc's speeds at the acceleration limit.
+constexpr double kCurvaturePreviewS = 0.1;
+/// track: D_G for the corrections' look-up: far from the goal (the table clamps it).
+constexpr double kFarM = 1e6;
+
 }  // namespace
+
+std::optional<ControllerMode> modeFromString(const std::string& name) {
+  if (name == "track") return ControllerMode::kTrack;
+  if (name == "paper") return ControllerMode::kPaper;
+  return std::nullopt;
+}
 
 void ControllerOptions::validate() const {
   auto check = [](bool ok, const std::string& what) {
@@ -32,6 +57,14 @@ void ControllerOptions::validate() const {
   check(std::isfinite(stop_distance_m) && stop_distance_m > 0.0 &&
             stop_distance_m <= goal_tolerance_m,
         "stop_distance_m must be in (0, goal_tolerance_m]");
+  if (mode == ControllerMode::kTrack) {
+    check(std::isfinite(wheel_base_m) && wheel_base_m > 0.0,
+          "wheel_base_m must be > 0 in track mode");
+    check(corner_rad > 0.0 && corner_rad < kPi, "corner_rad must be in (0, pi)");
+    check(turn_tolerance_rad > 0.0 && turn_tolerance_rad < 0.2,
+          "turn_tolerance_rad must be in (0, 0.2)");
+    check(profile_margin > 0.0 && profile_margin <= 1.0, "profile_margin must be in (0, 1]");
+  }
 }
 
 double paperHeadingError(double ros_error_rad) { return -wrapPi(ros_error_rad) * 180.0 / kPi; }
@@ -50,6 +83,37 @@ void Controller::setPath(const std::vector<Eigen::Vector2d>& points) {
   index_ = 0;
   progress_m_ = 0.0;
   reached_ = false;
+  profile_.clear();
+  turning_ = false;
+  settling_ = false;
+  next_corner_ = 0;
+  if (options_.mode == ControllerMode::kTrack && points_.size() >= 2) {
+    nav_tangent::MotionLimits limits;
+    limits.wheel_base_m = options_.wheel_base_m;
+    limits.max_wheel_speed_mps = options_.max_wheel_speed_mps * options_.profile_margin;
+    limits.max_wheel_accel_mps2 = options_.max_wheel_accel_mps2 * options_.profile_margin;
+    // The braking envelope only; speeding up is the acceleration limit's, in time (a plan
+    // taken over while moving goes on at the current speed; after a corner, or put back
+    // behind one by a disturbance, the robot speeds up from where it really is instead
+    // of creeping until its progress along the plan moves).
+    profile_ = nav_tangent::speedProfile(points_, limits, options_.corner_rad,
+                                         limits.max_wheel_speed_mps, false);
+  }
+  while (next_corner_ < profile_.size() && profile_[next_corner_].turn_rad == 0.0) {
+    ++next_corner_;
+  }
+}
+
+double Controller::profileSpeed(double s) const {
+  if (profile_.empty()) return 0.0;
+  if (s >= profile_.back().s_m) return 0.0;
+  if (s <= 0.0) return profile_.front().speed_mps;
+  const auto it = std::upper_bound(profile_.begin(), profile_.end(), s,
+                                   [](double v, const auto& q) { return v < q.s_m; });
+  const auto& b = *it;
+  const auto& a = *(it - 1);
+  const double f = b.s_m > a.s_m ? (s - a.s_m) / (b.s_m - a.s_m) : 0.0;
+  return a.speed_mps + f * (b.speed_mps - a.speed_mps);
 }
 
 Eigen::Vector2d Controller::pointAt(double s) const {
@@ -130,6 +194,21 @@ Command Controller::step(const Pose2& pose, double dt_s) {
     return decelerate(dt_s);
   }
 
+  return options_.mode == ControllerMode::kTrack ? stepTrack(pose, dt_s, c)
+                                                 : stepPaper(pose, dt_s, c);
+}
+
+Command Controller::command(double left, double right, double dt_s, Command c) {
+  const double max_step = options_.max_wheel_accel_mps2 * dt_s;
+  left_ = limitStep(left, left_, max_step);
+  right_ = limitStep(right, right_, max_step);
+  c.left_mps = left_;
+  c.right_mps = right_;
+  return c;
+}
+
+Command Controller::stepPaper(const Pose2& pose, double dt_s, Command c) {
+  const Eigen::Vector2d p(pose.x_m, pose.y_m);
   // (3) theta_E: heading to the look-ahead point, in the paper's sign. Within the last
   //     look-ahead distance the point runs on along the final direction, past the goal,
   //     so the robot lines up with the last segment instead of circling the goal point.
@@ -138,17 +217,120 @@ Command Controller::step(const Pose2& pose, double dt_s) {
   const double desired = std::atan2(to_target.y(), to_target.x());
   c.theta_e_deg = paperHeadingError(desired - pose.yaw_rad);
 
-  // (4) The table, scaled so that its largest value is the maximum wheel speed.
+  // (4) The table, scaled so that its largest value is the maximum wheel speed; (5) the
+  //     acceleration limit per wheel.
   const WheelFractions f = table_.lookup(c.theta_e_deg, c.d_g_m);
   const double scale = options_.max_wheel_speed_mps / table_.maxValue();
+  return command(f.left * scale, f.right * scale, dt_s, c);
+}
 
-  // (5) Acceleration limit per wheel.
-  const double max_step = options_.max_wheel_accel_mps2 * dt_s;
-  left_ = limitStep(f.left * scale, left_, max_step);
-  right_ = limitStep(f.right * scale, right_, max_step);
-  c.left_mps = left_;
-  c.right_mps = right_;
-  return c;
+Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
+  const double b = options_.wheel_base_m;
+  const double margin = options_.profile_margin;
+  if (points_.size() < 2 || profile_.empty()) return command(0.0, 0.0, dt_s, c);
+  const Eigen::Vector2d p(pose.x_m, pose.y_m);
+  // The plan's direction just ahead of the robot's progress (after a corner: the new one).
+  size_t i = std::min(index_, points_.size() - 2);
+  while (i + 2 < points_.size() && s_[i + 1] <= progress_m_ + 1e-6) ++i;
+  const Eigen::Vector2d ab = points_[i + 1] - points_[i];
+  Eigen::Vector2d tangent = ab.norm() > 0.0
+                                ? Eigen::Vector2d(ab.normalized())
+                                : Eigen::Vector2d(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
+  const double v_now = 0.5 * (left_ + right_);
+
+  // (3) Corners: arrived (stopped within kCornerArriveM of it), turn on the spot to the
+  //     direction after it; and at rest off the plan's direction (the start, after a
+  //     replan) the same turn first.
+  if (!turning_ && next_corner_ < profile_.size() &&
+      profile_[next_corner_].s_m - progress_m_ <= kCornerArriveM && std::abs(v_now) <= kCreepMps) {
+    // The direction of the plan just after the corner (the robot may have stopped on
+    // either side of it).
+    const double s_after = profile_[next_corner_].s_m + 1e-6;
+    size_t k = 0;
+    while (k + 2 < points_.size() && s_[k + 1] <= s_after) ++k;
+    const Eigen::Vector2d out = points_[k + 1] - points_[k];
+    turn_target_rad_ = std::atan2(out.y(), out.x());
+    turning_ = true;
+    settling_ = false;
+  }
+  const double path_heading = std::atan2(tangent.y(), tangent.x());
+  if (!turning_ && std::abs(v_now) <= kCreepMps &&
+      std::abs(wrapPi(path_heading - pose.yaw_rad)) > options_.corner_rad) {
+    turn_target_rad_ = path_heading;
+    turning_ = true;
+    settling_ = false;
+  }
+  if (turning_) {
+    const double e = wrapPi(turn_target_rad_ - pose.yaw_rad);
+    c.theta_e_deg = paperHeadingError(e);
+    // On target: the wheels to rest before driving on (or the turn's last spin stays in
+    // the wheels as a curve); once on target the turn ends when they are, whatever the
+    // wheels' lag adds (the corrections take the rest; turning back for it would hunt).
+    if (std::abs(e) <= options_.turn_tolerance_rad) settling_ = true;
+    if (settling_ && (left_ != 0.0 || right_ != 0.0)) return command(0.0, 0.0, dt_s, c);
+    if (settling_) {
+      settling_ = false;
+      turning_ = false;
+      if (next_corner_ < profile_.size() &&
+          profile_[next_corner_].s_m - progress_m_ <= kCornerArriveM) {
+        // Turned at the corner: on from it, along the new direction.
+        progress_m_ = std::max(progress_m_, profile_[next_corner_].s_m);
+        ++next_corner_;
+        while (next_corner_ < profile_.size() && profile_[next_corner_].turn_rad == 0.0) {
+          ++next_corner_;
+        }
+      }
+    } else if (std::abs(v_now) > 1e-9) {
+      return command(0.0, 0.0, dt_s, c);  // at rest first: a turn that drives is no turn
+    } else {
+      // Bang-bang on the angle left: the wheels at -+w, w from the braking curve.
+      const double w_max = 2.0 * options_.max_wheel_speed_mps * margin / b;
+      const double alpha = 2.0 * options_.max_wheel_accel_mps2 * kTurnBrakeShare / b;
+      const double w = std::copysign(std::min(w_max, std::sqrt(2.0 * alpha * std::abs(e))), e);
+      return command(-w * b / 2.0, w * b / 2.0, dt_s, c);
+    }
+  }
+
+  while (i + 2 < points_.size() && s_[i + 1] <= progress_m_ + 1e-6) ++i;
+  const Eigen::Vector2d along = points_[i + 1] - points_[i];
+  if (along.norm() > 0.0) tangent = along.normalized();
+
+  // (4) Speed: the profile's at the robot's progress, at least the creep speed while a
+  //     stop is ahead.
+  //     Near a stop the braking curve itself, not the profile's straight line between
+  //     its points 2 cm apart (which would creep up to the stop).
+  const double stop_s =
+      next_corner_ < profile_.size() ? profile_[next_corner_].s_m : profile_.back().s_m;
+  const double braking = std::sqrt(2.0 * options_.max_wheel_accel_mps2 * kStopBrakeShare *
+                                   std::max(0.0, stop_s - progress_m_ - kCornerArriveM / 2));
+  double v = std::max(std::min(profileSpeed(progress_m_), braking), kCreepMps);
+  // (5) Steering: the plan's curvature plus the fuzzy controller's turn for theta_E to a
+  //     point on the tangent lookahead_m ahead of the robot's projection.
+  const Eigen::Vector2d q = pointAt(progress_m_);
+  const Eigen::Vector2d target = q + tangent * options_.lookahead_m;
+  const Eigen::Vector2d to_target = target - p;
+  c.theta_e_deg = paperHeadingError(std::atan2(to_target.y(), to_target.x()) - pose.yaw_rad);
+  const WheelFractions f = table_.lookup(c.theta_e_deg, kFarM);
+  const double sum = f.left + f.right;
+  const double k_fb = sum > 1e-9 ? 2.0 * (f.right - f.left) / (b * sum) : 0.0;
+  // The curvature a little ahead: the wheels need time (the acceleration limit) to take
+  // a new curvature, so they start on it half that time early.
+  const double preview_m = v * kCurvaturePreviewS;
+  const auto at = std::upper_bound(profile_.begin(), profile_.end(), progress_m_ + preview_m,
+                                   [](double s, const auto& pt) { return s < pt.s_m; });
+  const double k_ff =
+      at == profile_.begin() ? profile_.front().curvature_radpm : (at - 1)->curvature_radpm;
+  const double k = k_ff + k_fb;
+  double left = v * (1.0 - k * b / 2.0), right = v * (1.0 + k * b / 2.0);
+  // Keep the curvature, lower the speed, when a wheel would run too fast.
+  const double fastest = std::max(std::abs(left), std::abs(right));
+  if (fastest > options_.max_wheel_speed_mps) {
+    const double scale = options_.max_wheel_speed_mps / fastest;
+    left *= scale;
+    right *= scale;
+    v *= scale;
+  }
+  return command(left, right, dt_s, c);
 }
 
 }  // namespace nav_fuzzy

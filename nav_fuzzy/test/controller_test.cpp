@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "shipped_table.h"
 
@@ -15,10 +18,12 @@ using Eigen::Vector2d;
 constexpr double kWheelBase = 0.40;
 
 /// The paper's robot (the shipped worlds' robot section): 0.5 m/s at the rim, 1 m/s^2.
-ControllerOptions paperRobot() {
+ControllerOptions paperRobot(ControllerMode mode = ControllerMode::kPaper) {
   ControllerOptions o;
+  o.mode = mode;
   o.max_wheel_speed_mps = 0.5;
   o.max_wheel_accel_mps2 = 1.0;
+  o.wheel_base_m = kWheelBase;
   return o;
 }
 
@@ -154,6 +159,210 @@ TEST_F(ControllerTest, StopsOnBadInputAndWithoutAPath) {
   EXPECT_FALSE(controller.step(Pose2{0.2, 0, 0}, 0.02).active);
 }
 
+// ---- track mode ---------------------------------------------------------------------
+
+/// Distance from p to the polyline.
+double distanceTo(const std::vector<Vector2d>& pts, const Vector2d& p) {
+  double best = (pts.front() - p).norm();
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Vector2d ab = pts[i + 1] - pts[i];
+    const double t = std::clamp((p - pts[i]).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+    best = std::min(best, (pts[i] + t * ab - p).norm());
+  }
+  return best;
+}
+
+struct TrackRun {
+  bool reached = false;
+  double time_s = 0.0, limit_s = 0.0;
+  double final_error_m = 0.0, cross_track_max_m = 0.0;
+  double max_wheel_mps = 0.0, max_wheel_step_mps = 0.0;
+};
+
+/// A unicycle (exact integration of the wheel speeds) driven at 100 Hz; cross-track
+/// measured here against the path itself, not taken from the controller.
+TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, Pose2 pose,
+                    double limit_s) {
+  controller.setPath(path);
+  TrackRun run;
+  nav_tangent::MotionLimits limits;
+  limits.wheel_base_m = kWheelBase;
+  limits.max_wheel_speed_mps = controller.options().max_wheel_speed_mps;
+  limits.max_wheel_accel_mps2 = controller.options().max_wheel_accel_mps2;
+  // The limit of the path, and the turn on the spot to its first direction.
+  const Vector2d first = path[1] - path[0];
+  run.limit_s = nav_tangent::minimumTime(path, limits) +
+                nav_tangent::turnInPlaceTime(
+                    nav_world::wrapPi(std::atan2(first.y(), first.x()) - pose.yaw_rad), limits);
+  const double dt = 0.01;
+  double left = 0, right = 0;
+  for (double t = 0; t < limit_s; t += dt) {
+    const Command c = controller.step(pose, dt);
+    run.max_wheel_step_mps = std::max(
+        {run.max_wheel_step_mps, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+    left = c.left_mps;
+    right = c.right_mps;
+    run.max_wheel_mps = std::max({run.max_wheel_mps, std::abs(left), std::abs(right)});
+    if (c.goal_reached && c.left_mps == 0.0 && c.right_mps == 0.0) {
+      run.reached = true;
+      run.time_s = t;
+      break;
+    }
+    const double v = 0.5 * (left + right), w = (right - left) / kWheelBase;
+    if (std::abs(w) > 1e-9) {
+      const double r = v / w;
+      pose.x_m += r * (std::sin(pose.yaw_rad + w * dt) - std::sin(pose.yaw_rad));
+      pose.y_m -= r * (std::cos(pose.yaw_rad + w * dt) - std::cos(pose.yaw_rad));
+    } else {
+      pose.x_m += v * dt * std::cos(pose.yaw_rad);
+      pose.y_m += v * dt * std::sin(pose.yaw_rad);
+    }
+    pose.yaw_rad += w * dt;
+    run.cross_track_max_m =
+        std::max(run.cross_track_max_m, distanceTo(path, Vector2d(pose.x_m, pose.y_m)));
+  }
+  run.final_error_m = (Vector2d(pose.x_m, pose.y_m) - path.back()).norm();
+  return run;
+}
+
+void report(const char* name, const TrackRun& r) {
+  std::cout << name << ": time " << r.time_s << " s (limit " << r.limit_s << " s, x"
+            << r.time_s / r.limit_s << "), cross-track max " << r.cross_track_max_m * 1000
+            << " mm, final " << r.final_error_m * 1000 << " mm" << std::endl;
+}
+
+void expectWithinLimits(const TrackRun& r, const ControllerOptions& o) {
+  EXPECT_LE(r.max_wheel_mps, o.max_wheel_speed_mps + 1e-12);
+  EXPECT_LE(r.max_wheel_step_mps, o.max_wheel_accel_mps2 * 0.01 + 1e-12);
+}
+
+/// The path of `segments` sampled 2 cm apart, as the planner publishes it.
+std::vector<Vector2d> planOf(std::initializer_list<nav_tangent::Segment> segments) {
+  nav_tangent::Path p;
+  p.segments = segments;
+  return p.sample(0.02);
+}
+
+TEST_F(ControllerTest, TrackRunsALineAtTheLimit) {
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  const auto path = sampled({{0, 0}, {3, 0}}, 0.02);
+  const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 30.0);
+  report("line", run);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  EXPECT_LE(run.cross_track_max_m, 0.002);
+  EXPECT_LE(run.time_s, 1.10 * run.limit_s);
+  expectWithinLimits(run, o);
+}
+
+TEST_F(ControllerTest, TrackFollowsLineArcLineWithinTwoCentimetres) {
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  const auto path = lineArcLine();
+  const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 30.0);
+  report("line-arc-line", run);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  EXPECT_LE(run.cross_track_max_m, 0.02);
+  EXPECT_LE(run.time_s, 1.10 * run.limit_s);
+  expectWithinLimits(run, o);
+}
+
+TEST_F(ControllerTest, TrackFollowsAnSBendAroundTwoCircles) {
+  using nav_tangent::Segment;
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  const auto path = planOf(
+      {Segment::line({0, 0}, {1, 0}), Segment::arc({1, 0.6}, 0.6, -M_PI / 2, M_PI / 2),
+       Segment::arc({2.2, 0.6}, 0.6, M_PI, -M_PI / 2), Segment::line({2.2, 1.2}, {3.2, 1.2})});
+  const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 30.0);
+  report("S-bend", run);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  EXPECT_LE(run.cross_track_max_m, 0.02);
+  EXPECT_LE(run.time_s, 1.10 * run.limit_s);
+  expectWithinLimits(run, o);
+}
+
+TEST_F(ControllerTest, TrackStopsAndTurnsOnTheSpotAtA170DegreeCorner) {
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  const double a = 170.0 * M_PI / 180.0;
+  const auto path =
+      sampled({{0, 0}, {2, 0}, {2 - 1.5 * std::cos(M_PI - a), 1.5 * std::sin(a)}}, 0.02);
+  const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 30.0);
+  report("170 deg corner", run);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  EXPECT_LE(run.cross_track_max_m, 0.02);
+  EXPECT_LE(run.time_s, 1.10 * run.limit_s);
+  expectWithinLimits(run, o);
+}
+
+TEST_F(ControllerTest, TrackTurnsFirstWhenThePlanStartsBehind) {
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  const auto path = sampled({{0, 0}, {-1.5, 0.5}}, 0.02);
+  const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 30.0);
+  report("start behind", run);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  EXPECT_LE(run.cross_track_max_m, 0.02);
+  expectWithinLimits(run, o);
+}
+
+TEST_F(ControllerTest, TrackDrivesRoutesOfRandomWaypoints) {
+  const auto o = paperRobot(ControllerMode::kTrack);
+  std::srand(7);
+  auto uniform = [] { return static_cast<double>(std::rand()) / RAND_MAX; };
+  for (int route = 0; route < 10; ++route) {
+    std::vector<Vector2d> corners{{0, 0}};
+    for (int k = 0; k < 4; ++k) {
+      const double heading = 2.0 * M_PI * uniform(), len = 0.3 + 1.5 * uniform();
+      corners.emplace_back(corners.back() + len * Vector2d(std::cos(heading), std::sin(heading)));
+    }
+    Controller controller(*table_, o);
+    const auto path = sampled(corners, 0.02);
+    const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 60.0);
+    report(("random " + std::to_string(route)).c_str(), run);
+    ASSERT_TRUE(run.reached) << route;
+    EXPECT_LE(run.final_error_m, 0.02) << route;
+    EXPECT_LE(run.cross_track_max_m, 0.02) << route;
+    EXPECT_LE(run.time_s, 1.10 * run.limit_s) << route;
+    expectWithinLimits(run, o);
+  }
+}
+
+TEST_F(ControllerTest, TrackKeepsItsSpeedThroughAReplanWhileMoving) {
+  // A plan east; after 3 s, at full speed, a new plan from where the robot is, bending
+  // 8 deg to the left (below corner_rad): no stop, wheel steps within the limit.
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  controller.setPath(sampled({{0, 0}, {4, 0}}, 0.02));
+  Pose2 pose{0, 0, 0};
+  const double dt = 0.01;
+  double left = 0, right = 0, min_speed_after = 1e9, max_step = 0;
+  for (int k = 0; k < 700; ++k) {
+    if (k == 300) {
+      const double a = 8.0 * M_PI / 180.0;
+      const Vector2d from(pose.x_m, pose.y_m);
+      controller.setPath(sampled({from, from + 2.0 * Vector2d(std::cos(a), std::sin(a))}, 0.02));
+    }
+    const Command c = controller.step(pose, dt);
+    max_step = std::max({max_step, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+    left = c.left_mps;
+    right = c.right_mps;
+    if (k >= 300 && k < 400) min_speed_after = std::min(min_speed_after, 0.5 * (left + right));
+    const double v = 0.5 * (left + right), w = (right - left) / kWheelBase;
+    pose.x_m += v * dt * std::cos(pose.yaw_rad + 0.5 * w * dt);
+    pose.y_m += v * dt * std::sin(pose.yaw_rad + 0.5 * w * dt);
+    pose.yaw_rad += w * dt;
+  }
+  EXPECT_GT(min_speed_after, 0.4);  // full speed is 0.5 m/s; the bend costs a little
+  EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
+}
+
 TEST_F(ControllerTest, OptionsAreValidated) {
   ControllerOptions o = paperRobot();
   o.max_wheel_speed_mps = 0.0;
@@ -162,6 +371,12 @@ TEST_F(ControllerTest, OptionsAreValidated) {
   o = paperRobot();
   o.stop_distance_m = 0.05;  // larger than the goal tolerance
   EXPECT_THROW(Controller(*table_, o), ConfigError);
+  o = paperRobot(ControllerMode::kTrack);
+  o.wheel_base_m = 0.0;  // track mode needs the wheel base
+  EXPECT_THROW(Controller(*table_, o), ConfigError);
+  EXPECT_EQ(modeFromString("track"), ControllerMode::kTrack);
+  EXPECT_EQ(modeFromString("paper"), ControllerMode::kPaper);
+  EXPECT_FALSE(modeFromString("fast").has_value());
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
   <arg name="timeout_s" default="120.0" doc="sim time limit"/>
   <arg name="seed" default="1"/>
   <arg name="method" default="exact"/>
+  <arg name="controller" default="track" doc="controller: track | paper"/>
   <arg name="real_time_factor" default="0.0"/>
   <!-- One worker thread: the lock-step chain (sim, localizer, controller) runs without
        hand-offs between threads, 12.9x real time on Fig. 9 vs 8.8x with four. -->
@@ -22,6 +23,7 @@
     <arg name="sync_period_s" value="0.01"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="method" value="$(arg method)"/>
+    <arg name="controller" value="$(arg controller)"/>
     <!-- The laser is what detection mostly sees with; the oracle needs none. -->
     <arg name="publish_laser" value="$(eval arg('obstacles') == 'detector')"/>
     <arg name="obstacles" value="$(arg obstacles)"/>

@@ -10,6 +10,7 @@
   <arg name="sync_period_s" default="0.0" doc="lock-step with the controller every this many s (0: off)"/>
   <arg name="seed" default="1"/>
   <arg name="method" default="exact" doc="planner: exact | paper"/>
+  <arg name="controller" default="track" doc="controller: track | paper"/>
   <arg name="publish_laser" default="true"/>
   <arg name="num_worker_threads" default="4"/>
   <arg name="start_subscribers" default="1" doc="the clock starts when this many listen to the sensors"/>
@@ -40,6 +41,7 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="method" value="$(arg method)"/>
+    <arg name="controller" value="$(arg controller)"/>
     <arg name="detector" value="$(eval arg('obstacles') == 'detector')"/>
     <arg name="use_laser" value="$(arg publish_laser)"/>
   </include>

@@ -20,17 +20,40 @@ def run_scenario(world, out, *extra):
 
 
 class ScenarioTest(unittest.TestCase):
-    def check(self, m, out):
+    def check(self, m, out, tracking=True):
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
         self.assertLessEqual(m['loc_max_m'], 0.02, m)
+        if tracking:
+            self.check_tracking(m)
         for name in ('occupancy.png', 'path.png', 'localization_error.png'):
             self.assertGreater(os.path.getsize(os.path.join(out, name)), 1000, name)
+
+    def check_tracking(self, m):
+        # The default controller (track): never more than 2 cm from the plan in force
+        # (outside the first 2 s and the 2 s after a disturbance, while the estimate it
+        # steers by settles), and within 10 % of the minimum time the wheels allow on the
+        # executed plan. Measured on seeds 1-5: Fig. 8 2.9-6.2 mm, x1.032-1.049; Fig. 9
+        # 1.6-2.3 mm (10.7-15.3 mm with the first 2 s), x1.019-1.023; the room 1.7-2.6 mm
+        # (10.4-19.6 mm with the first 2 s), x1.013-1.016; Fig. 7 (seed 1) 6.0 mm, x1.037.
+        self.assertLessEqual(m['cross_track_max_undisturbed_m'], 0.02, m)
+        self.assertLessEqual(m['time_ratio_to_limit'], 1.10, m)
 
     def test_fig8_route_without_obstacles(self):
         out = tempfile.mkdtemp(prefix='fig8_')
         m = run_scenario('fig8.yaml', out)
         self.check(m, out)
+        self.assertLessEqual(m['cross_track_max_m'], 0.02, m)  # no disturbance here
+
+    def test_fig8_paper_controller(self):
+        # The paper's controller alone (mode paper) still reaches the goal; it rounds
+        # waypoint 2 in a loop of about 0.75 m (cross-track, not asserted: that is what
+        # the track mode is for) and takes about 1.5 times the limit.
+        out = tempfile.mkdtemp(prefix='fig8_paper_')
+        m = run_scenario('fig8.yaml', out, '--controller', 'paper')
+        self.assertTrue(m['reached'], m)
+        self.assertLessEqual(m['final_position_error_m'], 0.02, m)
+        self.assertGreater(m['cross_track_max_m'], 0.1, m)  # the loop is there: the mode switched
 
     def check_detection(self, m, count, max_error_m):
         self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)  # never touches a collision circle
@@ -57,7 +80,11 @@ class ScenarioTest(unittest.TestCase):
         # not about localization.
         out = tempfile.mkdtemp(prefix='fig9_rec_')
         m = run_scenario('fig9.yaml', out, '--record', '--arg', 'obstacles:=oracle')
-        self.check(m, out)
+        # Tracking is not this test's claim: with the oracle the obstacles come at first
+        # sight and a replan can start at a kink to the robot's heading (the replanner
+        # plans from the position only), which the robot rounds at speed: 19 to 51 mm on
+        # 3 seeds (issue 18's note; the planner's to fix).
+        self.check(m, out, tracking=False)
         self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)
         self.check_replay(out)
 
@@ -74,6 +101,7 @@ class ScenarioTest(unittest.TestCase):
                 self.assertTrue(m['reached'], m)
                 self.assertLessEqual(m['final_position_error_m'], 0.02, m)
                 self.assertEqual(len(m['recovery_s']), 2, m)
+                self.check_tracking(m)
                 # The recovery times are not asserted here: on 16 runs 0 s (offset) and
                 # 0.38 or 0.50 s (jump), but one clean-clone run on a loaded machine
                 # followed the 0.5 s NAV200 offset (error 0.31 m, back after 1.74 s).

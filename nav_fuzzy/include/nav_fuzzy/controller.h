@@ -1,6 +1,16 @@
-// Steering along the plan with the fuzzy controller (paper Fig. 5): heading error theta_E
-// to a look-ahead point on the path and the path length D_G left to the goal go into the
-// look-up table; out come the two wheel speeds.
+// Driving the plan. Two modes:
+//
+// track (the default): a speed profile along the plan from the robot's limits
+// (nav_tangent::speedProfile: full speed on lines, the wheel-limited speed on arcs,
+// braking ahead of arcs, corners and the goal), the plan's curvature fed forward to both
+// wheels, and the paper's fuzzy controller in the loop for the corrections: theta_E to
+// a point on the plan's tangent lookahead_m ahead (zero when on the plan and along it,
+// on arcs too), the turn the table gives for it added to the plan's curvature. Where the
+// plan's heading jumps by more than corner_rad the robot stops and turns on the spot.
+//
+// paper: the paper's controller alone (Fig. 5): heading error theta_E to a look-ahead
+// point on the path and the path length D_G left to the goal go into the look-up table;
+// out come the two wheel speeds.
 //
 // Frames and signs: poses are in the map frame with REP 103 yaw (counter-clockwise
 // positive). The paper counts angles positive to the right; the conversion happens once,
@@ -9,10 +19,14 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <nav_world/common.h>
+
+#include <nav_tangent/time_limit.h>
 
 #include "nav_fuzzy/lookup_table.h"
 
@@ -20,12 +34,27 @@ namespace nav_fuzzy {
 
 using nav_world::ConfigError;  ///< thrown by validate(), naming the field
 
+enum class ControllerMode { kTrack, kPaper };
+
+/// "track" / "paper"; nullopt for anything else.
+std::optional<ControllerMode> modeFromString(const std::string& name);
+
 struct ControllerOptions {
+  ControllerMode mode = ControllerMode::kTrack;
   double max_wheel_speed_mps = 0.0;   ///< at the rim, > 0: the world's robot section
   double max_wheel_accel_mps2 = 0.0;  ///< per wheel, > 0: the world's robot section
-  double lookahead_m = 0.15;          ///< distance along the path to the steering target
-  double goal_tolerance_m = 0.02;     ///< the goal counts as reached within this
-  double stop_distance_m = 0.002;     ///< brake to arrive this close to the goal
+  double wheel_base_m = 0.0;          ///< > 0 in track mode: the world's robot section
+  /// track: a heading change above this at one point of the plan is a corner (stop and
+  /// turn on the spot); rad, (0, pi). The plan's points are 2 cm apart: arcs of radius
+  /// down to 0.1 m stay arcs.
+  double corner_rad = 0.2;
+  double turn_tolerance_rad = 0.005;  ///< track: a turn on the spot ends this close
+  /// track: the profile's share of the wheels' speed and acceleration (0, 1]; the rest
+  /// is the corrections' room.
+  double profile_margin = 1.0;
+  double lookahead_m = 0.15;       ///< distance along the path to the steering target
+  double goal_tolerance_m = 0.02;  ///< the goal counts as reached within this
+  double stop_distance_m = 0.002;  ///< brake to arrive this close to the goal
   /// Throws ConfigError naming the field.
   void validate() const;
 };
@@ -54,7 +83,9 @@ class Controller {
  public:
   Controller(LookupTable table, ControllerOptions options);
 
-  /// A new path (points in order, at most a few cm apart). Empty: stop.
+  /// A new path (points in order, at most a few cm apart). Empty: stop. Track mode: the
+  /// speed profile along it as the braking envelope (speeding up is the per-wheel
+  /// acceleration limit's, in time), so a plan taken over while moving does not stop.
   void setPath(const std::vector<Eigen::Vector2d>& points);
   bool hasPath() const { return !points_.empty(); }
 
@@ -75,6 +106,14 @@ class Controller {
   Eigen::Vector2d pointAt(double s) const;
   /// At the goal: ramp both wheels down to zero within the acceleration limit.
   Command decelerate(double dt_s);
+  /// The paper's step after the projection and the goal test.
+  Command stepPaper(const Pose2& pose, double dt_s, Command c);
+  /// The track step after the projection and the goal test.
+  Command stepTrack(const Pose2& pose, double dt_s, Command c);
+  /// Both wheels toward (left, right) within the acceleration limit; into `c`.
+  Command command(double left, double right, double dt_s, Command c);
+  /// The profile's speed at arc length s (linear between its points).
+  double profileSpeed(double s) const;
 
   LookupTable table_;
   ControllerOptions options_;
@@ -84,6 +123,12 @@ class Controller {
   double progress_m_ = 0.0;
   bool reached_ = false;
   double left_ = 0.0, right_ = 0.0;  ///< last command (rate limiter state)
+  // track mode
+  std::vector<nav_tangent::ProfilePoint> profile_;
+  size_t next_corner_ = 0;        ///< profile index of the next corner not yet turned (size: none)
+  bool turning_ = false;          ///< turning on the spot at the corner next_corner_
+  bool settling_ = false;         ///< the turn is on target: the wheels to rest, then drive
+  double turn_target_rad_ = 0.0;  ///< the heading the turn ends at
 };
 
 }  // namespace nav_fuzzy

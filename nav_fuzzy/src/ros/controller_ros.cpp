@@ -24,6 +24,9 @@ ControllerRosOptions ControllerRos::loadOptions(const ros::NodeHandle& private_n
     throw nav_ros_util::ParamError("FUZZY_PARAM: parameter world_file is required");
   o.table_cells_per_piece = p.integer("table_cells_per_piece", o.table_cells_per_piece, 1, 1000);
   auto& c = o.controller;
+  c.mode = *modeFromString(p.text("mode", "track", {"track", "paper"}));
+  c.corner_rad = p.number("corner_rad", c.corner_rad, 0.01, 3.0);
+  c.profile_margin = p.number("profile_margin", c.profile_margin, 0.1, 1.0);
   c.lookahead_m = p.number("lookahead_m", c.lookahead_m, 0.01, 2.0);
   c.goal_tolerance_m = p.number("goal_tolerance_m", c.goal_tolerance_m, 0.001, 1.0);
   c.stop_distance_m = p.number("stop_distance_m", c.stop_distance_m, 0.0001, 1.0);
@@ -41,7 +44,7 @@ ControllerRosOptions ControllerRos::loadOptions(const ros::NodeHandle& private_n
     const auto world = nav_world::loadWorld(o.world_file, nav_world::kRobot);
     c.max_wheel_speed_mps = world.robot.max_wheel_speed_mps;
     c.max_wheel_accel_mps2 = world.robot.max_wheel_accel_mps2;
-    o.wheel_base_m = world.robot.wheel_base_m;
+    o.wheel_base_m = c.wheel_base_m = world.robot.wheel_base_m;
   } catch (const nav_world::WorldError& e) {
     throw nav_ros_util::ParamError(std::string("FUZZY_WORLD: ") + e.what());
   }
