@@ -113,7 +113,10 @@ double Controller::profileSpeed(double s) const {
   const auto& b = *it;
   const auto& a = *(it - 1);
   const double f = b.s_m > a.s_m ? (s - a.s_m) / (b.s_m - a.s_m) : 0.0;
-  return a.speed_mps + f * (b.speed_mps - a.speed_mps);
+  // v^2 is linear in s under a constant acceleration: exact between far-apart points too.
+  const double v2 =
+      a.speed_mps * a.speed_mps + f * (b.speed_mps * b.speed_mps - a.speed_mps * a.speed_mps);
+  return std::sqrt(std::max(0.0, v2));
 }
 
 Eigen::Vector2d Controller::pointAt(double s) const {
@@ -224,25 +227,100 @@ Command Controller::stepPaper(const Pose2& pose, double dt_s, Command c) {
   return command(f.left * scale, f.right * scale, dt_s, c);
 }
 
-Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
+std::optional<Command> Controller::turnStep(const Pose2& pose, double dt_s, Command c) {
   const double b = options_.wheel_base_m;
-  const double margin = options_.profile_margin;
-  if (points_.size() < 2 || profile_.empty()) return command(0.0, 0.0, dt_s, c);
+  const double e = wrapPi(turn_target_rad_ - pose.yaw_rad);
+  c.theta_e_deg = paperHeadingError(e);
+  // On target: the wheels to rest before driving on (or the turn's last spin stays in the
+  // wheels as a curve); once on target the turn ends when they are, whatever the wheels'
+  // lag adds (the corrections take the rest; turning back for it would hunt).
+  if (std::abs(e) <= options_.turn_tolerance_rad) settling_ = true;
+  if (settling_ && (left_ != 0.0 || right_ != 0.0)) return command(0.0, 0.0, dt_s, c);
+  if (settling_) {
+    settling_ = false;
+    turning_ = false;
+    return std::nullopt;
+  }
+  // At rest first: a turn that drives is no turn.
+  if (std::abs(0.5 * (left_ + right_)) > 1e-9) return command(0.0, 0.0, dt_s, c);
+  // Bang-bang on the angle left: the wheels at -+w, w from the braking curve.
+  const double w_max = 2.0 * options_.max_wheel_speed_mps * options_.profile_margin / b;
+  const double alpha = 2.0 * options_.max_wheel_accel_mps2 * kTurnBrakeShare / b;
+  const double w = std::copysign(std::min(w_max, std::sqrt(2.0 * alpha * std::abs(e))), e);
+  return command(-w * b / 2.0, w * b / 2.0, dt_s, c);
+}
+
+Command Controller::drive(double v, double curvature, double dt_s, Command c) {
+  const double b = options_.wheel_base_m;
+  double left = v * (1.0 - curvature * b / 2.0), right = v * (1.0 + curvature * b / 2.0);
+  // Keep the curvature, lower the speed, when a wheel would run too fast.
+  const double fastest = std::max(std::abs(left), std::abs(right));
+  if (fastest > options_.max_wheel_speed_mps) {
+    const double scale = options_.max_wheel_speed_mps / fastest;
+    left *= scale;
+    right *= scale;
+  }
+  return command(left, right, dt_s, c);
+}
+
+double Controller::correction(const Pose2& pose, const Eigen::Vector2d& target, Command* c) const {
+  const Eigen::Vector2d to_target = target - Eigen::Vector2d(pose.x_m, pose.y_m);
+  c->theta_e_deg = paperHeadingError(std::atan2(to_target.y(), to_target.x()) - pose.yaw_rad);
+  const WheelFractions f = table_.lookup(c->theta_e_deg, kFarM);
+  const double sum = f.left + f.right;
+  return sum > 1e-9 ? 2.0 * (f.right - f.left) / (options_.wheel_base_m * sum) : 0.0;
+}
+
+Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
   const Eigen::Vector2d p(pose.x_m, pose.y_m);
+  const double v_now = 0.5 * (left_ + right_);
+  const bool at_rest = std::abs(v_now) <= kCreepMps + 1e-9;
+  if (turning_) {
+    if (auto turn = turnStep(pose, dt_s, c)) return *turn;
+    if (next_corner_ < profile_.size() &&
+        profile_[next_corner_].s_m - progress_m_ <= kCornerArriveM) {
+      // Turned at the corner: on from it, along the new direction.
+      progress_m_ = std::max(progress_m_, profile_[next_corner_].s_m);
+      ++next_corner_;
+      while (next_corner_ < profile_.size() && profile_[next_corner_].turn_rad == 0.0) {
+        ++next_corner_;
+      }
+    }
+  }
+
+  // (3) At the end of the plan but not at the goal (a one-point plan, or the goal passed
+  //     more than goal_tolerance_m to the side): straight to the goal point, facing it
+  //     first.
+  if (points_.size() < 2 || profile_.empty() || progress_m_ >= s_.back() - kCornerArriveM) {
+    const Eigen::Vector2d to_goal = points_.back() - p;
+    const double bearing = std::atan2(to_goal.y(), to_goal.x());
+    if (at_rest && std::abs(wrapPi(bearing - pose.yaw_rad)) > options_.corner_rad) {
+      turn_target_rad_ = bearing;
+      turning_ = true;
+      settling_ = false;
+      if (auto turn = turnStep(pose, dt_s, c)) return *turn;
+    }
+    const double v =
+        std::max(std::min(options_.max_wheel_speed_mps,
+                          std::sqrt(2.0 * options_.max_wheel_accel_mps2 * kStopBrakeShare *
+                                    std::max(0.0, to_goal.norm() - options_.stop_distance_m / 2))),
+                 kCreepMps);
+    return drive(v, correction(pose, points_.back(), &c), dt_s, c);
+  }
+
   // The plan's direction just ahead of the robot's progress (after a corner: the new one).
   size_t i = std::min(index_, points_.size() - 2);
   while (i + 2 < points_.size() && s_[i + 1] <= progress_m_ + 1e-6) ++i;
   const Eigen::Vector2d ab = points_[i + 1] - points_[i];
-  Eigen::Vector2d tangent = ab.norm() > 0.0
-                                ? Eigen::Vector2d(ab.normalized())
-                                : Eigen::Vector2d(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
-  const double v_now = 0.5 * (left_ + right_);
+  const Eigen::Vector2d tangent =
+      ab.norm() > 0.0 ? Eigen::Vector2d(ab.normalized())
+                      : Eigen::Vector2d(std::cos(pose.yaw_rad), std::sin(pose.yaw_rad));
 
-  // (3) Corners: arrived (stopped within kCornerArriveM of it), turn on the spot to the
+  // (4) Corners: arrived (stopped within kCornerArriveM of it), turn on the spot to the
   //     direction after it; and at rest off the plan's direction (the start, after a
   //     replan) the same turn first.
-  if (!turning_ && next_corner_ < profile_.size() &&
-      profile_[next_corner_].s_m - progress_m_ <= kCornerArriveM && std::abs(v_now) <= kCreepMps) {
+  if (next_corner_ < profile_.size() &&
+      profile_[next_corner_].s_m - progress_m_ <= kCornerArriveM && at_rest) {
     // The direction of the plan just after the corner (the robot may have stopped on
     // either side of it).
     const double s_after = profile_[next_corner_].s_m + 1e-6;
@@ -252,85 +330,35 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
     turn_target_rad_ = std::atan2(out.y(), out.x());
     turning_ = true;
     settling_ = false;
-  }
-  const double path_heading = std::atan2(tangent.y(), tangent.x());
-  if (!turning_ && std::abs(v_now) <= kCreepMps &&
-      std::abs(wrapPi(path_heading - pose.yaw_rad)) > options_.corner_rad) {
-    turn_target_rad_ = path_heading;
+  } else if (at_rest && std::abs(wrapPi(std::atan2(tangent.y(), tangent.x()) - pose.yaw_rad)) >
+                            options_.corner_rad) {
+    turn_target_rad_ = std::atan2(tangent.y(), tangent.x());
     turning_ = true;
     settling_ = false;
   }
   if (turning_) {
-    const double e = wrapPi(turn_target_rad_ - pose.yaw_rad);
-    c.theta_e_deg = paperHeadingError(e);
-    // On target: the wheels to rest before driving on (or the turn's last spin stays in
-    // the wheels as a curve); once on target the turn ends when they are, whatever the
-    // wheels' lag adds (the corrections take the rest; turning back for it would hunt).
-    if (std::abs(e) <= options_.turn_tolerance_rad) settling_ = true;
-    if (settling_ && (left_ != 0.0 || right_ != 0.0)) return command(0.0, 0.0, dt_s, c);
-    if (settling_) {
-      settling_ = false;
-      turning_ = false;
-      if (next_corner_ < profile_.size() &&
-          profile_[next_corner_].s_m - progress_m_ <= kCornerArriveM) {
-        // Turned at the corner: on from it, along the new direction.
-        progress_m_ = std::max(progress_m_, profile_[next_corner_].s_m);
-        ++next_corner_;
-        while (next_corner_ < profile_.size() && profile_[next_corner_].turn_rad == 0.0) {
-          ++next_corner_;
-        }
-      }
-    } else if (std::abs(v_now) > 1e-9) {
-      return command(0.0, 0.0, dt_s, c);  // at rest first: a turn that drives is no turn
-    } else {
-      // Bang-bang on the angle left: the wheels at -+w, w from the braking curve.
-      const double w_max = 2.0 * options_.max_wheel_speed_mps * margin / b;
-      const double alpha = 2.0 * options_.max_wheel_accel_mps2 * kTurnBrakeShare / b;
-      const double w = std::copysign(std::min(w_max, std::sqrt(2.0 * alpha * std::abs(e))), e);
-      return command(-w * b / 2.0, w * b / 2.0, dt_s, c);
-    }
+    if (auto turn = turnStep(pose, dt_s, c)) return *turn;
   }
 
-  while (i + 2 < points_.size() && s_[i + 1] <= progress_m_ + 1e-6) ++i;
-  const Eigen::Vector2d along = points_[i + 1] - points_[i];
-  if (along.norm() > 0.0) tangent = along.normalized();
-
-  // (4) Speed: the profile's at the robot's progress, at least the creep speed while a
-  //     stop is ahead.
-  //     Near a stop the braking curve itself, not the profile's straight line between
-  //     its points 2 cm apart (which would creep up to the stop).
+  // (5) Speed: the profile's at the robot's progress, at least the creep speed while a
+  //     stop is ahead. Near a stop the braking curve itself, not the profile's line
+  //     between its points 2 cm apart (which would creep up to the stop).
   const double stop_s =
       next_corner_ < profile_.size() ? profile_[next_corner_].s_m : profile_.back().s_m;
   const double braking = std::sqrt(2.0 * options_.max_wheel_accel_mps2 * kStopBrakeShare *
                                    std::max(0.0, stop_s - progress_m_ - kCornerArriveM / 2));
-  double v = std::max(std::min(profileSpeed(progress_m_), braking), kCreepMps);
-  // (5) Steering: the plan's curvature plus the fuzzy controller's turn for theta_E to a
-  //     point on the tangent lookahead_m ahead of the robot's projection.
-  const Eigen::Vector2d q = pointAt(progress_m_);
-  const Eigen::Vector2d target = q + tangent * options_.lookahead_m;
-  const Eigen::Vector2d to_target = target - p;
-  c.theta_e_deg = paperHeadingError(std::atan2(to_target.y(), to_target.x()) - pose.yaw_rad);
-  const WheelFractions f = table_.lookup(c.theta_e_deg, kFarM);
-  const double sum = f.left + f.right;
-  const double k_fb = sum > 1e-9 ? 2.0 * (f.right - f.left) / (b * sum) : 0.0;
-  // The curvature a little ahead: the wheels need time (the acceleration limit) to take
-  // a new curvature, so they start on it half that time early.
-  const double preview_m = v * kCurvaturePreviewS;
-  const auto at = std::upper_bound(profile_.begin(), profile_.end(), progress_m_ + preview_m,
-                                   [](double s, const auto& pt) { return s < pt.s_m; });
+  const double v = std::max(std::min(profileSpeed(progress_m_), braking), kCreepMps);
+  // (6) Steering: the plan's curvature, a little ahead (the wheels need time, at the
+  //     acceleration limit, to take a new curvature: they start on it half that time
+  //     early), plus the fuzzy controller's turn for theta_E to a point on the tangent
+  //     lookahead_m ahead of the robot's projection.
+  const double k_fb = correction(pose, pointAt(progress_m_) + tangent * options_.lookahead_m, &c);
+  const auto at =
+      std::upper_bound(profile_.begin(), profile_.end(), progress_m_ + v * kCurvaturePreviewS,
+                       [](double s, const auto& pt) { return s < pt.s_m; });
   const double k_ff =
       at == profile_.begin() ? profile_.front().curvature_radpm : (at - 1)->curvature_radpm;
-  const double k = k_ff + k_fb;
-  double left = v * (1.0 - k * b / 2.0), right = v * (1.0 + k * b / 2.0);
-  // Keep the curvature, lower the speed, when a wheel would run too fast.
-  const double fastest = std::max(std::abs(left), std::abs(right));
-  if (fastest > options_.max_wheel_speed_mps) {
-    const double scale = options_.max_wheel_speed_mps / fastest;
-    left *= scale;
-    right *= scale;
-    v *= scale;
-  }
-  return command(left, right, dt_s, c);
+  return drive(v, k_ff + k_fb, dt_s, c);
 }
 
 }  // namespace nav_fuzzy

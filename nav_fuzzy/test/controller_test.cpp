@@ -190,10 +190,12 @@ TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, P
   limits.max_wheel_speed_mps = controller.options().max_wheel_speed_mps;
   limits.max_wheel_accel_mps2 = controller.options().max_wheel_accel_mps2;
   // The limit of the path, and the turn on the spot to its first direction.
-  const Vector2d first = path[1] - path[0];
-  run.limit_s = nav_tangent::minimumTime(path, limits) +
-                nav_tangent::turnInPlaceTime(
-                    nav_world::wrapPi(std::atan2(first.y(), first.x()) - pose.yaw_rad), limits);
+  if (path.size() >= 2) {
+    const Vector2d first = path[1] - path[0];
+    run.limit_s = nav_tangent::minimumTime(path, limits) +
+                  nav_tangent::turnInPlaceTime(
+                      nav_world::wrapPi(std::atan2(first.y(), first.x()) - pose.yaw_rad), limits);
+  }
   const double dt = 0.01;
   double left = 0, right = 0;
   for (double t = 0; t < limit_s; t += dt) {
@@ -332,6 +334,23 @@ TEST_F(ControllerTest, TrackDrivesRoutesOfRandomWaypoints) {
     EXPECT_LE(run.time_s, 1.10 * run.limit_s) << route;
     expectWithinLimits(run, o);
   }
+}
+
+TEST_F(ControllerTest, TrackReachesAGoalItIsPastOrBesideAndAOnePointPlan) {
+  // Put beyond the end of the plan, 6 cm to its side (a disturbance near the goal): the
+  // goal test never fires there, so the robot drives to the goal point itself.
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  const auto path = sampled({{0, 0}, {2, 0}}, 0.02);
+  TrackRun run = driveTrack(controller, path, Pose2{2.1, 0.06, 0.0}, 20.0);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  expectWithinLimits(run, o);
+  Controller point(*table_, o);
+  run = driveTrack(point, {{1.0, -0.5}}, Pose2{0, 0, 0}, 20.0);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  expectWithinLimits(run, o);
 }
 
 TEST_F(ControllerTest, TrackKeepsItsSpeedThroughAReplanWhileMoving) {

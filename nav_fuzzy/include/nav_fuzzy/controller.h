@@ -110,6 +110,14 @@ class Controller {
   Command stepPaper(const Pose2& pose, double dt_s, Command c);
   /// The track step after the projection and the goal test.
   Command stepTrack(const Pose2& pose, double dt_s, Command c);
+  /// track: one step of the turn on the spot to turn_target_rad_; nullopt once it has
+  /// ended (on target, the wheels at rest).
+  std::optional<Command> turnStep(const Pose2& pose, double dt_s, Command c);
+  /// track: the wheels for speed v on `curvature` (1/m, + = left), the speed lowered
+  /// when a wheel would exceed the maximum, within the acceleration limit.
+  Command drive(double v, double curvature, double dt_s, Command c);
+  /// track: the fuzzy table's curvature for theta_E to `target` (into c->theta_e_deg).
+  double correction(const Pose2& pose, const Eigen::Vector2d& target, Command* c) const;
   /// Both wheels toward (left, right) within the acceleration limit; into `c`.
   Command command(double left, double right, double dt_s, Command c);
   /// The profile's speed at arc length s (linear between its points).
