@@ -73,10 +73,11 @@ bool DeviceSession::exchange(const std::vector<uint8_t>& request,
   return false;
 }
 
-void DeviceSession::unanswered() {
-  count("TIMEOUT");
+void DeviceSession::unanswered(bool timed_out) {
+  if (timed_out) count("TIMEOUT");
   if (++timeouts_ < max_timeouts_) return;
-  warn("TIMEOUT", std::to_string(max_timeouts_) + " requests unanswered: reconnecting");
+  warn("TIMEOUT",
+       std::to_string(max_timeouts_) + " requests in a row unanswered or refused: reconnecting");
   port_.close();
   connected_ = false;
   timeouts_ = 0;

@@ -73,7 +73,6 @@ bool Nav200Session::expect(const nav200::Telegram& request, const char* what) {
 }
 
 bool Nav200Session::initialise() {
-  heading_rad_ = 0.0;
   if (!expect(nav200::standbyRequest(), "standby")) return false;
   if (!options_.reflectors.empty()) {
     if (!expect(nav200::downloadModeRequest(), "download mode")) return false;
@@ -96,9 +95,14 @@ std::optional<Nav200Fix> Nav200Session::requestPosition(double speed_mps) {
     unanswered();
     return std::nullopt;
   }
-  answered();
   const auto p = nav200::decodePosition(*reply);
-  if (!p) return std::nullopt;  // an error telegram: counted and warned in transact
+  // An error telegram (counted and warned in transact) is no position: a device that
+  // only answers with errors is reconnected like a silent one.
+  if (!p) {
+    unanswered(false);
+    return std::nullopt;
+  }
+  answered();
   char text[128];
   if (p->quality == nav200::kQualityNoPosition || p->quality == nav200::kQualityInvalid) {
     count("INVALID");

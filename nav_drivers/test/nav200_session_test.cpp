@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <nav_world/common.h>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "fake_port.h"
@@ -25,6 +27,7 @@ struct FakeNav200 {
   std::vector<nav200::Telegram> requests;
   bool silent = false;           ///< answers nothing
   bool refuse_download = false;  ///< an error telegram for 'D','R'
+  bool refuse_position = false;  ///< an error telegram for 'P','P' and 'P','v'
   Bytes garbage;                 ///< sent before every reply
   nav200::Parser parser;
 
@@ -34,7 +37,9 @@ struct FakeNav200 {
       requests.push_back(t);
       if (silent) continue;
       nav200::Telegram reply{t.mode, t.function, {}};
-      if (t.mode == 'P' && (t.function == 'P' || t.function == 'v')) {
+      if (t.mode == 'P' && (t.function == 'P' || t.function == 'v') && refuse_position) {
+        reply = nav200::errorReply('P', {t.function, 4, 7, 4});
+      } else if (t.mode == 'P' && (t.function == 'P' || t.function == 'v')) {
         reply = nav200::positionReply(position);
       } else if (t.mode == 'D' && t.function == 'R' && refuse_download) {
         reply = nav200::errorReply('D', {'R', 1, 4, 5});
@@ -224,7 +229,8 @@ TEST(Nav200Session, FiveUnansweredRequestsCloseThePortAndTheCountsSurviveReconne
   EXPECT_FALSE(s.connected());
   EXPECT_FALSE(f.port.isOpen());
   EXPECT_EQ(s.counts().at("NAV200_TIMEOUT"), 5);
-  EXPECT_EQ(f.warnings.back(), "NAV200_TIMEOUT: 5 requests unanswered: reconnecting");
+  EXPECT_EQ(f.warnings.back(),
+            "NAV200_TIMEOUT: 5 requests in a row unanswered or refused: reconnecting");
   f.device.silent = false;
   ASSERT_TRUE(s.connect());
   EXPECT_EQ(f.port.opens, 2);
@@ -248,8 +254,30 @@ TEST(Nav200Session, StopEndsTheWaitAtOnce) {
   auto s = f.make();
   ASSERT_TRUE(s.connect());
   f.device.silent = true;
-  s.stop();
-  EXPECT_FALSE(s.requestPosition(0.0).has_value());  // would wait 10 s without stop()
+  // stop() from another thread while the request waits: the wait ends then, not after
+  // the 10 s reply timeout (the bound below is half of that, far from the 20 ms slice).
+  std::thread stopper([&s] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    s.stop();
+  });
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(s.requestPosition(0.0).has_value());
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stopper.join();
+  EXPECT_LT(waited, 5.0);
+}
+
+TEST(Nav200Session, ErrorTelegramsAreNoAnswerForTheReconnect) {
+  Fixture f;
+  auto s = f.make();
+  ASSERT_TRUE(s.connect());
+  f.device.position.quality = 100;
+  f.device.refuse_position = true;
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(s.requestPosition(0.0).has_value());
+  EXPECT_FALSE(s.connected());  // five error telegrams in a row: reconnect
+  EXPECT_EQ(s.counts().at("NAV200_DEVICE_ERROR"), 5);
+  EXPECT_EQ(s.counts().count("NAV200_TIMEOUT"), 0U);  // refused, not timed out
 }
 
 TEST(Nav200Session, OptionsAreChecked) {

@@ -58,8 +58,9 @@ class DeviceSession {
                 const std::function<bool(const uint8_t*, size_t)>& feed);
   /// An answered request: the count of unanswered ones starts again.
   void answered() { timeouts_ = 0; }
-  /// An unanswered request: counted; max_timeouts in a row close the port.
-  void unanswered();
+  /// A request without a usable answer: a timeout (counted as such) or, timed_out false,
+  /// a refusal; max_timeouts of them in a row close the port.
+  void unanswered(bool timed_out = true);
   void count(const std::string& tag);
   void warn(const std::string& tag, const std::string& text);
   /// A setup step that got no usable answer: warned ("NAV200_INIT: no answer to standby"),

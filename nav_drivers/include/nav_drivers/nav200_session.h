@@ -4,9 +4,11 @@
 // ('P','v') or without ('P','P'). A reply becomes a fix whose sigmas grow as the quality
 // falls (quality 100: the configured sigmas; 50: twice them); no position (0xFE, 0xFF),
 // too few reflectors or a quality below min_quality is counted and warned, not a fix.
-// Error telegrams are warned in words. max_timeouts unanswered requests in a row close the
-// port (connect() again). Tags: NAV200_TIMEOUT, _INVALID, _LOW_QUALITY, _DEVICE_ERROR,
-// _UNEXPECTED_TELEGRAM, _RECONNECT, _BAD_BCC, _SKIPPED_BYTES, _INIT, _PORT.
+// Error telegrams are warned in words. max_timeouts requests in a row without a position
+// (no answer, or an error telegram) close the port (connect() again). The last fix's
+// heading, along which the speed is sent, is kept over a reconnect. Tags: NAV200_TIMEOUT, _INVALID,
+// _LOW_QUALITY, _DEVICE_ERROR, _UNEXPECTED_TELEGRAM, _RECONNECT, _BAD_BCC, _SKIPPED_BYTES, _INIT,
+// _PORT.
 #pragma once
 
 #include <nav_drivers/device_session.h>
