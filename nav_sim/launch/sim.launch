@@ -33,6 +33,8 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_laser" value="$(arg publish_laser)"/>
     <param name="start_subscribers" value="$(arg start_subscribers)"/>
+    <!-- The detector too, when it runs: under load it can join after the clock started. -->
+    <param name="start_detector_subscribers" value="$(eval 1 if arg('obstacles') == 'detector' else 0)"/>
     <param name="clock_publish_period_s" value="$(arg clock_publish_period_s)"/>
     <param name="obstacle_oracle" value="$(eval arg('obstacles') == 'oracle')"/>
   </node>

@@ -227,8 +227,9 @@ double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 /// 2 cm: 1 m back, 5 m ahead; a sample is 10 ms, at most a few millimetres of travel).
 constexpr int kSearchBack = 50, kSearchAhead = 250;
 /// The robot steers by its estimate: while that settles (the first 2 s, as for the
-/// localization figures) and after a disturbance until it recovers, the truth is off
-/// the plan by the estimate's error. The undisturbed cross-track leaves those out (s).
+/// localization figures) and after a disturbance, the truth is off the plan by the
+/// estimate's error. The undisturbed cross-track leaves out the first 2 s and the 2 s from
+/// each disturbance's start (its duration not counted; the recovery target is 0.5 s).
 constexpr double kSettleS = 2.0;
 constexpr double kDisturbedS = 2.0;
 /// Where a new plan joins the executed path, its points this close are left out (m).
@@ -273,8 +274,11 @@ void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Met
     const auto& pts = r.plans[plan];
     if (pts.empty()) continue;
     const Eigen::Vector2d p(s.x, s.y);
-    double best = (pts.front() - p).norm();
-    int best_at = 0;
+    // A one-point plan is its point; else the nearest piece in the window (ties keep the
+    // robot's progress: a lap that passes the plan's start again does not go back to it).
+    double best =
+        pts.size() == 1 ? (pts.front() - p).norm() : std::numeric_limits<double>::infinity();
+    int best_at = at;
     const int last = static_cast<int>(pts.size()) - 2;
     for (int j = std::max(0, at - kSearchBack); j <= std::min(last, at + kSearchAhead); ++j) {
       const double d =

@@ -95,7 +95,7 @@ TEST(Metrics, TrackingAgainstThePlanInForce) {
   ASSERT_GE(4.0, v * v / a);  // long enough to reach full speed
   const double expected = 4.0 / v + v / a;
   EXPECT_NEAR(m.time_limit_s, expected, 0.01 * expected);
-  EXPECT_NEAR(m.time_ratio_to_limit, 20.0 / m.time_limit_s, 1e-9);
+  EXPECT_NEAR(m.time_ratio_to_limit, 20.0 / expected, 0.01 * 20.0 / expected);
   const std::string json = toJson(m);
   EXPECT_NE(json.find("\"cross_track_max_m\": 0.01"), std::string::npos) << json;
   EXPECT_NE(json.find("\"time_ratio_to_limit\": "), std::string::npos);

@@ -46,6 +46,8 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   start_timeout_wall_s_ = p.number("start_timeout_wall_s", 30.0, 0.0, 600.0);
   idle_real_time_factor_ = p.number("idle_real_time_factor", 5.0, 0.1, 1000.0);
   start_subscribers_ = p.integer("start_subscribers", 1, 0, 100);
+  start_detector_subscribers_ =
+      p.integer("start_detector_subscribers", start_detector_subscribers_, 0, 100);
   // Hardware in the loop (nav_hil/launch/hil.launch): wheel_cmd carries the emulated
   // motors' true speeds, and the base (odom -> base_link) is the LCM bridge's, not ours.
   o.wheels_follow_command = p.boolean("hardware_in_the_loop", false);
@@ -172,6 +174,7 @@ void SimulatorRos::run() {
   while (running_ && ros::ok() && ros::WallTime::now() < wait_until &&
          (joint_pub_.getNumSubscribers() < static_cast<uint32_t>(start_subscribers_) ||
           nav200_scan_pub_.getNumSubscribers() < static_cast<uint32_t>(start_subscribers_) ||
+          sonar_pub_.getNumSubscribers() < static_cast<uint32_t>(start_detector_subscribers_) ||
           subs_[0].getNumPublishers() == 0)) {
     ros::WallDuration(0.01).sleep();
   }

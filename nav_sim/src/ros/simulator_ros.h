@@ -42,11 +42,13 @@ class SimulatorRos {
   bool publish_odom_tf_ = true;  ///< false in hardware-in-the-loop runs (the bridge's)
   double sync_period_s_ = 0.02;  ///< wait for a command each period (0: never)
   double sync_timeout_wall_s_ = 0.2;
-  double start_timeout_wall_s_ = 30.0;
-  double idle_real_time_factor_ = 5.0;
-  int start_subscribers_ = 1;  ///< subscribers of /joint_states and the NAV200 to wait for (a
-                               ///< recorder too)  ///< lock-step mode before a controller engages
-                               ///< ///< wait this long for the stack before starting the clock
+  double start_timeout_wall_s_ = 30.0;  ///< wait this long for the stack before the clock
+  double idle_real_time_factor_ = 5.0;  ///< lock-step mode before a controller engages
+  /// subscribers of /sonar (the obstacle detector, which listens to /scan and /sonar
+  /// together) to wait for: a detector that joins late misses the first obstacles.
+  int start_detector_subscribers_ = 0;
+  /// subscribers of /joint_states and the NAV200 to wait for (a recorder too)
+  int start_subscribers_ = 1;
   std::string odom_frame_ = nav_world::frames::kOdom, base_frame_ = nav_world::frames::kBaseLink,
               map_frame_ = nav_world::frames::kMap;
   ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_,
