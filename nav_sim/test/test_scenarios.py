@@ -33,7 +33,7 @@ class ScenarioTest(unittest.TestCase):
         # The default controller (track): never more than 2 cm from the plan in force
         # (outside the first 2 s and the 2 s after a disturbance, while the estimate it
         # steers by settles), and within 10 % of the minimum time the wheels allow on the
-        # executed plan. Measured on seeds 1-5: Fig. 8 2.9-6.2 mm, x1.032-1.049; Fig. 9
+        # executed plan. Measured at 4abb0ba on seeds 1-5: Fig. 8 2.9-6.2 mm, x1.032-1.049; Fig. 9
         # 1.6-2.3 mm (10.7-15.3 mm with the first 2 s), x1.019-1.023; the room 1.7-2.6 mm
         # (10.4-19.6 mm with the first 2 s), x1.013-1.016; Fig. 7 (seed 1) 6.0 mm, x1.037.
         self.assertLessEqual(m['cross_track_max_undisturbed_m'], 0.02, m)
