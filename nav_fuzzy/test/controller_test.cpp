@@ -66,6 +66,20 @@ struct DriveResult {
   double max_wheel_step_mps = 0.0;
 };
 
+/// The unicycle: `pose` moved by dt_s of the wheel speeds, integrated exactly (an arc).
+void integrate(Pose2* pose, double left, double right, double dt_s) {
+  const double v = 0.5 * (left + right), w = (right - left) / kWheelBase;
+  if (std::abs(w) > 1e-9) {
+    const double r = v / w;
+    pose->x_m += r * (std::sin(pose->yaw_rad + w * dt_s) - std::sin(pose->yaw_rad));
+    pose->y_m -= r * (std::cos(pose->yaw_rad + w * dt_s) - std::cos(pose->yaw_rad));
+  } else {
+    pose->x_m += v * dt_s * std::cos(pose->yaw_rad);
+    pose->y_m += v * dt_s * std::sin(pose->yaw_rad);
+  }
+  pose->yaw_rad += w * dt_s;
+}
+
 /// Drives a unicycle (exact integration of the wheel speeds) with the controller at 50 Hz.
 DriveResult drive(Controller& controller, const std::vector<Vector2d>& path, Pose2 pose,
                   double limit_s) {
@@ -89,11 +103,7 @@ DriveResult drive(Controller& controller, const std::vector<Vector2d>& path, Pos
       run.min_speed_mps = std::min(run.min_speed_mps, 0.5 * (left + right));
       run.max_cross_track_m = std::max(run.max_cross_track_m, c.cross_track_m);
     }
-    const double v = 0.5 * (left + right), w = (right - left) / kWheelBase;
-    const double yaw_mid = pose.yaw_rad + 0.5 * w * dt;
-    pose.x_m += v * dt * std::cos(yaw_mid);
-    pose.y_m += v * dt * std::sin(yaw_mid);
-    pose.yaw_rad += w * dt;
+    integrate(&pose, left, right, dt);
   }
   run.final_error_m = (Vector2d(pose.x_m, pose.y_m) - path.back()).norm();
   return run;
@@ -210,16 +220,7 @@ TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, P
       run.time_s = t;
       break;
     }
-    const double v = 0.5 * (left + right), w = (right - left) / kWheelBase;
-    if (std::abs(w) > 1e-9) {
-      const double r = v / w;
-      pose.x_m += r * (std::sin(pose.yaw_rad + w * dt) - std::sin(pose.yaw_rad));
-      pose.y_m -= r * (std::cos(pose.yaw_rad + w * dt) - std::cos(pose.yaw_rad));
-    } else {
-      pose.x_m += v * dt * std::cos(pose.yaw_rad);
-      pose.y_m += v * dt * std::sin(pose.yaw_rad);
-    }
-    pose.yaw_rad += w * dt;
+    integrate(&pose, left, right, dt);
     run.cross_track_max_m =
         std::max(run.cross_track_max_m, distanceTo(path, Vector2d(pose.x_m, pose.y_m)));
   }
@@ -373,10 +374,7 @@ TEST_F(ControllerTest, TrackKeepsItsSpeedThroughAReplanWhileMoving) {
     left = c.left_mps;
     right = c.right_mps;
     if (k >= 300 && k < 400) min_speed_after = std::min(min_speed_after, 0.5 * (left + right));
-    const double v = 0.5 * (left + right), w = (right - left) / kWheelBase;
-    pose.x_m += v * dt * std::cos(pose.yaw_rad + 0.5 * w * dt);
-    pose.y_m += v * dt * std::sin(pose.yaw_rad + 0.5 * w * dt);
-    pose.yaw_rad += w * dt;
+    integrate(&pose, left, right, dt);
   }
   EXPECT_GT(min_speed_after, 0.4);  // full speed is 0.5 m/s; the bend costs a little
   EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
