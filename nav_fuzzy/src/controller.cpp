@@ -35,6 +35,9 @@ constexpr double kStopBrakeShare = 0.8;
 constexpr double kCurvaturePreviewS = 0.1;
 /// track: D_G for the corrections' look-up: far from the goal (the table clamps it).
 constexpr double kFarM = 1e6;
+/// Both: after braking into the goal, the commands at zero this long (s) before the goal
+/// test is made on the pose at rest: the motors' lag and the localizer's settle in it.
+constexpr double kSettleS = 0.3;
 
 }  // namespace
 
@@ -83,6 +86,8 @@ void Controller::setPath(const std::vector<Eigen::Vector2d>& points) {
   index_ = 0;
   progress_m_ = 0.0;
   reached_ = false;
+  stopping_ = false;
+  stopped_s_ = 0.0;
   profile_.clear();
   turning_ = false;
   settling_ = false;
@@ -159,6 +164,20 @@ Command Controller::step(const Pose2& pose, double dt_s) {
   }
   if (reached_) return decelerate(dt_s);
   const Eigen::Vector2d p(pose.x_m, pose.y_m);
+  if (stopping_) {
+    // Braking into the goal; at rest, the goal test on where the robot really stopped:
+    // within goal_tolerance_m it is reached, else (the wheels gave less than asked, the
+    // pose ran ahead while moving) on towards the goal from here.
+    stopped_s_ = left_ == 0.0 && right_ == 0.0 ? stopped_s_ + dt_s : 0.0;
+    if (stopped_s_ < kSettleS) return decelerate(dt_s);
+    stopping_ = false;
+    stopped_s_ = 0.0;
+    if ((points_.back() - p).norm() <= options_.goal_tolerance_m) {
+      reached_ = true;
+      return decelerate(dt_s);
+    }
+    ++goal_retries_;
+  }
   Command c;
   c.active = true;
 
@@ -193,7 +212,8 @@ Command Controller::step(const Pose2& pose, double dt_s) {
   const bool near_end = c.d_g_m <= options_.goal_tolerance_m + braking_m;
   if (near_end && ((!goal_behind && to_goal <= options_.stop_distance_m + braking_m) ||
                    (goal_behind && to_goal <= options_.goal_tolerance_m))) {
-    reached_ = true;
+    stopping_ = true;
+    stopped_s_ = 0.0;
     return decelerate(dt_s);
   }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <string>
 
@@ -86,17 +87,19 @@ DriveResult drive(Controller& controller, const std::vector<Vector2d>& path, Pos
   controller.setPath(path);
   DriveResult run;
   const double dt = 0.02;
-  double left = 0, right = 0;
+  double left = 0, right = 0, stopped_since = 0;
   for (double t = 0; t < limit_s; t += dt) {
     const Command c = controller.step(pose, dt);
     run.max_wheel_step_mps = std::max(
         {run.max_wheel_step_mps, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+    if (c.left_mps != 0.0 || c.right_mps != 0.0 || left != 0.0 || right != 0.0) stopped_since = t;
     left = c.left_mps;
     right = c.right_mps;
     run.max_wheel_mps = std::max({run.max_wheel_mps, std::abs(left), std::abs(right)});
     if (c.goal_reached && c.left_mps == 0.0 && c.right_mps == 0.0) {
+      // The time is the robot's stop; the controller's goal test waits at rest after it.
       run.reached = true;
-      run.time_s = t;
+      run.time_s = stopped_since;
       break;
     }
     if (t > 1.0 && c.d_g_m > 0.25 && !c.goal_reached) {
@@ -189,10 +192,14 @@ struct TrackRun {
   double max_wheel_mps = 0.0, max_wheel_step_mps = 0.0;
 };
 
+/// What the controller is given for the true pose at the robot's speed (m/s).
+using PoseSeen = std::function<Pose2(const Pose2&, double)>;
+
 /// A unicycle (exact integration of the wheel speeds) driven at 100 Hz; cross-track
-/// measured here against the path itself, not taken from the controller.
+/// measured here against the path itself, not taken from the controller. `sees`, if set,
+/// is the localization the controller gets instead of the true pose.
 TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, Pose2 pose,
-                    double limit_s) {
+                    double limit_s, const PoseSeen& sees = nullptr) {
   controller.setPath(path);
   TrackRun run;
   nav_tangent::MotionLimits limits;
@@ -207,17 +214,20 @@ TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, P
                       nav_world::wrapPi(std::atan2(first.y(), first.x()) - pose.yaw_rad), limits);
   }
   const double dt = 0.01;
-  double left = 0, right = 0;
+  double left = 0, right = 0, stopped_since = 0;
   for (double t = 0; t < limit_s; t += dt) {
-    const Command c = controller.step(pose, dt);
+    const Pose2 seen = sees ? sees(pose, 0.5 * (left + right)) : pose;
+    const Command c = controller.step(seen, dt);
     run.max_wheel_step_mps = std::max(
         {run.max_wheel_step_mps, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+    if (c.left_mps != 0.0 || c.right_mps != 0.0 || left != 0.0 || right != 0.0) stopped_since = t;
     left = c.left_mps;
     right = c.right_mps;
     run.max_wheel_mps = std::max({run.max_wheel_mps, std::abs(left), std::abs(right)});
     if (c.goal_reached && c.left_mps == 0.0 && c.right_mps == 0.0) {
+      // The time is the robot's stop; the controller's goal test waits at rest after it.
       run.reached = true;
-      run.time_s = t;
+      run.time_s = stopped_since;
       break;
     }
     integrate(&pose, left, right, dt);
@@ -352,6 +362,29 @@ TEST_F(ControllerTest, TrackReachesAGoalItIsPastOrBesideAndAOnePointPlan) {
   ASSERT_TRUE(run.reached);
   EXPECT_LE(run.final_error_m, 0.02);
   expectWithinLimits(run, o);
+}
+
+TEST_F(ControllerTest, StoppedShortOfTheGoalDrivesOnToIt) {
+  // A localizer that runs 0.3 s ahead of the robot while it moves (a late odometry
+  // packet extrapolated, a prediction one step ahead) and is right at rest: the braking
+  // into the goal starts early and the robot stops short by more than the tolerance. At
+  // rest the controller sees that and drives on; both modes end within goal_tolerance_m.
+  const PoseSeen ahead = [](const Pose2& p, double v) {
+    return Pose2{p.x_m + 0.3 * v * std::cos(p.yaw_rad), p.y_m + 0.3 * v * std::sin(p.yaw_rad),
+                 p.yaw_rad};
+  };
+  for (const auto mode : {ControllerMode::kTrack, ControllerMode::kPaper}) {
+    const auto o = paperRobot(mode);
+    Controller controller(*table_, o);
+    const auto path = sampled({{0, 0}, {2, 0}}, 0.02);
+    const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 30.0, ahead);
+    report(mode == ControllerMode::kTrack ? "track, pose 0.3 s ahead" : "paper, pose 0.3 s ahead",
+           run);
+    ASSERT_TRUE(run.reached);
+    EXPECT_LE(run.final_error_m, o.goal_tolerance_m);
+    EXPECT_GE(controller.goalRetries(), 1);  // it did stop short first
+    expectWithinLimits(run, o);
+  }
 }
 
 TEST_F(ControllerTest, TrackKeepsItsSpeedThroughAReplanWhileMoving) {

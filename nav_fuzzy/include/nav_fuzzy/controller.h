@@ -90,8 +90,10 @@ class Controller {
   bool hasPath() const { return !points_.empty(); }
 
   /// One control step at `pose`, dt_s after the previous one: the wheel speeds from the
-  /// table, scaled to the maximum wheel speed, then limited to max_wheel_accel_mps2. At
-  /// the goal (goal_reached) the wheels ramp down to zero within the same limit.
+  /// table, scaled to the maximum wheel speed, then limited to max_wheel_accel_mps2. Near
+  /// the goal the wheels ramp down to zero within the same limit; once they have been at
+  /// zero for 0.3 s the goal is reached if the pose is within goal_tolerance_m of it, and
+  /// otherwise the robot drives on to it (goalRetries() counts those).
   Command step(const Pose2& pose, double dt_s);
 
   /// Zero command now (stale or bad input: stop rather than guess).
@@ -100,6 +102,8 @@ class Controller {
   const LookupTable& table() const { return table_; }
   const ControllerOptions& options() const { return options_; }
   double progress() const { return progress_m_; }
+  /// Stops short of the goal (beyond goal_tolerance_m) driven on from, since construction.
+  int goalRetries() const { return goal_retries_; }
 
  private:
   /// The point at arc length s (beyond the end: on along the last segment's direction).
@@ -130,6 +134,9 @@ class Controller {
   size_t index_ = 0;       ///< segment the robot was last projected onto
   double progress_m_ = 0.0;
   bool reached_ = false;
+  bool stopping_ = false;            ///< braking into the goal; the goal test once at rest
+  double stopped_s_ = 0.0;           ///< how long the commands have been zero while stopping
+  int goal_retries_ = 0;             ///< stops short of the goal driven on from
   double left_ = 0.0, right_ = 0.0;  ///< last command (rate limiter state)
   // track mode
   std::vector<nav_tangent::ProfilePoint> profile_;

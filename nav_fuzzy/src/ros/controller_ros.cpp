@@ -169,8 +169,13 @@ void ControllerRos::control(const ros::Time& now) {
       // The paper's (k+1) estimate when it is fresh, else the filtered pose.
       const bool use_predicted =
           predicted_ && (now - predicted_stamp_).toSec() <= options_.predicted_pose_timeout_s;
+      const int retries = controller_->goalRetries();
       command = controller_->step(use_predicted ? *predicted_ : *pose_, dt);
       state_ = command.goal_reached ? "goal reached" : "following a plan";
+      if (controller_->goalRetries() != retries) {
+        ROS_WARN("%s_GOAL_SHORT: stopped %.3f m from the goal (tolerance %.3f m): driving on", kTag,
+                 command.d_g_m, controller_->options().goal_tolerance_m);
+      }
     }
     last_command_ = command;
   }
@@ -200,6 +205,7 @@ void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
   status.add("right_mps", last_command_.right_mps);
   status.add("stale_stops", stale_stops_);
   status.add("rejected_inputs", rejected_inputs_);
+  status.add("goal_retries", controller_->goalRetries());
 }
 
 }  // namespace nav_fuzzy
