@@ -48,6 +48,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${LCM_INCLUDE_DIRS} ${
 # the NAV200 and NAV350 sessions over a byte port.
 add_library(${PROJECT_NAME}
   src/base_bridge.cpp
+  src/device_clock.cpp
   src/device_session.cpp
   src/encoder_odometry.cpp
   src/latency_stats.cpp
@@ -98,7 +99,7 @@ install(PROGRAMS scripts/bag_to_recording scripts/lcm_logger
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name base_bridge encoder_odometry latency_stats lcm_packets lms2xx_protocol
+  foreach(name base_bridge device_clock encoder_odometry latency_stats lcm_packets lms2xx_protocol
       nav200_protocol nav200_session nav350_protocol nav350_session recording wheel_controller)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)

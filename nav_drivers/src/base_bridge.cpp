@@ -5,6 +5,15 @@
 #include <stdexcept>
 
 namespace nav_drivers {
+namespace {
+
+DeviceClockOptions clockOptions(const BridgeOptions& o) {
+  DeviceClockOptions c = o.clock;
+  c.late_s = o.max_packet_age_s;
+  return c;
+}
+
+}  // namespace
 
 void BridgeOptions::validate() const {
   auto require = [](bool ok, const char* what) {
@@ -12,6 +21,7 @@ void BridgeOptions::validate() const {
   };
   odometry.validate();
   control.validate();
+  clock.validate();
   require(std::isfinite(command_timeout_s) && command_timeout_s > 0.0,
           "command_timeout_s must be > 0");
   require(std::isfinite(encoder_timeout_s) && encoder_timeout_s > 0.0,
@@ -29,17 +39,15 @@ BaseBridge::BaseBridge(const BridgeOptions& options)
     : options_(options),
       odometry_(options.odometry),
       left_(options.control),
-      right_(options.control) {
+      right_(options.control),
+      mcu_clock_(clockOptions(options)),
+      sonar_clock_(clockOptions(options)) {
   options_.validate();
 }
 
 PacketResult BaseBridge::drop(const std::string& tag) {
   ++drops_[tag];
   return {false, tag};
-}
-
-bool BaseBridge::stale(double t_s, double packet_t_s) const {
-  return options_.max_packet_age_s > 0.0 && t_s - packet_t_s > options_.max_packet_age_s;
 }
 
 bool BaseBridge::checkSequence(const char* stream, int32_t seq, std::optional<int32_t>* last) {
@@ -116,7 +124,16 @@ PacketResult BaseBridge::onEncoderPacket(double t_s, const void* data, size_t si
   const auto decoded = decodeEncoders(data, size);
   if (const auto* e = std::get_if<PacketError>(&decoded)) return drop(tag(*e));
   const auto& sample = std::get<EncoderSample>(decoded);
-  if (stale(t_s, sample.t_s)) return drop("BRIDGE_STALE_ENCODERS");
+  const long resets = mcu_clock_.resets();
+  const DeviceClock::Stamp stamp = mcu_clock_.observe(t_s, sample.t_s);
+  if (mcu_clock_.resets() != resets) {
+    // The microcontroller rebooted (or its clock was set): its counters start again.
+    ++drops_["BRIDGE_CLOCK_RESET_MCU"];
+    encoder_seq_.reset();
+    status_device_t_s_.reset();
+    odometry_.restart();
+  }
+  if (stamp.late) return drop("BRIDGE_STALE_ENCODERS");
   if (!checkSequence("ENCODERS", sample.seq, &encoder_seq_)) {
     return {false, "BRIDGE_OUT_OF_ORDER_ENCODERS"};
   }
@@ -127,7 +144,7 @@ PacketResult BaseBridge::onEncoderPacket(double t_s, const void* data, size_t si
   encoder_t_s_ = t_s;
   ++odometry_updates_;
   ++accepted_;
-  return {true, ""};
+  return {true, "", stamp.delay_s};
 }
 
 PacketResult BaseBridge::onSonarPacket(double t_s, const void* data, size_t size) {
@@ -137,18 +154,28 @@ PacketResult BaseBridge::onSonarPacket(double t_s, const void* data, size_t size
   if (static_cast<int>(sweep.range_m.size()) != options_.sonar_count) {
     return drop("BRIDGE_SONAR_COUNT");
   }
-  if (stale(t_s, sweep.t_s)) return drop("BRIDGE_STALE_SONAR");
+  const long resets = sonar_clock_.resets();
+  const DeviceClock::Stamp stamp = sonar_clock_.observe(t_s, sweep.t_s);
+  if (sonar_clock_.resets() != resets) {
+    ++drops_["BRIDGE_CLOCK_RESET_SONAR"];
+    sonar_seq_.reset();
+  }
+  if (stamp.late) return drop("BRIDGE_STALE_SONAR");
   if (!checkSequence("SONAR", sweep.seq, &sonar_seq_)) return {false, "BRIDGE_OUT_OF_ORDER_SONAR"};
   last_sonar_ = std::move(sweep);
   ++accepted_;
-  return {true, ""};
+  return {true, "", stamp.delay_s};
 }
 
 PacketResult BaseBridge::onStatusPacket(double t_s, const void* data, size_t size) {
   const auto decoded = decodeStatus(data, size);
   if (const auto* e = std::get_if<PacketError>(&decoded)) return drop(tag(*e));
   const auto& status = std::get<McuStatus>(decoded);
-  if (stale(t_s, status.t_s)) return drop("BRIDGE_STALE_STATUS");
+  // Stamped by the microcontroller's clock, which its encoder packets (100 Hz) teach.
+  const double delay = mcu_clock_.valid() ? t_s - mcu_clock_.toPc(status.t_s) : 0.0;
+  if (options_.max_packet_age_s > 0.0 && delay > options_.max_packet_age_s) {
+    return drop("BRIDGE_STALE_STATUS");
+  }
   if (status_device_t_s_ && status.t_s <= *status_device_t_s_) {
     return drop("BRIDGE_OUT_OF_ORDER_STATUS");
   }

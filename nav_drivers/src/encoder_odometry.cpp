@@ -46,6 +46,11 @@ void EncoderOdometry::reset() {
   have_reference_ = false;
 }
 
+void EncoderOdometry::restart() {
+  have_reference_ = false;
+  state_.left_radps = state_.right_radps = state_.v_mps = state_.omega_radps = 0.0;
+}
+
 int64_t EncoderOdometry::tickDelta(int32_t previous, int32_t current) const {
   // Both readings as unsigned counters of counter_bits bits; their difference modulo
   // 2^bits, read as a signed number in [-2^(bits-1), 2^(bits-1)).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -101,14 +102,55 @@ TEST_F(BaseBridgeTest, OutOfOrderAndDuplicatePacketsAreDroppedGapsCounted) {
 }
 
 TEST_F(BaseBridgeTest, StalePacketsAreDropped) {
-  const auto p = encode(toLcm(EncoderSample{99.0, 0, 0, 0}));
-  const PacketResult r = bridge_.onEncoderPacket(100.0, p.data(), p.size());  // 1 s old
+  // On time for 2 s, then a packet delivered 1 s after its stamp: stale.
+  for (int k = 0; k < 200; ++k) ASSERT_TRUE(encoders(100.0 + 0.01 * k, k, 0, 0).accepted);
+  const auto p = encode(toLcm(EncoderSample{102.0, 200, 0, 0}));
+  const PacketResult r = bridge_.onEncoderPacket(103.0, p.data(), p.size());
   EXPECT_FALSE(r.accepted);
   EXPECT_EQ(r.tag, "BRIDGE_STALE_ENCODERS");
+  EXPECT_TRUE(encoders(102.01, 201, 0, 0).accepted);  // the next on time again
   BridgeOptions replay = options();
   replay.max_packet_age_s = 0.0;  // replaying a log: no age check
   BaseBridge b(replay);
-  EXPECT_TRUE(b.onEncoderPacket(100.0, p.data(), p.size()).accepted);
+  for (int k = 0; k < 200; ++k) {
+    const auto q = encode(toLcm(EncoderSample{100.0 + 0.01 * k, k, 0, 0}));
+    ASSERT_TRUE(b.onEncoderPacket(100.0 + 0.01 * k, q.data(), q.size()).accepted);
+  }
+  EXPECT_TRUE(b.onEncoderPacket(103.0, p.data(), p.size()).accepted);
+}
+
+TEST_F(BaseBridgeTest, AMicrocontrollerClockFromItsOwnBootIsFollowed) {
+  // The microcontroller's clock started 12.5 s before the PC's reading 1000 s, and runs
+  // 100 ppm slow: every packet accepted, the wheels driven, the delays 0 (a constant
+  // link delay, 1 ms here, cannot be told from the clocks' offset: it stays in the stamps); then it
+  // reboots (clock and counters from 0): counted, odometry goes on from the pose it had.
+  bridge_.setWheelSpeeds(1000.0, 0.1, 0.1);
+  int32_t ticks = 0;
+  double worst_delay = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const double device = 0.01 * k, pc = 1000.0 - 12.5 + device * (1.0 + 100e-6) + 12.5;
+    ticks += 4;
+    const auto p = encode(toLcm(EncoderSample{device, k, ticks, ticks}));
+    const PacketResult r = bridge_.onEncoderPacket(pc + 0.001, p.data(), p.size());
+    ASSERT_TRUE(r.accepted) << k << " " << r.tag;
+    // The drift is fitted from 5 s on (before, 100 ppm is up to 0.5 ms).
+    EXPECT_LT(std::abs(r.delay_s), 0.001) << k;
+    if (k > 600) worst_delay = std::max(worst_delay, std::abs(r.delay_s));
+    bridge_.setWheelSpeeds(pc, 0.1, 0.1);
+    EXPECT_TRUE(bridge_.control(pc + 0.001, 0.01).enable) << k;
+  }
+  EXPECT_LT(worst_delay, 1e-4);
+  const double x = bridge_.odometry().x_m;
+  EXPECT_GT(x, 0.5);
+  for (int k = 0; k < 100; ++k) {
+    const double device = 0.01 * k, pc = 1012.0 + device;
+    const auto p = encode(toLcm(EncoderSample{device, k, 4 * k, 4 * k}));
+    ASSERT_TRUE(bridge_.onEncoderPacket(pc, p.data(), p.size()).accepted) << k;
+  }
+  EXPECT_EQ(count("BRIDGE_CLOCK_RESET_MCU"), 1);
+  EXPECT_EQ(count("BRIDGE_STALE_ENCODERS"), 0);
+  EXPECT_GT(bridge_.odometry().x_m, x);  // on from where it was, not from 0
+  EXPECT_EQ(bridge_.mcuClock().resets(), 1);
 }
 
 TEST_F(BaseBridgeTest, GarbageNeverBecomesAMotorCommand) {

@@ -11,6 +11,9 @@
  * world (NAV_SIM_SONAR); without a simulator the sonar reports no echo (+inf).
  * --loss drops that fraction of the link's packets in both directions (commands in;
  * encoders, sonar, status out), the simulator's channels excepted.
+ * Each board stamps its packets from a clock of its own, as firmware does: it reads
+ * --clock-start-s at the emulator's start and runs --clock-drift-ppm slow (the ultrasonic
+ * board: --sonar-clock-start-s, --sonar-clock-drift-ppm); the PC has to learn them.
  * Ends on SIGINT/SIGTERM, or after --duration-s. */
 #define _GNU_SOURCE
 #include <errno.h>
@@ -43,6 +46,9 @@ typedef struct {
   float sonar[MAX_SONAR];
   long rx_commands, rx_dropped_by_loss, rx_bad_packets, rx_sim_sonar;
   const char* cmd_channel;
+  double start_pc_s;                   /* the PC clock at the emulator's start */
+  double mcu_clock_start_s, mcu_drift; /* the microcontroller's clock: start, drift (1) */
+  double sonar_clock_start_s, sonar_drift;
 } emulator_t;
 
 static volatile sig_atomic_t g_stop = 0;
@@ -58,6 +64,11 @@ static double now_s(void) {
 }
 
 static int64_t utime_of(double t) { return (int64_t)llround(t * 1e6); }
+
+/* A board's clock at PC time t: from its start value, running `drift` (ppm / 1e6) slow. */
+static double board_clock(const emulator_t* e, double start, double drift, double t) {
+  return start + (t - e->start_pc_s) * (1.0 - drift);
+}
 
 /* rand_r: deterministic for a seed, and the emulator is single-threaded. */
 static int lose(emulator_t* e) {
@@ -107,7 +118,7 @@ static void on_sim_sonar_raw(const lcm_recv_buf_t* rbuf, const char* channel, vo
 
 static void publish_encoders(emulator_t* e, double t, int32_t seq) {
   nav_lcm_wheel_encoders_t msg;
-  msg.utime = utime_of(t);
+  msg.utime = utime_of(board_clock(e, e->mcu_clock_start_s, e->mcu_drift, t));
   msg.seq = seq;
   msg.left_ticks = mcu_ticks(&e->mcu, 0);
   msg.right_ticks = mcu_ticks(&e->mcu, 1);
@@ -116,7 +127,7 @@ static void publish_encoders(emulator_t* e, double t, int32_t seq) {
 
 static void publish_status(emulator_t* e, double t) {
   nav_lcm_mcu_status_t msg;
-  msg.utime = utime_of(t);
+  msg.utime = utime_of(board_clock(e, e->mcu_clock_start_s, e->mcu_drift, t));
   msg.last_seq = e->mcu.last_seq;
   msg.watchdog_tripped = (int8_t)e->mcu.watchdog_tripped;
   msg.fault_flags = e->mcu.fault_flags;
@@ -128,7 +139,7 @@ static void publish_status(emulator_t* e, double t) {
 
 static void publish_sonar(emulator_t* e, double t, int32_t seq) {
   nav_lcm_sonar_ranges_t msg;
-  msg.utime = utime_of(t);
+  msg.utime = utime_of(board_clock(e, e->sonar_clock_start_s, e->sonar_drift, t));
   msg.seq = seq;
   msg.count = (int16_t)e->sonar_count;
   msg.range_m = e->sonar;
@@ -159,7 +170,11 @@ static void usage(FILE* out) {
           "  --loss P               drop this fraction of link packets both ways (0)\n"
           "  --seed N               loss random seed (1)\n"
           "  --sim                  hardware-in-the-loop with nav_sim (NAV_SIM_* channels)\n"
-          "  --duration-s S         stop after S seconds (0: until SIGINT)\n");
+          "  --duration-s S         stop after S seconds (0: until SIGINT)\n"
+          "  --clock-start-s S      the microcontroller's clock at start, s (0)\n"
+          "  --clock-drift-ppm P    ... running P ppm slow (100; negative: fast)\n"
+          "  --sonar-clock-start-s S  the ultrasonic board's clock at start, s (0)\n"
+          "  --sonar-clock-drift-ppm P  ... running P ppm slow (-50)\n");
 }
 
 static int parse_double(const char* text, const char* name, double* out) {
@@ -188,6 +203,10 @@ int main(int argc, char** argv) {
                                           {"seed", required_argument, 0, 's'},
                                           {"sim", no_argument, 0, 'S'},
                                           {"duration-s", required_argument, 0, 'D'},
+                                          {"clock-start-s", required_argument, 0, 'c'},
+                                          {"clock-drift-ppm", required_argument, 0, 'p'},
+                                          {"sonar-clock-start-s", required_argument, 0, 'C'},
+                                          {"sonar-clock-drift-ppm", required_argument, 0, 'P'},
                                           {"help", no_argument, 0, 'h'},
                                           {0, 0, 0, 0}};
   emulator_t e;
@@ -201,6 +220,8 @@ int main(int argc, char** argv) {
   memset(&e, 0, sizeof(e));
   e.seed = 1;
   e.sonar_count = 12;
+  e.mcu_drift = 100e-6;
+  e.sonar_drift = -50e-6;
   while ((opt = getopt_long(argc, argv, "", options, 0)) != -1) {
     const char* name = opt == '?' ? "" : options[0].name;
     for (i = 0; options[i].name; ++i)
@@ -259,6 +280,18 @@ int main(int argc, char** argv) {
       case 'D':
         duration = value;
         break;
+      case 'c':
+        e.mcu_clock_start_s = value;
+        break;
+      case 'p':
+        e.mcu_drift = value * 1e-6;
+        break;
+      case 'C':
+        e.sonar_clock_start_s = value;
+        break;
+      case 'P':
+        e.sonar_drift = value * 1e-6;
+        break;
       default:
         usage(stderr);
         return 2;
@@ -269,10 +302,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (e.sonar_count < 0 || e.sonar_count > MAX_SONAR || !(e.loss >= 0.0 && e.loss < 1.0) ||
-      duration < 0.0) {
+      duration < 0.0 || e.mcu_clock_start_s < 0.0 || e.sonar_clock_start_s < 0.0 ||
+      fabs(e.mcu_drift) > 1e-3 || fabs(e.sonar_drift) > 1e-3) {
     fprintf(stderr,
             "mcu_emulator: EMULATOR_ARG: sonar count 0..64, loss in [0, 1), "
-            "duration >= 0\n");
+            "duration >= 0, clock starts >= 0, drifts within +-1000 ppm\n");
     return 2;
   }
   for (i = 0; i < MAX_SONAR; ++i) e.sonar[i] = INFINITY;
@@ -288,14 +322,17 @@ int main(int argc, char** argv) {
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   setvbuf(stdout, 0, _IOLBF, 0);
-  printf("mcu_emulator: watchdog %.3f s, tau %.3f s, %d-bit counters, loss %.2f%s\n",
-         p.watchdog_period_s, p.time_constant_s, p.counter_bits, e.loss,
-         e.sim ? ", with nav_sim" : "");
+  printf(
+      "mcu_emulator: watchdog %.3f s, tau %.3f s, %d-bit counters, loss %.2f%s; clocks from "
+      "%.3f s, %.0f ppm slow (microcontroller), %.3f s, %.0f ppm slow (ultrasonic board)\n",
+      p.watchdog_period_s, p.time_constant_s, p.counter_bits, e.loss, e.sim ? ", with nav_sim" : "",
+      e.mcu_clock_start_s, e.mcu_drift * 1e6, e.sonar_clock_start_s, e.sonar_drift * 1e6);
 
   {
     const double dt = 0.001; /* 1 kHz firmware tick */
     const double start = now_s();
     double next = start + dt, t = start, last = start;
+    e.start_pc_s = start;
     long tick = 0;
     int32_t encoder_seq = 0, sonar_seq = 0;
     const int fd = lcm_get_fileno(e.lcm);

@@ -10,10 +10,14 @@
 //  - a packet that fails any check is dropped and counted under its tag; it never
 //    changes a motor command.
 //
-// Time: every t_s argument is the PC's wall clock in seconds (packets carry the device's
-// utime; the microcontroller sets its clock from the commands' utime).
+// Time: every t_s argument is the PC's wall clock in seconds. Packets carry their
+// device's utime, from a clock of its own (counting from its boot, drifting): a
+// DeviceClock per device (the microcontroller: encoders and status; the ultrasonic
+// board: sonar) relates it to the PC's from the packets' arrival, and a packet is stale
+// when its delivery delay, so estimated, is over max_packet_age_s.
 #pragma once
 
+#include "nav_drivers/device_clock.h"
 #include "nav_drivers/encoder_odometry.h"
 #include "nav_drivers/lcm_packets.h"
 #include "nav_drivers/wheel_controller.h"
@@ -31,9 +35,11 @@ struct BridgeOptions {
   double command_timeout_s = 0.25;  ///< PC-side: brake when the last wheel command is older
   double encoder_timeout_s = 0.1;   ///< brake when the last valid encoder sample is older
   double status_timeout_s = 1.0;    ///< diagnostics error when no status for this long
-  /// Packets whose utime is older than the PC clock by more than this are stale (the
-  /// device clock follows the PC's). 0 disables the check (replaying a log).
+  /// Packets delivered later than this after their device stamp (in PC time, through the
+  /// device's clock estimate) are stale. 0 disables the check (replaying a log).
   double max_packet_age_s = 0.5;
+  /// The device clock estimate's bins and window (its late_s is max_packet_age_s).
+  DeviceClockOptions clock;
   int sonar_count = 12;
   double min_supply_voltage_v = 20.0;  ///< diagnostics warning below
   void validate() const;               ///< throws std::invalid_argument naming the field
@@ -46,7 +52,8 @@ using DropCounters = std::map<std::string, long>;
 /// The outcome of one packet: accepted, or the tag it was dropped under.
 struct PacketResult {
   bool accepted = false;
-  std::string tag;  ///< empty when accepted
+  std::string tag;       ///< empty when accepted
+  double delay_s = 0.0;  ///< arrival minus the packet's stamp in PC time (its device clock's)
 };
 
 class BaseBridge {
@@ -83,17 +90,20 @@ class BaseBridge {
   bool statusStale(double t_s) const;
   int32_t lastSentSeq() const { return seq_ - 1; }
   const BridgeOptions& options() const { return options_; }
+  /// The microcontroller's clock (encoder and status packets) and the ultrasonic board's.
+  const DeviceClock& mcuClock() const { return mcu_clock_; }
+  const DeviceClock& sonarClock() const { return sonar_clock_; }
 
  private:
   PacketResult drop(const std::string& tag);
   /// Sequence bookkeeping for one stream: false (and counted) when out of order or a
   /// duplicate; a gap is counted but accepted (the data are cumulative or independent).
   bool checkSequence(const char* stream, int32_t seq, std::optional<int32_t>* last);
-  bool stale(double t_s, double packet_t_s) const;
 
   BridgeOptions options_;
   EncoderOdometry odometry_;
   WheelController left_, right_;
+  DeviceClock mcu_clock_, sonar_clock_;
   double target_left_ = 0.0, target_right_ = 0.0;
   std::optional<double> command_t_s_;
   std::optional<double> encoder_t_s_, status_t_s_;

@@ -61,6 +61,9 @@ class EncoderOdometry {
   /// Change of a counter between two raw readings, wrap-around taken into account.
   int64_t tickDelta(int32_t previous, int32_t current) const;
   void reset();  ///< forget the reference and the pose (next sample starts at 0)
+  /// The device restarted (counters and clock from 0): the next sample is the new
+  /// reference; the pose stays.
+  void restart();
 
  private:
   OdometryOptions options_;

@@ -6,6 +6,7 @@
 #include <nav_ros_util/ros/params.h>
 #include <nav_world/world.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -153,20 +154,25 @@ void LcmBridgeRos::onRawPacket(const lcm_recv_buf_t* rbuf, const char* channel_n
   const std::string channel(channel_name);
   const double now = wallNow();
   const ros::Time stamp = ros::Time::now();
+  // The packet's arrival: when LCM received it (this handler may run later under load);
+  // a log replayed (file://) gives the recorded receive times instead: then now.
+  const double lcm_received = static_cast<double>(rbuf->recv_utime) * 1e-6;
+  const double received = lcm_received <= now && lcm_received > now - 1.0 ? lcm_received : now;
+  const double handling = now - received;
   const auto size = static_cast<size_t>(rbuf->data_size);
   std::lock_guard<std::mutex> lock(mutex_);
   PacketResult r;
   if (channel == channels_.encoders) {
-    r = bridge_->onEncoderPacket(now, rbuf->data, size);
+    r = bridge_->onEncoderPacket(received, rbuf->data, size);
     if (r.accepted && bridge_->odometryUpdates() != last_published_updates_) {
       last_published_updates_ = bridge_->odometryUpdates();
-      publishOdometry(stamp);
+      publishOdometry(sampled(stamp, handling + r.delay_s));
     }
   } else if (channel == channels_.sonar) {
-    r = bridge_->onSonarPacket(now, rbuf->data, size);
-    if (r.accepted) publishSonar(stamp);
+    r = bridge_->onSonarPacket(received, rbuf->data, size);
+    if (r.accepted) publishSonar(sampled(stamp, handling + r.delay_s));
   } else if (channel == channels_.status) {
-    r = bridge_->onStatusPacket(now, rbuf->data, size);
+    r = bridge_->onStatusPacket(received, rbuf->data, size);
   } else {
     return;
   }
@@ -174,6 +180,15 @@ void LcmBridgeRos::onRawPacket(const lcm_recv_buf_t* rbuf, const char* channel_n
     lcm_to_ros_.add(wallNow() - static_cast<double>(rbuf->recv_utime) * 1e-6);
   }
   if (!r.accepted) logDrop(channel, r.tag);
+}
+
+ros::Time LcmBridgeRos::sampled(const ros::Time& received, double delay_s) const {
+  // The device's stamp in PC time is the reception minus the delivery delay its clock
+  // estimate gives (on the ROS clock, which is simulated time in the simulator).
+  const double back = std::clamp(
+      delay_s, 0.0,
+      bridge_->options().max_packet_age_s > 0.0 ? bridge_->options().max_packet_age_s : 1.0);
+  return received.toSec() > back ? received - ros::Duration(back) : received;
 }
 
 void LcmBridgeRos::publishOdometry(const ros::Time& stamp) {
@@ -249,6 +264,14 @@ void LcmBridgeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("wheel_cmd -> LCM latency p50 (us)", command_to_lcm_.percentile(0.5) * 1e6);
   status.add("wheel_cmd -> LCM latency p99 (us)", command_to_lcm_.percentile(0.99) * 1e6);
   status.add("last motor command seq", bridge_->lastSentSeq());
+  for (const auto& [name, clock] :
+       {std::pair<const char*, const DeviceClock*>{"microcontroller", &bridge_->mcuClock()},
+        {"ultrasonic board", &bridge_->sonarClock()}}) {
+    const std::string prefix = std::string(name) + " clock ";
+    status.add(prefix + "offset (s)", clock->offsetS());
+    status.add(prefix + "drift (ppm)", clock->driftPpm());
+    status.add(prefix + "resets", clock->resets());
+  }
   for (const auto& [tag, count] : bridge_->drops()) status.add(tag, count);
   const auto& st = bridge_->lastStatus();
   if (st) {

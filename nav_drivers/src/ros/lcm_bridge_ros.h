@@ -39,6 +39,8 @@ class LcmBridgeRos {
   void onControlTimer(const ros::WallTimerEvent& e);
   void lcmLoop();
   void onRawPacket(const lcm_recv_buf_t* rbuf, const char* channel_name);
+  /// When a packet received at `received` was stamped (mutex_ held).
+  ros::Time sampled(const ros::Time& received, double delay_s) const;
   void publishOdometry(const ros::Time& stamp);  ///< mutex_ held
   void publishSonar(const ros::Time& stamp);     ///< mutex_ held
   void logDrop(const std::string& channel, const std::string& tag);
