@@ -153,6 +153,24 @@ TEST_F(BaseBridgeTest, AMicrocontrollerClockFromItsOwnBootIsFollowed) {
   EXPECT_EQ(bridge_.mcuClock().resets(), 1);
 }
 
+TEST_F(BaseBridgeTest, DelayedAndBunchedEncoderPacketsLoseNoOdometry) {
+  // 20 s of 100 Hz packets from a clock of the microcontroller's own; every second the
+  // packets of 0.25 s held back and delivered together, the rest 0-20 ms late. Every one
+  // is integrated: none stale, the wheel angle the last packet's ticks.
+  int32_t ticks = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double device = 0.01 * k;
+    ticks += 3;
+    double arrival = 5000.0 + device + 0.001 * static_cast<double>((k * 7919) % 20);
+    if (std::fmod(device, 1.0) < 0.25) arrival = 5000.0 + std::floor(device) + 0.25;
+    const auto p = encode(toLcm(EncoderSample{device, k, ticks, ticks}));
+    ASSERT_TRUE(bridge_.onEncoderPacket(arrival, p.data(), p.size()).accepted) << k;
+  }
+  EXPECT_EQ(bridge_.odometryUpdates(), 2000);
+  const double rad_per_tick = 2.0 * M_PI / bridge_.options().odometry.encoder_ticks_per_rev;
+  EXPECT_NEAR(bridge_.odometry().left_rad, (ticks - 3) * rad_per_tick, 1e-9);
+}
+
 TEST_F(BaseBridgeTest, GarbageNeverBecomesAMotorCommand) {
   // A twin bridge gets the same good input without the garbage: the motor commands of
   // both must be identical, field by field.
