@@ -87,6 +87,10 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # A recorded run through bag_to_recording, the emulators and the drivers.
   add_rostest(test/recording_replay.test DEPENDENCIES sick_emulator)
+  # robot.launch, unchanged, on the emulated devices in both NAV200 modes (a private
+  # network namespace and a master of its own each).
+  catkin_add_nosetests(test/test_robot_launch.py TIMEOUT 600
+    DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator sick_emulator)
   # Cross-process tests over real LCM UDP, each in a private network namespace.
   catkin_add_nosetests(test/test_hil.py TIMEOUT 900
     DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator)

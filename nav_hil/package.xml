@@ -29,10 +29,13 @@
 
   <test_depend>diagnostic_msgs</test_depend>
   <test_depend>geometry_msgs</test_depend>
+  <test_depend>nav_msgs</test_depend>
   <test_depend>rosbag</test_depend>
+  <test_depend>rosnode</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>
