@@ -15,6 +15,7 @@
   <depend>geometry_msgs</depend>
   <depend>nodelet</depend>
   <depend>roscpp</depend>
+  <depend>xmlrpcpp</depend>
 
   <test_depend>rostest</test_depend>
 </package>

@@ -1,4 +1,4 @@
-// Runs under rostest (a real parameter server).
+// Runs under rostest (a real parameter server): the loader's snapshot of the namespace.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -24,6 +24,15 @@ TEST(ParamLoader, ReadsValuesAndDefaults) {
   EXPECT_EQ(p.integer("count", 0, 0, 10), 3);
   EXPECT_EQ(p.text("name", "paper", {"exact", "paper"}), "exact");
   EXPECT_TRUE(p.boolean("flag", false));
+  EXPECT_DOUBLE_EQ(p.number("limits/max_mps", 0.1, 0.0, 1.0), 0.8);  // nested
+}
+
+TEST(ParamLoader, ANamespaceWithoutParameters) {
+  ParamLoader p(ros::NodeHandle("~nothing_here"), "TEST");
+  EXPECT_DOUBLE_EQ(p.number("speed_mps", 0.1, 0.0, 1.0), 0.1);
+  EXPECT_TRUE(messageHas([&] { p.number("speed_mps", nullptr, 0.0, 1.0); },
+                         "/params_test/nothing_here/speed_mps is required"));
+  EXPECT_NO_THROW(p.rejectUnknown());
 }
 
 TEST(ParamLoader, NamesTheOffendingKey) {
@@ -44,6 +53,8 @@ TEST(ParamLoader, RejectsUnknownKeys) {
   p.allow("whole_number");
   p.text("name", "");
   p.boolean("flag", false);
+  EXPECT_TRUE(messageHas([&] { p.rejectUnknown(); }, "/params_test/limits is not a parameter"));
+  p.allow("limits");
   EXPECT_TRUE(messageHas([&] { p.rejectUnknown(); }, "typo_mps is not a parameter"));
   p.allow("typo_mps");
   EXPECT_NO_THROW(p.rejectUnknown());
