@@ -4,7 +4,8 @@
   <version>0.1.0</version>
   <description>
     ROS-side helpers shared by the stack's nodelets: strict parameter loading that fails
-    on a missing, unknown or out-of-range parameter and names it, and the nodelet that
+    on a missing, unknown or out-of-range parameter and names it (from the parameter
+    server, or from a node's parameter files without a master), and the nodelet that
     wraps one ROS wrapper object; the nodelet manager launch that hosts every nodelet
     (launch/manager.launch), on the robot and on the simulator.
   </description>
@@ -16,6 +17,7 @@
   <depend>nodelet</depend>
   <depend>roscpp</depend>
   <depend>xmlrpcpp</depend>
+  <depend>yaml-cpp</depend>
 
   <test_depend>rostest</test_depend>
 </package>
