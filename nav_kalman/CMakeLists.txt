@@ -61,6 +61,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_conversions_test ${PROJECT_NAME}_ros GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_conversions_test PRIVATE
     NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds")
+  # The nodelet's parameters from a dictionary (no master).
+  catkin_add_gtest(${PROJECT_NAME}_load_options_test test/load_options_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_load_options_test ${PROJECT_NAME}_ros GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_load_options_test PRIVATE
+    NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds"
+    NAV_KALMAN_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/localizer.yaml")
   find_package(rostest REQUIRED)
   add_rostest_gtest(${PROJECT_NAME}_localizer_rostest test/localizer.test test/localizer_rostest.cpp)
   target_link_libraries(${PROJECT_NAME}_localizer_rostest ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_LIBRARIES})

@@ -1,7 +1,5 @@
 #include "localizer_ros.h"
 
-#include <nav_ros_util/ros/params.h>
-
 #include "conversions.h"
 
 namespace nav_kalman {
@@ -17,10 +15,9 @@ void keepNewest(Map* m) {
 
 LocalizerRos::LocalizerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
     : nh_(nh), diagnostics_(nh, private_nh) {
-  // publish_tf is the node's own; loadOptions reads (and checks) all the others.
-  publish_tf_ = nav_ros_util::ParamLoader(private_nh, "KALMAN_PARAM").boolean("publish_tf", true);
-  pipeline_ = std::make_unique<LocalizerPipeline>(loadOptions(private_nh, {"publish_tf"}));
+  pipeline_ = std::make_unique<LocalizerPipeline>(loadOptions(private_nh));
   const auto& o = pipeline_->options();
+  publish_tf_ = o.publish_tf;
   pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 2000);
   predicted_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose_predicted", 2000);
   subs_.push_back(nh_.subscribe("joint_states", 100, &LocalizerRos::onJointState, this));

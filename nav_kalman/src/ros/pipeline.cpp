@@ -1,6 +1,5 @@
 #include "pipeline.h"
 
-#include <nav_ros_util/ros/params.h>
 #include <nav_world/common.h>
 #include <nav_world/world.h>
 
@@ -21,13 +20,10 @@ PipelineOptions optionsFromWorld(const std::string& world_file) {
   return o;
 }
 
-PipelineOptions loadOptions(const ros::NodeHandle& private_nh,
-                            const std::vector<std::string>& also_allowed) {
-  nav_ros_util::ParamLoader p(private_nh, "KALMAN_PARAM");
-  for (const auto& key : also_allowed) p.allow(key);
+PipelineOptions loadOptions(nav_ros_util::ParamLoader& p) {
   const std::string world_file = p.text("world_file", "");
   if (world_file.empty())
-    throw nav_ros_util::ParamError("KALMAN_PARAM: parameter world_file is required");
+    throw nav_ros_util::ParamError("KALMAN_PARAM: parameter world_file is required", "world_file");
   PipelineOptions o = optionsFromWorld(world_file);
   auto& l = o.localizer;
   auto& n = l.noise;
@@ -56,6 +52,7 @@ PipelineOptions loadOptions(const ros::NodeHandle& private_nh,
   o.nav200_pose_mode =
       p.text("nav200_pose_mode", o.nav200_pose_mode, {"always", "fallback", "never"});
   o.fallback_after_s = p.number("fallback_after_s", o.fallback_after_s, 0.0, 60.0);
+  o.publish_tf = p.boolean("publish_tf", o.publish_tf);
   p.rejectUnknown();
   try {
     l.validate();
@@ -63,6 +60,11 @@ PipelineOptions loadOptions(const ros::NodeHandle& private_nh,
     throw nav_ros_util::ParamError(std::string("KALMAN_PARAM: ") + e.what());
   }
   return o;
+}
+
+PipelineOptions loadOptions(const ros::NodeHandle& private_nh) {
+  nav_ros_util::ParamLoader p(private_nh, "KALMAN_PARAM");
+  return loadOptions(p);
 }
 
 LocalizerPipeline::LocalizerPipeline(PipelineOptions options)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_ros_util/ros/params.h>
 #include <nav_stack_msgs/ReflectorScan.h>
 #include <nav_world/common.h>
 #include <ros/node_handle.h>
@@ -10,7 +11,6 @@
 
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "nav_kalman/localizer.h"
 
@@ -28,17 +28,22 @@ struct PipelineOptions {
   /// may then start differently from the live run), "never" (reflector scans only).
   std::string nav200_pose_mode = "never";
   double fallback_after_s = 1.0;
+  bool publish_tf = true;  ///< the nodelet broadcasts map->odom (localize_bag writes no tf)
 };
 
 /// Options for a world file (nav_world): reflectors, robot geometry, NAV200 mount and
 /// noise; everything else at its default. Throws nav_world::WorldError / ConfigError.
 PipelineOptions optionsFromWorld(const std::string& world_file);
 
-/// The same, then every other parameter of the node's private namespace (strict: unknown
-/// or out-of-range keys throw nav_ros_util::ParamError naming them; `also_allowed` are
-/// keys the caller reads itself).
-PipelineOptions loadOptions(const ros::NodeHandle& private_nh,
-                            const std::vector<std::string>& also_allowed = {});
+/// The localizer's parameters (config/localizer.yaml): world_file (required) through
+/// optionsFromWorld, then every other key, strictly: a missing world_file, an unknown key,
+/// a wrong type or a value out of range throws nav_ros_util::ParamError naming the key.
+/// The last check is for unknown keys: a caller that reads keys of its own reads (or
+/// allows) them before.
+PipelineOptions loadOptions(nav_ros_util::ParamLoader& params);
+
+/// The same from the nodelet's private namespace on the parameter server (tag KALMAN_PARAM).
+PipelineOptions loadOptions(const ros::NodeHandle& private_nh);
 
 class LocalizerPipeline {
  public:
