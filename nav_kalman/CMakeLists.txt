@@ -3,7 +3,7 @@ project(nav_kalman)
 
 set(CATKIN_DEPS
   diagnostic_updater geometry_msgs nav_msgs nav_ros_util nav_stack_msgs nav_world nodelet
-  pluginlib rosbag roscpp sensor_msgs tf2 tf2_geometry_msgs tf2_ros)
+  pluginlib rosbag roscpp roslib sensor_msgs tf2 tf2_geometry_msgs tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 
@@ -61,12 +61,17 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_conversions_test ${PROJECT_NAME}_ros GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_conversions_test PRIVATE
     NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds")
-  # The nodelet's parameters from a dictionary (no master).
-  catkin_add_gtest(${PROJECT_NAME}_load_options_test test/load_options_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_load_options_test ${PROJECT_NAME}_ros GTest::gtest_main)
-  target_compile_definitions(${PROJECT_NAME}_load_options_test PRIVATE
-    NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds"
-    NAV_KALMAN_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/localizer.yaml")
+  # The nodelet's parameters from a dictionary, and localize_bag run on a bag it writes
+  # (no master for either).
+  foreach(name load_options localize_bag)
+    catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
+    target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME}_ros GTest::gtest_main)
+    target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE
+      NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds"
+      NAV_KALMAN_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/localizer.yaml"
+      LOCALIZE_BAG="$<TARGET_FILE:${PROJECT_NAME}_localize_bag>")
+  endforeach()
+  add_dependencies(${PROJECT_NAME}_localize_bag_test ${PROJECT_NAME}_localize_bag)
   find_package(rostest REQUIRED)
   add_rostest_gtest(${PROJECT_NAME}_localizer_rostest test/localizer.test test/localizer_rostest.cpp)
   target_link_libraries(${PROJECT_NAME}_localizer_rostest ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_LIBRARIES})

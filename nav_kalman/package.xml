@@ -23,6 +23,7 @@
   <depend>pluginlib</depend>
   <depend>rosbag</depend>
   <depend>roscpp</depend>
+  <depend>roslib</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_geometry_msgs</depend>
