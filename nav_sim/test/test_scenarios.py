@@ -121,21 +121,52 @@ class ScenarioTest(unittest.TestCase):
     def check_replay(self, out):
         """The recorded run through localize_bag: twice the same poses, bit for bit, and
         the same poses as the live localizer (up to the arrival order of the first
-        messages, which only moves the start of the filter)."""
+        messages, which only moves the start of the filter); the same with the shipped
+        config given, which is the default; a robot's --param nav200_pose_mode:=always
+        moves them a little; a bad value fails, naming the key."""
         import rosbag  # Debian's python3-rosbag, on the devel space's PYTHONPATH
         world = os.path.join(WORLDS, 'fig9.yaml')
-        replays = []
-        for name in ('replay1.bag', 'replay2.bag'):
+        shipped = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'nav_kalman',
+                               'config', 'localizer.yaml')
+
+        def localize_bag(name, *extra):
             path = os.path.join(out, name)
             r = subprocess.run(['rosrun', 'nav_kalman', 'localize_bag', os.path.join(out, 'run.bag'), path,
-                                '--world', world], capture_output=True, text=True, timeout=300)
-            self.assertEqual(r.returncode, 0, r.stderr)
+                                '--world', world] + list(extra), capture_output=True, text=True, timeout=300)
+            if r.returncode != 0:
+                return r, None
             with rosbag.Bag(path) as bag:
-                replays.append([(m.header.stamp.to_nsec(), m.pose.pose.position.x, m.pose.pose.position.y,
-                                 m.pose.pose.orientation.z, m.pose.pose.orientation.w)
-                                for _, m, _ in bag.read_messages(topics=['/pose'])])
+                return r, [(m.header.stamp.to_nsec(), m.pose.pose.position.x, m.pose.pose.position.y,
+                            m.pose.pose.orientation.z, m.pose.pose.orientation.w)
+                           for _, m, _ in bag.read_messages(topics=['/pose'])]
+
+        replays = []
+        for name in ('replay1.bag', 'replay2.bag'):
+            r, poses = localize_bag(name)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            replays.append(poses)
         self.assertGreater(len(replays[0]), 500)
         self.assertEqual(replays[0], replays[1])
+        # The default is the shipped config/localizer.yaml, which localizer.launch loaded.
+        r, poses = localize_bag('replay_config.bag', '--config', shipped)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(poses, replays[0])
+        # A robot's parameter: the simulator's positioning-mode /nav200/pose (recorded, unused
+        # by the live run's nav200_pose_mode never) now goes in: it initialises the filter
+        # when recorded ahead of the first scan (not always: both come at the same instant),
+        # and moves the poses a little (measured after 2 s: 0.65-0.93 mm at most, 0.26-0.32 mm
+        # on average; the reflectors carry most of the information).
+        r, poses = localize_bag('replay_always.bag', '--config', shipped, '--param', 'nav200_pose_mode:=always')
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertLessEqual(poses[0][0], replays[0][0][0])
+        always = {p[0]: p for p in poses}
+        moved = [((always[t][1] - x) ** 2 + (always[t][2] - y) ** 2) ** 0.5
+                 for t, x, y, _, _ in replays[0] if t >= 2e9]
+        self.assertGreater(max(moved), 0.0)
+        self.assertLess(max(moved), 0.005)
+        r, _ = localize_bag('replay_bad.bag', '--param', 'nav200_pose_mode:=sometimes')
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("parameter nav200_pose_mode = 'sometimes' is not one of the allowed values", r.stderr)
         with rosbag.Bag(os.path.join(out, 'run.bag')) as bag:
             live = {m.header.stamp.to_nsec(): (m.pose.pose.position.x, m.pose.pose.position.y)
                     for _, m, _ in bag.read_messages(topics=['/pose'])}
