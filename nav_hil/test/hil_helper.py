@@ -73,23 +73,32 @@ def read_lcm_log(path):
     return events
 
 
-def encoder_samples(events):
-    """(t, left ticks, right ticks) of NAV_ENCODERS packets: hash, utime, seq, left, right."""
+def mcu_clock_offset(events):
+    """The microcontroller stamps from its own clock (from 0 at its start): the PC time of
+    its stamp 0, from the logger's receive times. The quickest packet has the least delay;
+    its drift (100 ppm in the emulator) is 1.4 ms over a 14 s test."""
+    return min(t * 1e-6 - struct.unpack_from('>q', data, 8)[0] * 1e-6
+               for t, channel, data in events if channel == 'NAV_ENCODERS' and len(data) == 28)
+
+
+def encoder_samples(events, offset=0.0):
+    """(t, left ticks, right ticks) of NAV_ENCODERS packets: hash, utime, seq, left, right;
+    t is the device's stamp plus `offset`."""
     out = []
     for _, channel, data in events:
         if channel == 'NAV_ENCODERS' and len(data) == 28:
             _, utime, _, left, right = struct.unpack('>qqiii', data)
-            out.append((utime * 1e-6, left, right))
+            out.append((utime * 1e-6 + offset, left, right))
     return out
 
 
-def status_samples(events):
-    """(t, watchdog_tripped, last_seq) of NAV_MCU_STATUS packets."""
+def status_samples(events, offset=0.0):
+    """(t, watchdog_tripped, last_seq) of NAV_MCU_STATUS packets, t as in encoder_samples."""
     out = []
     for _, channel, data in events:
         if channel == 'NAV_MCU_STATUS' and len(data) == 37:
             _, utime, last_seq, tripped, _, _, _, _ = struct.unpack('>qqibifii', data)
-            out.append((utime * 1e-6, tripped, last_seq))
+            out.append((utime * 1e-6 + offset, tripped, last_seq))
     return out
 
 
@@ -157,7 +166,8 @@ def watchdog(out):
         for p in reversed(procs):
             stop(p)
     events = read_lcm_log(log)
-    speeds = rim_speeds(encoder_samples(events))
+    offset = mcu_clock_offset(events)  # the kill is in PC time
+    speeds = rim_speeds(encoder_samples(events, offset))
     before = [max(l, r) for t, l, r in speeds if t_kill - 1.0 <= t < t_kill]
     after = [(t, max(abs(l), abs(r))) for t, l, r in speeds if t >= t_kill]
     # First instant after which both wheels stay below 5 mm/s.
@@ -166,7 +176,7 @@ def watchdog(out):
         if all(w < 0.005 for _, w in after[i:]):
             t_stop = t
             break
-    trips = [t for t, tripped, _ in status_samples(events) if t >= t_kill and tripped]
+    trips = [t for t, tripped, _ in status_samples(events, offset) if t >= t_kill and tripped]
     result = {
         'speed_before_kill_mps': min(before) if before else None,
         'stopped_after_s': None if t_stop is None else t_stop - t_kill,
