@@ -1,3 +1,10 @@
+// GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++'s
+// std::function as <regex> instantiates it (GCC bug 105562, a false positive), which
+// -Werror turns into a failed sanitizer build. Only that warning, only in this file.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include "nav_ros_util/ros/param_file.h"
 
 #include <yaml-cpp/yaml.h>
