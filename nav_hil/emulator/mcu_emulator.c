@@ -47,7 +47,7 @@ typedef struct {
   long rx_commands, rx_dropped_by_loss, rx_bad_packets, rx_sim_sonar;
   const char* cmd_channel;
   double start_pc_s;                   /* the PC clock at the emulator's start */
-  double mcu_clock_start_s, mcu_drift; /* the microcontroller's clock: start, drift (1) */
+  double mcu_clock_start_s, mcu_drift; /* the microcontroller clock: start (s), drift (+: slow) */
   double sonar_clock_start_s, sonar_drift;
 } emulator_t;
 
