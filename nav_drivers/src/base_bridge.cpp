@@ -172,8 +172,7 @@ PacketResult BaseBridge::onStatusPacket(double t_s, const void* data, size_t siz
   if (const auto* e = std::get_if<PacketError>(&decoded)) return drop(tag(*e));
   const auto& status = std::get<McuStatus>(decoded);
   // Stamped by the microcontroller's clock, which its encoder packets (100 Hz) teach.
-  const double delay = mcu_clock_.valid() ? t_s - mcu_clock_.toPc(status.t_s) : 0.0;
-  if (options_.max_packet_age_s > 0.0 && delay > options_.max_packet_age_s) {
+  if (mcu_clock_.valid() && mcu_clock_.stampOf(t_s, status.t_s).late) {
     return drop("BRIDGE_STALE_STATUS");
   }
   if (status_device_t_s_ && status.t_s <= *status_device_t_s_) {

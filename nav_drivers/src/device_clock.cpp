@@ -46,6 +46,14 @@ double DeviceClock::toPc(double device_t_s) const {
   return device_t_s + offset_s_ + drift_ * device_t_s;
 }
 
+DeviceClock::Stamp DeviceClock::stampOf(double pc_arrival_s, double device_t_s) const {
+  Stamp s;
+  s.pc_t_s = toPc(device_t_s);
+  s.delay_s = pc_arrival_s - s.pc_t_s;
+  s.late = options_.late_s > 0.0 && s.delay_s > options_.late_s;
+  return s;
+}
+
 void DeviceClock::fit() {
   // The bins whose second is over (the newest may so far hold only a packet of a burst);
   // until there are two of them, all.
@@ -103,24 +111,28 @@ DeviceClock::Stamp DeviceClock::observe(double pc_arrival_s, double device_t_s) 
   // (2) The least offset of the packet's bin; the window slides on with the newest bin.
   const double offset = pc_arrival_s - device_t_s;
   const auto index = static_cast<int64_t>(std::floor(device_t_s / options_.bin_s));
+  //     The line is fitted again only when a bin it uses has changed: once a second
+  //     (the newest bin's packets do not count until its second is over).
+  bool changed = false;
   if (bins_.empty() || index > bins_.back().index) {
     bins_.push_back(Bin{index, device_t_s, offset});
+    changed = true;
   } else {
     for (auto it = bins_.rbegin(); it != bins_.rend(); ++it) {
       if (it->index == index) {
-        if (offset < it->offset_s) *it = Bin{index, device_t_s, offset};
+        if (offset < it->offset_s) {
+          *it = Bin{index, device_t_s, offset};
+          changed = it != bins_.rbegin() || bins_.size() <= 2;
+        }
         break;
       }
     }
   }
   while (bins_.front().index <= bins_.back().index - options_.window_bins) bins_.pop_front();
-  fit();
+  if (changed) fit();
   // (3) The stamp, the delay, and whether the packet is late; late for reset_after_s
   //     on end: the clocks' relation has changed, learn it again from this packet.
-  Stamp s;
-  s.pc_t_s = toPc(device_t_s);
-  s.delay_s = pc_arrival_s - s.pc_t_s;
-  s.late = options_.late_s > 0.0 && s.delay_s > options_.late_s;
+  const Stamp s = stampOf(pc_arrival_s, device_t_s);
   if (!s.late) {
     late_since_s_ = -1.0;
     return s;

@@ -49,6 +49,9 @@ class DeviceClock {
   Stamp observe(double pc_arrival_s, double device_t_s);
   /// A device time in PC time (the current line; the device time itself before any packet).
   double toPc(double device_t_s) const;
+  /// A packet's stamp, delay and lateness on the current line, learning nothing from it
+  /// (another stream of the same device, e.g. the microcontroller's status).
+  Stamp stampOf(double pc_arrival_s, double device_t_s) const;
 
   bool valid() const { return !bins_.empty(); }
   /// The line's offset at device time 0 (s) and its drift (ppm: positive when the device
