@@ -12,7 +12,8 @@
 <launch>
   <arg name="world" default="$(find nav_world)/worlds/fig9.yaml"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
-  <arg name="links" default="$(optenv ROS_HOME /tmp)" doc="folder of the pty links"/>
+  <arg name="links" default="$(optenv ROS_HOME /tmp)"
+       doc="folder of the pty links (robot_nav200_pty, robot_lms291_pty: not the names the driver rostests use beside it)"/>
   <arg name="nav200_protocol" default="nav200" doc="nav200 | nav350_landmark"/>
   <arg name="lms291" default="true"/>
   <arg name="seed" default="1"/>
@@ -24,16 +25,16 @@
   <node pkg="nav_hil" type="mcu_emulator" name="mcu_emulator" output="screen"
         args="--lcm-url $(arg lcm_url) --seed $(arg seed)" required="true"/>
   <node pkg="nav_hil" type="sick_emulator" name="nav200_emulator" output="screen" required="true"
-        args="--device $(arg nav200_device) --link $(arg links)/nav200_pty --world $(arg world) --seed $(arg seed) $(arg faults)"/>
+        args="--device $(arg nav200_device) --link $(arg links)/robot_nav200_pty --world $(arg world) --seed $(arg seed) $(arg faults)"/>
   <node if="$(arg lms291)" pkg="nav_hil" type="sick_emulator" name="lms291_emulator"
         output="screen" required="true"
-        args="--device lms291 --link $(arg links)/lms291_pty --world $(arg world) --seed $(arg seed) $(arg faults)"/>
+        args="--device lms291 --link $(arg links)/robot_lms291_pty --world $(arg world) --seed $(arg seed) $(arg faults)"/>
 
   <include file="$(find nav_bringup)/launch/robot.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="lcm_url" value="$(arg lcm_url)"/>
-    <arg name="nav200_port" value="$(arg links)/nav200_pty"/>
-    <arg name="lms291_port" value="$(arg links)/lms291_pty"/>
+    <arg name="nav200_port" value="$(arg links)/robot_nav200_pty"/>
+    <arg name="lms291_port" value="$(arg links)/robot_lms291_pty"/>
     <arg name="nav200_protocol" value="$(arg nav200_protocol)"/>
     <arg name="lms291" value="$(arg lms291)"/>
   </include>
