@@ -75,6 +75,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(${PROJECT_NAME}_planner_rostest test/planner.test test/planner_rostest.cpp)
   target_link_libraries(${PROJECT_NAME}_planner_rostest ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_planner_rostest ${PROJECT_NAME}_nodelet)
+  # The same binary, the planner watching obstacle detection's reports.
+  add_rostest(test/planner_detection.test DEPENDENCIES ${PROJECT_NAME}_planner_rostest)
   # Obstacle detection in a real manager: tf at the scans' stamps, bad scans.
   add_rostest(test/obstacle_detector.test DEPENDENCIES ${PROJECT_NAME}_nodelet)
 endif()

@@ -28,6 +28,8 @@
     <arg name="route_from_world" value="$(arg route_from_world)"/>
   </include>
   <param name="planner/method" value="$(arg method)"/>
+  <!-- With the detector: no plan while it is blind (not started, or silent for 1 s). -->
+  <param name="planner/obstacles_max_age_s" value="$(eval 1.0 if arg('detector') else 0.0)"/>
   <include file="$(find nav_fuzzy)/launch/controller.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world_file" value="$(arg world)"/>

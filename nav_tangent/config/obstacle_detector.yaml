@@ -12,6 +12,10 @@ use_laser: true
 use_sonar: true
 # Diagnostics warn when no reading could be placed for this long (s, 0.01 .. 60).
 stale_after_s: 1.0
+# /obstacles is published on every change and, unchanged, at least this often (s of
+# reading time, 0.01 .. 10), stamped with the newest reading: the heartbeat by which the
+# planner knows detection is looking (planner obstacles_max_age_s).
+report_period_s: 0.1
 # Hits within this distance of a wall or of a known obstacle belong to it (m, 0 .. 1).
 wall_margin_m: 0.10
 # Neighbouring laser hits further apart than this start a new cluster (m, 0.01 .. 1).

@@ -24,3 +24,10 @@ transform_timeout_s: 0.2
 # world_file: ...
 # Plan the world file's route (or goal) as soon as the first pose arrives.
 route_from_world: false
+# > 0: obstacle detection must be looking. While its newest /obstacles (the detector
+# reports every report_period_s) is older than this against the pose, or none has come,
+# the plan is withheld (an empty /plan: the robot stops, TANGENT_DETECTION_BLIND), and
+# replanned from where the robot is once detection reports again. 0: /obstacles is not
+# watched (obstacles from an oracle, or known only). navigation.launch sets 1.0 when it
+# runs the detector (s, 0 .. 60).
+obstacles_max_age_s: 0.0

@@ -59,15 +59,7 @@ class PlannerTest : public ::testing::Test {
     return plan();
   }
 
-  void sendPose(double x, double y) {
-    geometry_msgs::PoseWithCovarianceStamped p;
-    p.header.frame_id = "map";
-    p.header.stamp = ros::Time::now();
-    p.pose.pose.position.x = x;
-    p.pose.pose.position.y = y;
-    p.pose.pose.orientation.w = 1.0;
-    pose_pub_.publish(p);
-  }
+  void sendPose(double x, double y) { sendPose(x, y, ros::Time::now()); }
 
   void sendGoal(double x, double y, const std::string& frame = "map") {
     geometry_msgs::PoseStamped g;
@@ -77,6 +69,24 @@ class PlannerTest : public ::testing::Test {
     g.pose.position.y = y;
     g.pose.orientation.w = 1.0;
     goal_pub_.publish(g);
+  }
+
+  /// obstacle detection's report: the list (here empty) and the newest reading's stamp.
+  void sendReport(const ros::Time& stamp) {
+    nav_stack_msgs::CircleObstacleArray a;
+    a.header.frame_id = "map";
+    a.header.stamp = stamp;
+    obstacle_pub_.publish(a);
+  }
+
+  void sendPose(double x, double y, const ros::Time& stamp) {
+    geometry_msgs::PoseWithCovarianceStamped p;
+    p.header.frame_id = "map";
+    p.header.stamp = stamp;
+    p.pose.pose.position.x = x;
+    p.pose.pose.position.y = y;
+    p.pose.pose.orientation.w = 1.0;
+    pose_pub_.publish(p);
   }
 
   void sendObstacle(double x, double y, double r) {
@@ -149,6 +159,31 @@ TEST_F(PlannerTest, GoalInPathOutThenReplannedAroundANewObstacle) {
   ros::WallDuration(0.5).sleep();
   path = nextPlan([&] { sendGoal(3.0, 0.0, "shifted"); });  // (4.0, 0.0) in map
   expectPath(path, 0.5, 0.5, 4.0, 0.0);
+}
+
+// planner_detection.test: obstacles_max_age_s 1.0.
+TEST_F(PlannerTest, DetectionBlindWithholdsThePlan) {
+  const ros::Time t0 = ros::Time::now();
+  sendPose(0.5, 0.5, t0);
+  ros::WallDuration(0.3).sleep();
+  // (1) Detection has not reported (its start-up list is stamped zero): no plan yet.
+  sendReport(ros::Time());
+  ros::WallDuration(0.3).sleep();
+  auto path = nextPlan([&] { sendGoal(4.0, 0.5); });
+  EXPECT_TRUE(path.poses.empty()) << "a plan while obstacle detection has not looked";
+  // (2) Its first report releases the plan.
+  path = nextPlan([&] { sendReport(t0); });
+  expectPath(path, 0.5, 0.5, 4.0, 0.5);
+  // (3) The robot moves on (its pose 1.5 s later), detection silent: the plan is withdrawn.
+  path = nextPlan([&] { sendPose(1.0, 0.5, t0 + ros::Duration(1.5)); });
+  EXPECT_TRUE(path.poses.empty()) << "the plan kept while detection is blind";
+  // (4) Reports again (still within the age: no new plan on a second pose) ...
+  path = nextPlan([&] { sendReport(t0 + ros::Duration(1.4)); });
+  expectPath(path, 1.0, 0.5, 4.0, 0.5);  // from where the robot is now
+  const int before = plans();
+  sendPose(1.1, 0.5, t0 + ros::Duration(2.3));
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(plans(), before) << "a pose within the age changed the plan";
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ DetectorRosOptions ObstacleDetectorRos::loadOptions(const ros::NodeHandle& priva
   o.use_laser = p.boolean("use_laser", true);
   o.use_sonar = p.boolean("use_sonar", true);
   o.stale_after_s = p.number("stale_after_s", 1.0, 0.01, 60.0);
+  o.report_period_s = p.number("report_period_s", o.report_period_s, 0.01, 10.0);
   d.wall_margin_m = p.number("wall_margin_m", d.wall_margin_m, 0.0, 1.0);
   d.cluster_gap_m = p.number("cluster_gap_m", d.cluster_gap_m, 0.01, 1.0);
   d.min_cluster_points = p.integer("min_cluster_points", d.min_cluster_points, 3, 1000);
@@ -111,8 +112,11 @@ ObstacleDetectorRos::ObstacleDetectorRos(const ros::NodeHandle& nh,
   diagnostics_.add("obstacle detection", this, &ObstacleDetectorRos::diagnose);
   diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
                                        [this](const ros::TimerEvent&) { diagnostics_.update(); });
-  // Nothing found yet is news too: the planner starts from an empty list.
-  obstacles_pub_.publish(toMsg(std::vector<Circle>{}, options_.map_frame));
+  // Nothing found yet is news too: the planner starts from an empty list, stamped zero
+  // (no reading yet: a planner that waits for detection keeps waiting).
+  nav_stack_msgs::CircleObstacleArray none = toMsg(std::vector<Circle>{}, options_.map_frame);
+  none.header.stamp = ros::Time();
+  obstacles_pub_.publish(none);
   ROS_INFO("%s: obstacle detection up (%s%s%s, %s, %zu known obstacles)", kTag,
            options_.use_laser ? "laser" : "", options_.use_laser && options_.use_sonar ? " + " : "",
            options_.use_sonar ? "sonar" : "",
@@ -154,7 +158,7 @@ void ObstacleDetectorRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
     return;
   }
   last_reading_ = msg->header.stamp;
-  publishIfChanged(msg->header.stamp);
+  report(msg->header.stamp);
 }
 
 void ObstacleDetectorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
@@ -182,14 +186,20 @@ void ObstacleDetectorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
     return;
   }
   last_reading_ = msg->header.stamp;
-  publishIfChanged(msg->header.stamp);
+  report(msg->header.stamp);
 }
 
-void ObstacleDetectorRos::publishIfChanged(const ros::Time& stamp) {
-  if (!detector_.takeChanged()) return;
+void ObstacleDetectorRos::report(const ros::Time& stamp) {
+  const bool changed = detector_.takeChanged();
+  // Unchanged: the same list again every report_period_s, the stamp saying "still looking".
+  // (Sonar readings come a little out of order: an older one is never "due".)
+  const bool due =
+      last_report_.isZero() || (stamp - last_report_).toSec() >= options_.report_period_s;
+  if (!changed && !due) return;
+  if (stamp > last_report_) last_report_ = stamp;
   nav_stack_msgs::CircleObstacleArray out;
   out.header.frame_id = options_.map_frame;
-  out.header.stamp = stamp;
+  out.header.stamp = last_report_;  // the newest reading the list accounts for
   visualization_msgs::MarkerArray markers;
   visualization_msgs::Marker clear;
   clear.header.frame_id = options_.map_frame;
@@ -220,7 +230,7 @@ void ObstacleDetectorRos::publishIfChanged(const ros::Time& stamp) {
     markers.markers.push_back(m);
   }
   obstacles_pub_.publish(out);
-  marker_pub_.publish(markers);
+  if (changed) marker_pub_.publish(markers);
   ++published_;
 }
 

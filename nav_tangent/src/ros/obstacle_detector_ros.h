@@ -32,6 +32,9 @@ struct DetectorRosOptions {
   bool use_laser = true;
   bool use_sonar = true;
   double stale_after_s = 1.0;  ///< diagnostics warn when no reading came for this long
+  /// /obstacles at least this often (s of reading time), changed or not: the heartbeat
+  /// by which the planner knows detection is looking.
+  double report_period_s = 0.1;
 };
 
 class ObstacleDetectorRos {
@@ -45,7 +48,8 @@ class ObstacleDetectorRos {
   std::optional<SensorPose> sensorPose(const std::string& frame, const ros::Time& stamp);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void onSonar(const sensor_msgs::Range::ConstPtr& msg);
-  void publishIfChanged(const ros::Time& stamp);
+  /// Publishes /obstacles when they changed or report_period_s after the last report.
+  void report(const ros::Time& stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   DetectorRosOptions options_;
@@ -54,6 +58,7 @@ class ObstacleDetectorRos {
   std::mutex mutex_;  ///< guards detector_ and the counters below
   ObstacleDetector detector_;
   ros::Time last_reading_;
+  ros::Time last_report_;  ///< stamp of the last /obstacles
   long tf_failures_ = 0;
   long rejected_inputs_ = 0;
   long published_ = 0;

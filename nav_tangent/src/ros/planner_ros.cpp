@@ -54,6 +54,7 @@ PlannerRosOptions PlannerRos::loadOptions(const ros::NodeHandle& private_nh) {
   o.transform_timeout_s = p.number("transform_timeout_s", o.transform_timeout_s, 0.0, 10.0);
   o.world_file = p.text("world_file", "");
   o.route_from_world = p.boolean("route_from_world", o.route_from_world);
+  o.obstacles_max_age_s = p.number("obstacles_max_age_s", o.obstacles_max_age_s, 0.0, 60.0);
   p.rejectUnknown();
   if (o.world_file.empty()) {
     throw nav_ros_util::ParamError(
@@ -130,7 +131,15 @@ void PlannerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
   } else if (first && options_.route_from_world && !world_route_started_) {
     world_route_started_ = true;
     startRoute(options_.world_route, "route of the world file");
+  } else if (replanner_.hasPlan() && !withheld_ && detectionBlind()) {
+    publishPlan();  // detection went quiet: stop
   }
+}
+
+bool PlannerRos::detectionBlind() const {
+  if (options_.obstacles_max_age_s <= 0.0) return false;
+  return obstacles_stamp_.isZero() ||
+         (pose_stamp_ - obstacles_stamp_).toSec() > options_.obstacles_max_age_s;
 }
 
 std::optional<Eigen::Vector2d> PlannerRos::toMap(const geometry_msgs::PoseStamped& msg) {
@@ -204,6 +213,7 @@ void PlannerRos::onObstacles(const nav_stack_msgs::CircleObstacleArray& msg) {
     }
     sensed.push_back(c);
   }
+  if (msg.header.stamp > obstacles_stamp_) obstacles_stamp_ = msg.header.stamp;  // 0: none yet
   sensed_obstacles_ = sensed;
   std::vector<Circle> all = options_.known_obstacles;
   all.insert(all.end(), sensed.begin(), sensed.end());
@@ -220,6 +230,8 @@ void PlannerRos::onObstacles(const nav_stack_msgs::CircleObstacleArray& msg) {
       ROS_ERROR("%s: %s: %s; stopping", kTag, toString(r.status), r.message.c_str());
     }
     publishPlan();
+  } else if (withheld_ && !detectionBlind() && replanner_.hasPlan()) {
+    startRoute(replanner_.remainingRoute(), "obstacle detection reports: plan released");
   }
 }
 
@@ -246,9 +258,22 @@ void PlannerRos::startRoute(const std::vector<Eigen::Vector2d>& route, const std
 
 void PlannerRos::publishPlan() {
   const auto& r = replanner_.result();
+  const bool blind = detectionBlind();
+  if (blind && !withheld_) {
+    const std::string why = obstacles_stamp_.isZero()
+                                ? std::string("obstacle detection has not placed a reading yet")
+                                : "no obstacle report for " +
+                                      std::to_string((pose_stamp_ - obstacles_stamp_).toSec()) +
+                                      " s";
+    ROS_WARN(
+        "%s_DETECTION_BLIND: %s; the plan is withheld (the robot waits) until obstacle "
+        "detection reports again",
+        kTag, why.c_str());
+  }
+  withheld_ = blind;
   nav_msgs::Path path;
   path.header.frame_id = options_.map_frame;
-  if (r.ok()) path = toMsg(r.path, options_.path_spacing_m, options_.map_frame);
+  if (r.ok() && !blind) path = toMsg(r.path, options_.path_spacing_m, options_.map_frame);
   // Stamped with the pose it was planned from (the clock may be coarser than the poses).
   path.header.stamp = pose_stamp_.isZero() ? ros::Time::now() : pose_stamp_;
   plan_pub_.publish(path);
@@ -289,6 +314,9 @@ void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   if (plans_ == 0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK,
                    robot_ ? "waiting for a goal" : "waiting for a pose");
+  } else if (withheld_) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   "plan withheld: obstacle detection is not reporting");
   } else if (r.ok()) {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "following a plan");
   } else {
@@ -302,6 +330,10 @@ void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   status.add("progress_m", replanner_.progress());
   status.add("last_plan_ms", last_plan_ms_);
   status.add("rejected_inputs", rejected_inputs_);
+  if (options_.obstacles_max_age_s > 0.0) {
+    status.add("obstacles_age_s",
+               obstacles_stamp_.isZero() ? -1.0 : (pose_stamp_ - obstacles_stamp_).toSec());
+  }
 }
 
 }  // namespace nav_tangent

@@ -31,6 +31,11 @@ struct PlannerRosOptions {
   double transform_timeout_s = 0.2;
   std::string world_file;         ///< the robot's radius, the room, the known obstacles, the route
   bool route_from_world = false;  ///< plan the world's route once the first pose arrives
+  /// > 0: obstacle detection must be looking. While its newest /obstacles is older than
+  /// this (s, against the pose's stamp), or none has come, the plan is withheld (an empty
+  /// /plan: the robot stops) and replanned from where the robot is once it reports again.
+  /// 0: /obstacles is not watched (an oracle, known obstacles only).
+  double obstacles_max_age_s = 0.0;
   std::vector<Circle> known_obstacles;  ///< from world_file (raw)
   std::vector<Eigen::Vector2d> world_route;
 };
@@ -49,7 +54,8 @@ class PlannerRos {
   void onObstacles(const nav_stack_msgs::CircleObstacleArray& msg);
   void startRoute(const std::vector<Eigen::Vector2d>& route, const std::string& why);
   std::optional<Eigen::Vector2d> toMap(const geometry_msgs::PoseStamped& msg);
-  void publishPlan();  ///< the current plan (empty when there is none: stop)
+  void publishPlan();           ///< the current plan (empty when there is none, or withheld: stop)
+  bool detectionBlind() const;  ///< watched, and no recent /obstacles (needs mutex_)
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   PlannerRosOptions options_;
@@ -67,6 +73,8 @@ class PlannerRos {
   Replanner replanner_;
   std::optional<Eigen::Vector2d> robot_;
   ros::Time pose_stamp_;                        ///< of the latest pose
+  ros::Time obstacles_stamp_;                   ///< newest reading detection accounted for
+  bool withheld_ = false;                       ///< the plan is withheld: detection blind
   std::vector<Eigen::Vector2d> pending_route_;  ///< a goal that came before any pose
   std::vector<Circle> sensed_obstacles_;
   bool world_route_started_ = false;
