@@ -14,6 +14,7 @@
   <arg name="publish_laser" default="true"/>
   <arg name="num_worker_threads" default="4"/>
   <arg name="start_subscribers" default="1" doc="the clock starts when this many listen to the sensors"/>
+  <arg name="start_truth_subscribers" default="0" doc="... and this many to /ground_truth (a monitor)"/>
   <arg name="clock_publish_period_s" default="0.01" doc="/clock at most this often (sim s)"/>
   <arg name="robot_state_publisher" default="true" doc="sensor frames (tf) from the URDF"/>
   <arg name="obstacles" default="detector"
@@ -33,9 +34,12 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_laser" value="$(arg publish_laser)"/>
     <param name="start_subscribers" value="$(arg start_subscribers)"/>
+    <param name="start_truth_subscribers" value="$(arg start_truth_subscribers)"/>
     <!-- The detector too, when it runs: under load it can join after the clock started. -->
     <param name="start_detector_subscribers" value="$(eval 1 if arg('obstacles') == 'detector' else 0)"/>
     <param name="clock_publish_period_s" value="$(arg clock_publish_period_s)"/>
+    <!-- Lock-step (sync_period_s > 0) waits for the detector's report as well. -->
+    <param name="detector_lag_s" value="$(eval 0.3 if arg('obstacles') == 'detector' else 0.0)"/>
     <param name="obstacle_oracle" value="$(eval arg('obstacles') == 'oracle')"/>
   </node>
 

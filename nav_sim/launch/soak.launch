@@ -14,6 +14,8 @@
   <arg name="method" default="exact"/>
   <arg name="record_bag" default="false" doc="unused"/>
   <include file="$(find nav_sim)/launch/sim.launch">
+    <!-- The monitor measures from its first /ground_truth: the clock waits for it. -->
+    <arg name="start_truth_subscribers" value="1"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="sync_period_s" value="0.01"/>

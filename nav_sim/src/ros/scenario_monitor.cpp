@@ -59,7 +59,6 @@ class Monitor {
     nav_sim::writeOccupancyImage(world_, out_dir_ + "/occupancy.png");
     progress_timer_ = nh.createWallTimer(ros::WallDuration(progress_period_wall_s),
                                          [this](const ros::WallTimerEvent&) { writeProgress(); });
-    subs_.push_back(nh.subscribe("ground_truth", 1000, &Monitor::onTruth, this));
     subs_.push_back(nh.subscribe("pose", 1000, &Monitor::onPose, this));
     subs_.push_back(nh.subscribe("plan", 10, &Monitor::onPlan, this));
     bool unknown = false;
@@ -75,6 +74,8 @@ class Monitor {
       subs_.push_back(nh.subscribe("obstacles", 100, &Monitor::onObstacles, this));
       subs_.push_back(nh.subscribe("scan", 100, &Monitor::onScan, this));
     }
+    // Last: the simulator's clock waits for this subscriber (start_truth_subscribers).
+    subs_.push_back(nh.subscribe("ground_truth", 1000, &Monitor::onTruth, this));
   }
 
  private:
@@ -132,8 +133,11 @@ class Monitor {
       pts.emplace_back(pose.pose.position.x, pose.pose.position.y);
       if (pts.size() > 1) length += (pts.back() - pts[pts.size() - 2]).norm();
     }
-    if (record_.plans.empty()) record_.planned_length_m = length;
     judge_->onPlan(msg.header.stamp.toSec(), pts);
+    // An empty /plan stops the robot (no path, or the planner withholds it while detection
+    // is blind): the judge sees it; the metrics count and measure plans.
+    if (pts.empty()) return;
+    if (record_.plans.empty()) record_.planned_length_m = length;
     record_.plans.push_back(pts);
     record_.plan_times_s.push_back(msg.header.stamp.toSec());
   }

@@ -48,6 +48,8 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   start_subscribers_ = p.integer("start_subscribers", 1, 0, 100);
   start_detector_subscribers_ =
       p.integer("start_detector_subscribers", start_detector_subscribers_, 0, 100);
+  detector_lag_s_ = p.number("detector_lag_s", 0.0, 0.0, 10.0);
+  start_truth_subscribers_ = p.integer("start_truth_subscribers", 0, 0, 100);
   // Hardware in the loop (nav_hil/launch/hil.launch): wheel_cmd carries the emulated
   // motors' true speeds, and the base (odom -> base_link) is the LCM bridge's, not ours.
   o.wheels_follow_command = p.boolean("hardware_in_the_loop", false);
@@ -75,6 +77,8 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   publishWorldMarkers(world);
   subs_.push_back(nh_.subscribe("wheel_cmd", 10, &SimulatorRos::onWheelCmd, this));
   subs_.push_back(nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this));
+  if (detector_lag_s_ > 0.0 && !obstacle_oracle_)
+    subs_.push_back(nh_.subscribe("obstacles", 10, &SimulatorRos::onObstacles, this));
   // Test input: disturbances on demand (soak runs place them where they want them).
   subs_.push_back(
       ros::NodeHandle(private_nh).subscribe("disturb", 10, &SimulatorRos::onDisturb, this));
@@ -158,6 +162,12 @@ void SimulatorRos::onDisturb(const std_msgs::String& msg) {
   pending_disturbances_.insert(pending_disturbances_.end(), list.begin(), list.end());
 }
 
+void SimulatorRos::onObstacles(const nav_stack_msgs::CircleObstacleArray& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  last_obstacles_stamp_ = std::max(last_obstacles_stamp_, msg.header.stamp.toSec());
+  command_arrived_.notify_all();
+}
+
 void SimulatorRos::onCmdVel(const geometry_msgs::Twist& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!std::isfinite(msg.linear.x) || !std::isfinite(msg.angular.z)) return;
@@ -175,6 +185,7 @@ void SimulatorRos::run() {
          (joint_pub_.getNumSubscribers() < static_cast<uint32_t>(start_subscribers_) ||
           nav200_scan_pub_.getNumSubscribers() < static_cast<uint32_t>(start_subscribers_) ||
           sonar_pub_.getNumSubscribers() < static_cast<uint32_t>(start_detector_subscribers_) ||
+          truth_pub_.getNumSubscribers() < static_cast<uint32_t>(start_truth_subscribers_) ||
           subs_[0].getNumPublishers() == 0)) {
     ros::WallDuration(0.01).sleep();
   }
@@ -229,11 +240,22 @@ void SimulatorRos::run() {
     // Lock-step: each sync period, wait (a bounded wall time) for the controller's
     // command of that period, so the stack keeps up however fast the clock runs. Only
     // while a controller is engaged (a command in the last command_timeout_s): before
-    // the robot is localized, or under teleop, the clock runs free.
+    // the robot is localized, or under teleop, the clock runs free. With detector_lag_s,
+    // also for obstacle detection's report (/obstacles, stamped with the newest reading
+    // it placed) to be at most that far behind: under load it would otherwise fall
+    // behind a clock running many times real time (the planner stops a robot whose
+    // detection is blind, a real robot's detector runs at real time). Not for a detector
+    // that has not reported yet, or that is silent for kDetectorSilentS (it is blind; the
+    // planner handles that).
     if (sync_period_s_ > 0.0 && engaged && sim_->time() + 1e-9 >= next_sync) {
+      constexpr double kDetectorSilentS = 2.0;
       std::unique_lock<std::mutex> lock(mutex_);
-      command_arrived_.wait_for(lock, std::chrono::duration<double>(sync_timeout_wall_s_),
-                                [&] { return !running_ || last_cmd_stamp_ >= next_sync - 1e-6; });
+      command_arrived_.wait_for(lock, std::chrono::duration<double>(sync_timeout_wall_s_), [&] {
+        const bool detector_ok = detector_lag_s_ <= 0.0 || last_obstacles_stamp_ <= 0.0 ||
+                                 last_obstacles_stamp_ >= next_sync - detector_lag_s_ ||
+                                 last_obstacles_stamp_ < next_sync - kDetectorSilentS;
+        return !running_ || (last_cmd_stamp_ >= next_sync - 1e-6 && detector_ok);
+      });
     }
     while (sync_period_s_ > 0.0 && next_sync <= sim_->time() + 1e-9) next_sync += sync_period_s_;
   }

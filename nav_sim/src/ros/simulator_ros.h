@@ -3,6 +3,7 @@
 #pragma once
 
 #include <geometry_msgs/Twist.h>
+#include <nav_stack_msgs/CircleObstacleArray.h>
 #include <nav_stack_msgs/WheelSpeeds.h>
 #include <nav_world/common.h>
 #include <ros/ros.h>
@@ -30,6 +31,7 @@ class SimulatorRos {
   void publishWorldMarkers(const nav_world::World& world);
   void onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg);
   void onCmdVel(const geometry_msgs::Twist& msg);
+  void onObstacles(const nav_stack_msgs::CircleObstacleArray& msg);
   void onDisturb(const std_msgs::String& msg);
 
   ros::NodeHandle nh_;
@@ -47,8 +49,14 @@ class SimulatorRos {
   /// subscribers of /sonar (the obstacle detector, which listens to /scan and /sonar
   /// together) to wait for: a detector that joins late misses the first obstacles.
   int start_detector_subscribers_ = 0;
+  /// > 0: the lock-step also waits for obstacle detection's report to be at most this far
+  /// behind the clock (s of sim time)
+  double detector_lag_s_ = 0.0;
   /// subscribers of /joint_states and the NAV200 to wait for (a recorder too)
   int start_subscribers_ = 1;
+  /// subscribers of /ground_truth to wait for (a scenario or soak monitor, which measures
+  /// from its first message: one that joins late misses the start)
+  int start_truth_subscribers_ = 0;
   std::string odom_frame_ = nav_world::frames::kOdom, base_frame_ = nav_world::frames::kBaseLink,
               map_frame_ = nav_world::frames::kMap;
   ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_,
@@ -60,6 +68,7 @@ class SimulatorRos {
   std::mutex mutex_;
   double cmd_left_ = 0.0, cmd_right_ = 0.0, cmd_t_ = -1e9;
   double last_cmd_stamp_ = -1e9;
+  double last_obstacles_stamp_ = 0.0;  ///< newest /obstacles stamp (0: none yet)
   std::vector<nav_world::Disturbance> pending_disturbances_;  ///< from ~disturb, t relative
   std::condition_variable command_arrived_;                   ///< wakes the lock-step wait
   std::atomic<double> sim_time_{0.0};                         ///< for the subscriber threads
