@@ -18,6 +18,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 
 # ROS-free core: the EKF, triangulation, the time-ordered localizer.
 add_library(${PROJECT_NAME}
+  src/constellation.cpp
   src/ekf.cpp
   src/localizer.cpp
   src/triangulation.cpp
@@ -53,7 +54,7 @@ install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name ekf triangulation localizer)
+  foreach(name constellation ekf triangulation localizer)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()
