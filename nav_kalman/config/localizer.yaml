@@ -20,13 +20,20 @@ recovery_scans_translation: 5
 recovery_heading_rad: 0.05
 # Accept a triangulation whose residual RMS, in sigmas, is below this.
 triangulation_max_rms: 4.0
-# Recovery with unlabelled reflectors: nearest map reflector within this (m).
-recovery_association_m: 0.75
+# Unlabelled reflectors, start-up and recovery (the constellation matched against the
+# map, no prior): a map reflector explains an observation within this many sigmas of its
+# position (0.5 .. 10).
+global_gate_sigmas: 3.0
 # How far back a late measurement may reach (s, 0.2 .. 30).
 history_s: 2.0
 # Covariance after a (re)initialisation: sigma of x and y (m) and of the heading (rad).
 reset_sigma_xy_m: 0.05
 reset_sigma_theta_rad: 0.035
+# Added to the published covariance (/pose, /pose_predicted) while the newest scan's
+# reflectors mostly disagree with the estimate (kidnap, slip), until the recovery: a
+# wrong pose never claims to be right. Sigma of x and y (m) and of the heading (rad).
+lost_sigma_xy_m: 0.5
+lost_sigma_theta_rad: 0.35
 # Smallest range sigma (m); otherwise sigma = range * range_noise_pct / 100 / sqrt(3).
 range_sigma_min_m: 0.002
 # Odometry noise: wheel distance variance per metre (m^2/m), position and heading random

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include <nav_world/common.h>
@@ -45,18 +46,36 @@ void LocalizerOptions::validate() const {
   check(finite(recovery_heading_rad) && recovery_heading_rad >= 0.0,
         "recovery_heading_rad must be >= 0");
   check(triangulation_max_rms > 0.0, "triangulation_max_rms must be > 0");
-  check(recovery_association_m > 0.0, "recovery_association_m must be > 0");
+  check(finite(global_gate_sigmas) && global_gate_sigmas > 0.0, "global_gate_sigmas must be > 0");
   check(finite(history_s) && history_s >= 0.2, "history_s must be >= 0.2");
   check(reset_sigma_xy_m > 0.0 && reset_sigma_theta_rad > 0.0, "reset sigmas must be > 0");
+  check(finite(lost_sigma_xy_m) && lost_sigma_xy_m >= 0.0 && finite(lost_sigma_theta_rad) &&
+            lost_sigma_theta_rad >= 0.0,
+        "lost sigmas must be >= 0");
   for (const auto& [id, p] : reflectors) {
     check(id >= 0 && p.allFinite(),
           "reflector " + std::to_string(id) + " needs id >= 0 and a finite position");
   }
 }
 
-Localizer::Localizer(LocalizerOptions options) : options_(std::move(options)) {
-  options_.validate();
+namespace {
+
+ConstellationOptions constellationOptions(const LocalizerOptions& o) {
+  o.validate();
+  ConstellationOptions c;
+  c.range_sigma_fraction = o.range_sigma_fraction;
+  c.range_sigma_min_m = o.range_sigma_min_m;
+  c.bearing_sigma_rad = o.bearing_sigma_rad;
+  c.max_rms = o.triangulation_max_rms;
+  c.gate_sigmas = o.global_gate_sigmas;
+  return c;
 }
+
+}  // namespace
+
+Localizer::Localizer(LocalizerOptions options)
+    : options_(std::move(options)),
+      matcher_(options_.reflectors, options_.mount, constellationOptions(options_)) {}
 
 void Localizer::problem(long* counter, const std::string& text) {
   ++*counter;
@@ -69,6 +88,7 @@ void Localizer::setPose(double t_s, const Eigen::Vector3d& pose,
     problem(&stats_.invalid, "KALMAN_BAD_POSE: initial pose is not finite");
     return;
   }
+  user_pose_t_ = t_s;
   Event e;
   e.kind = Event::Kind::kReset;
   e.t = wheels_.empty() ? t_s
@@ -369,54 +389,85 @@ void Localizer::applyReflector(Event& e) {
   }
 }
 
-std::vector<MatchedObservation> Localizer::observationsAt(long scan, double t_r) const {
-  std::vector<MatchedObservation> matched;
+std::vector<Localizer::MovedObservation> Localizer::movedObservations(long scan, double t_r) const {
+  std::vector<MovedObservation> moved;
   const auto& m = options_.mount;
-  auto odom_pose = [&](double t) {
+  auto wheel_angles = [&](double t) {
     double l, r, vl, vr;
     wheelsAt(t, &l, &r, &vl, &vr);
     return Eigen::Vector2d(l, r);
   };
-  const Eigen::Vector2d wheels_r = odom_pose(t_r);
-  const Vector5 current = ekf_.state();
+  const Eigen::Vector2d wheels_r = wheel_angles(t_r);
   for (const auto& e : events_) {
     if (e.kind != Event::Kind::kReflector || e.scan != scan) continue;
     // Base pose at t_i relative to t_r from the wheels (one midpoint step, backwards).
-    const Eigen::Vector2d d = options_.wheel_radius_m * (odom_pose(e.t) - wheels_r);
+    const Eigen::Vector2d d = options_.wheel_radius_m * (wheel_angles(e.t) - wheels_r);
     const double ds = 0.5 * (d(0) + d(1)), dth = (d(1) - d(0)) / options_.wheel_base_m;
     const Eigen::Vector3d rel(ds * std::cos(0.5 * dth), ds * std::sin(0.5 * dth), dth);
     // The reflector in base_link at t_r, then as range/bearing from the sensor at t_r.
     const double a = m.yaw_rad + e.bearing;
     const Eigen::Vector2d in_base_i(m.x_m + e.range * std::cos(a), m.y_m + e.range * std::sin(a));
     const double c = std::cos(rel(2)), s = std::sin(rel(2));
-    const Eigen::Vector2d in_base_r =
-        rel.head<2>() + Eigen::Vector2d(c * in_base_i.x() - s * in_base_i.y(),
-                                        s * in_base_i.x() + c * in_base_i.y());
-    const Eigen::Vector3d in_sensor = between(Eigen::Vector3d(m.x_m, m.y_m, m.yaw_rad),
-                                              Eigen::Vector3d(in_base_r.x(), in_base_r.y(), 0.0));
-    MatchedObservation o;
-    o.range_m = in_sensor.head<2>().norm();
-    o.bearing_rad = std::atan2(in_sensor.y(), in_sensor.x());
-    int id = e.id;
-    if (id < 0 && initialized_) {
-      // Unlabelled: the map reflector nearest to where the current estimate puts it.
-      const double ct = std::cos(current(kTheta)), st = std::sin(current(kTheta));
-      const Eigen::Vector2d world(current(kX) + ct * in_base_r.x() - st * in_base_r.y(),
-                                  current(kY) + st * in_base_r.x() + ct * in_base_r.y());
-      double best = options_.recovery_association_m;
-      for (const auto& [rid, p] : options_.reflectors) {
-        if ((p - world).norm() < best) {
-          best = (p - world).norm();
-          id = rid;
-        }
-      }
-    }
-    const auto it = options_.reflectors.find(id);
+    MovedObservation o;
+    o.in_base_r = rel.head<2>() + Eigen::Vector2d(c * in_base_i.x() - s * in_base_i.y(),
+                                                  s * in_base_i.x() + c * in_base_i.y());
+    const Eigen::Vector3d in_sensor =
+        between(Eigen::Vector3d(m.x_m, m.y_m, m.yaw_rad),
+                Eigen::Vector3d(o.in_base_r.x(), o.in_base_r.y(), 0.0));
+    o.at_r.range_m = in_sensor.head<2>().norm();
+    o.at_r.bearing_rad = std::atan2(in_sensor.y(), in_sensor.x());
+    o.id = e.id;
+    moved.push_back(o);
+  }
+  return moved;
+}
+
+std::vector<MatchedObservation> Localizer::labelledAt(long scan, double t_r) const {
+  std::vector<MatchedObservation> matched;
+  for (const auto& o : movedObservations(scan, t_r)) {
+    const auto it = options_.reflectors.find(o.id);
     if (it == options_.reflectors.end()) continue;
-    o.reflector = it->second;
-    matched.push_back(o);
+    matched.push_back({it->second, o.at_r.range_m, o.at_r.bearing_rad});
   }
   return matched;
+}
+
+bool Localizer::hasUnlabelled(long scan) const {
+  return std::any_of(events_.begin(), events_.end(), [&](const Event& e) {
+    return e.kind == Event::Kind::kReflector && e.scan == scan && e.id < 0;
+  });
+}
+
+std::vector<RangeBearing> Localizer::constellationAt(long scan, double t_r) const {
+  // While ambiguous, the scans since (motion shows other reflectors, or the same ones
+  // from elsewhere), as long as odometry carries them to t_r well: up to 1 s back.
+  constexpr double kWindowS = 1.0;
+  std::vector<MovedObservation> all;
+  for (const auto& [number, outcome] : scans_) {
+    const bool wanted =
+        number == scan || (ambiguous_since_scan_ >= 0 && number >= ambiguous_since_scan_ &&
+                           number < scan && outcome.first_t >= t_r - kWindowS);
+    if (!wanted) continue;
+    const auto moved = movedObservations(number, t_r);
+    all.insert(all.end(), moved.begin(), moved.end());
+  }
+  // One per reflector: of observations closer together than their noise, the nearer one.
+  std::sort(all.begin(), all.end(), [](const MovedObservation& a, const MovedObservation& b) {
+    return a.at_r.range_m < b.at_r.range_m;
+  });
+  std::vector<RangeBearing> out;
+  std::vector<Eigen::Vector2d> kept;
+  for (const auto& o : all) {
+    const double sigma =
+        std::max(options_.range_sigma_fraction * o.at_r.range_m, options_.range_sigma_min_m);
+    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const Eigen::Vector2d& k) {
+      return (k - o.in_base_r).norm() < 3.0 * sigma;
+    });
+    if (duplicate) continue;
+    kept.push_back(o.in_base_r);
+    out.push_back(o.at_r);
+  }
+  return out;
 }
 
 void Localizer::checkRecovery() {
@@ -426,26 +477,62 @@ void Localizer::checkRecovery() {
   //     can never lock the filter out.
   int streak = 0, candidate_streak = 0;
   long candidate = -1;
+  double newest_t = -1e18;
   for (auto& [number, outcome] : scans_) {
     if (outcome.last_t > time_) break;
     const bool failing = outcome.failed >= 2 && outcome.failed > outcome.accepted;
     streak = failing ? streak + 1 : 0;
+    newest_t = outcome.last_t;
     if (number > last_checked_scan_ && (!initialized_ || streak >= options_.recovery_scans)) {
       candidate = number;
       candidate_streak = streak;
     }
   }
+  // Lost: the newest scan (since the last re-initialisation) disagrees with the estimate.
+  lost_ = initialized_ && streak > 0 && newest_t > reinitialised_t_;
   if (candidate < 0) return;
   last_checked_scan_ = candidate;
   const ScanOutcome outcome = scans_[candidate];
 
   // (5) The scan's observations, each moved by odometry to the scan's last instant t_r.
+  //     Labelled: triangulation. Unlabelled: the constellation matched against the map,
+  //     without the estimate (which may be the thing that is wrong); several poses that
+  //     explain it equally are reported, and the filter waits for more scans.
   const double t_r = outcome.last_t;
-  const auto& m = options_.mount;
-  const std::vector<MatchedObservation> matched = observationsAt(candidate, t_r);
-  const auto result = triangulate(matched, m, options_.range_sigma_fraction,
-                                  options_.range_sigma_min_m, options_.bearing_sigma_rad);
+  std::optional<TriangulationResult> result;
+  size_t used = 0;
+  if (hasUnlabelled(candidate)) {
+    ++stats_.global_matches;
+    const GlobalMatch g = matcher_.match(constellationAt(candidate, t_r));
+    if (g.ambiguous) {
+      if (ambiguous_since_scan_ < 0) ambiguous_since_scan_ = candidate;
+      stats_.ambiguous_candidates.clear();
+      std::ostringstream text;
+      text << "KALMAN_AMBIGUOUS_POSE: " << g.candidates.size()
+           << " poses explain the reflectors equally well (" << g.candidates.front().explained
+           << " each):";
+      for (size_t k = 0; k < g.candidates.size() && k < 4; ++k) {
+        const auto& p = g.candidates[k];
+        if (p.explained < g.candidates.front().explained) break;
+        stats_.ambiguous_candidates.push_back(p.pose);
+        text << " (" << p.pose.x() << ", " << p.pose.y() << ", " << p.pose(2) << ")";
+      }
+      text << "; waiting for more scans";
+      problem(&stats_.ambiguous_poses, text.str());
+      return;
+    }
+    if (!g.unique()) return;
+    result = TriangulationResult{g.candidates.front().pose, g.candidates.front().rms_normalized};
+    used = static_cast<size_t>(g.candidates.front().explained);
+  } else {
+    const std::vector<MatchedObservation> matched = labelledAt(candidate, t_r);
+    result = triangulate(matched, options_.mount, options_.range_sigma_fraction,
+                         options_.range_sigma_min_m, options_.bearing_sigma_rad);
+    used = matched.size();
+  }
   if (!result || result->rms_normalized > options_.triangulation_max_rms) return;
+  ambiguous_since_scan_ = -1;
+  stats_.ambiguous_candidates.clear();
   // (6) Slip or a kidnapped robot turns the heading too; a glitch of the NAV200 data (a
   //     reflection, an offset) moves only the position. A recovery that keeps the heading
   //     waits for recovery_scans_translation failing scans, so that a short glitch is
@@ -457,6 +544,13 @@ void Localizer::checkRecovery() {
     if (std::abs(wrapPi(result->pose(2) - before->x(kTheta))) < options_.recovery_heading_rad)
       return;
   }
+  double disagreement_m = 0.0;
+  if (initialized_) {
+    auto before = std::upper_bound(snapshots_.begin(), snapshots_.end(), t_r,
+                                   [](double t, const Snapshot& s) { return t < s.t; });
+    if (before != snapshots_.begin()) --before;
+    disagreement_m = (result->pose.head<2>() - before->x.head<2>()).norm();
+  }
   Event reset;
   reset.kind = Event::Kind::kReset;
   reset.t = t_r;
@@ -467,13 +561,34 @@ void Localizer::checkRecovery() {
                       options_.reset_sigma_theta_rad * options_.reset_sigma_theta_rad)
           .asDiagonal();
   if (initialized_) {
+    // (7) A 2D Pose Estimate (setPose) the reflectors contradict: said so, then followed
+    //     the evidence.
+    constexpr double kUserPoseWindowS = 5.0;
     std::ostringstream text;
-    text << "KALMAN_RECOVERY: re-initialised by triangulation from " << matched.size()
-         << " reflectors";
+    if (t_r - user_pose_t_ < kUserPoseWindowS) {
+      text << "KALMAN_POSE_ESTIMATE_OVERRULED: the given pose disagrees with the reflectors by "
+           << disagreement_m << " m; re-initialised from " << used << " reflectors";
+    } else {
+      text << "KALMAN_RECOVERY: re-initialised by triangulation from " << used << " reflectors, "
+           << disagreement_m << " m from the estimate";
+    }
     problem(&stats_.recoveries, text.str());
   }
+  reinitialised_t_ = t_r;
+  lost_ = false;
   insertEvent(reset);
   replayFrom(t_r);
+}
+
+Matrix5 Localizer::reportedCovariance() const {
+  Matrix5 P = ekf_.covariance();
+  if (lost_) {
+    const double sxy = options_.lost_sigma_xy_m, st = options_.lost_sigma_theta_rad;
+    P(kX, kX) += sxy * sxy;
+    P(kY, kY) += sxy * sxy;
+    P(kTheta, kTheta) += st * st;
+  }
+  return P;
 }
 
 void Localizer::trim() {

@@ -46,10 +46,12 @@ TEST(LoadOptions, TheShippedConfigStatesTheDefaults) {
   EXPECT_EQ(l.recovery_scans_translation, d.localizer.recovery_scans_translation);
   EXPECT_DOUBLE_EQ(l.recovery_heading_rad, d.localizer.recovery_heading_rad);
   EXPECT_DOUBLE_EQ(l.triangulation_max_rms, d.localizer.triangulation_max_rms);
-  EXPECT_DOUBLE_EQ(l.recovery_association_m, d.localizer.recovery_association_m);
+  EXPECT_DOUBLE_EQ(l.global_gate_sigmas, d.localizer.global_gate_sigmas);
   EXPECT_DOUBLE_EQ(l.history_s, d.localizer.history_s);
   EXPECT_DOUBLE_EQ(l.reset_sigma_xy_m, d.localizer.reset_sigma_xy_m);
   EXPECT_DOUBLE_EQ(l.reset_sigma_theta_rad, d.localizer.reset_sigma_theta_rad);
+  EXPECT_DOUBLE_EQ(l.lost_sigma_xy_m, d.localizer.lost_sigma_xy_m);
+  EXPECT_DOUBLE_EQ(l.lost_sigma_theta_rad, d.localizer.lost_sigma_theta_rad);
   EXPECT_DOUBLE_EQ(l.range_sigma_min_m, d.localizer.range_sigma_min_m);
   EXPECT_DOUBLE_EQ(l.noise.wheel_m2_per_m, d.localizer.noise.wheel_m2_per_m);
   EXPECT_DOUBLE_EQ(l.noise.slip_xy_m2_per_s, d.localizer.noise.slip_xy_m2_per_s);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <random>
 
 #include "small_sim.h"
 
@@ -140,6 +141,130 @@ double lastBadAfter(SmallSim& sim, Localizer& loc, double seconds, double from,
     loc.addScan(scan);
   }
   return last_bad;
+}
+
+/// The first wheel-sample time at which the localizer has a pose (-1: never), running
+/// `seconds` of scans from the start.
+double firstPoseAt(SmallSim& sim, Localizer& loc, double seconds) {
+  EXPECT_TRUE(loc.addWheels(sim.wheels()));
+  double first = -1.0;
+  std::vector<SmallSim::Tick> ticks;
+  while (sim.t < seconds) {
+    ticks.clear();
+    const auto scan = sim.scan(&ticks);
+    for (const auto& tick : ticks) {
+      loc.addWheels(tick.wheels);
+      if (first < 0.0 && loc.initialized()) first = tick.wheels.t_s;
+    }
+    loc.addScan(scan);
+  }
+  return first;
+}
+
+TEST(Localizer, StartsWithoutAPoseFromUnlabelledReflectors) {
+  // A landmark-mode device without a layout: no ids, and nobody gives a pose.
+  SmallSim sim;
+  sim.labelled = false;
+  Localizer loc(optionsFor(sim));
+  const double first = firstPoseAt(sim, loc, 0.5);
+  ASSERT_GT(first, 0.0) << loc.stats().last_problem;
+  // The first scan ends at 0.125 s; its pose is there with the next wheel sample.
+  EXPECT_LE(first, 0.125 + 0.02);
+  EXPECT_GE(loc.stats().global_matches, 1);
+  EXPECT_EQ(loc.stats().ambiguous_poses, 0);
+  const Errors e = run(sim, loc, 20.0, 2.0);
+  EXPECT_LT(e.rms_m, 0.005);
+  EXPECT_LT(e.max_m, 0.015);
+}
+
+TEST(Localizer, RecoversFromAPoseJumpWithUnlabelledReflectors) {
+  SmallSim sim;
+  sim.labelled = false;
+  Localizer loc(optionsFor(sim));
+  run(sim, loc, 10.0, 2.0);
+  ASSERT_TRUE(loc.initialized());
+  sim.pose += Eigen::Vector3d(0.3, 0.0, 10.0 * M_PI / 180.0);
+  const double jump_t = sim.t;
+  const double last_bad = lastBadAfter(sim, loc, 3.0, jump_t, [](SmallSim&) {});
+  ASSERT_GT(last_bad, 0.0);  // the jump itself is seen
+  std::cout << "back under 2 cm " << last_bad - jump_t << " s after the jump" << std::endl;
+  EXPECT_LE(last_bad - jump_t, 0.5);
+  EXPECT_GE(loc.stats().recoveries, 1);
+}
+
+TEST(Localizer, APoseEstimateTheReflectorsContradictIsOverruled) {
+  // rviz's 2D Pose Estimate a metre and 30 degrees off: said so, then the reflectors win.
+  SmallSim sim;
+  sim.labelled = false;
+  Localizer loc(optionsFor(sim));
+  loc.setPose(0.0, sim.pose + Eigen::Vector3d(1.0, 0.5, 0.5),
+              Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  const double last_bad = lastBadAfter(sim, loc, 4.0, 0.0, [](SmallSim&) {});
+  EXPECT_LE(last_bad, 1.0);
+  EXPECT_GE(loc.stats().recoveries, 1);
+  EXPECT_NE(loc.stats().last_problem.find("KALMAN_POSE_ESTIMATE_OVERRULED"), std::string::npos)
+      << loc.stats().last_problem;
+}
+
+TEST(Localizer, AKidnappedRobotIsFoundAgainAndNeverClaimsAWrongPose) {
+  // Lifted and set down anywhere in the Fig. 9 room, 10 times: a correct pose within 2 s,
+  // and no published pose more than 10 cm off whose covariance's 3 sigma is under 10 cm
+  // (from the first scan after the kidnap: before it, nothing can know).
+  std::mt19937 where(17);
+  std::uniform_real_distribution<double> x(0.6, 4.4), y(0.6, 4.9), yaw(-M_PI, M_PI);
+  for (int kidnap = 0; kidnap < 10; ++kidnap) {
+    SmallSim sim;
+    sim.labelled = false;
+    sim.rng.seed(100 + kidnap);
+    Localizer loc(optionsFor(sim));
+    run(sim, loc, 3.0, 2.0);
+    ASSERT_TRUE(loc.initialized());
+    sim.pose = Eigen::Vector3d(x(where), y(where), yaw(where));
+    const double kidnap_t = sim.t;
+    double last_bad = -1.0;
+    int overconfident = 0;
+    std::vector<SmallSim::Tick> ticks;
+    while (sim.t < kidnap_t + 4.0) {
+      ticks.clear();
+      const auto scan = sim.scan(&ticks);
+      for (const auto& tick : ticks) {
+        loc.addWheels(tick.wheels);
+        const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
+        if (d >= 0.02) last_bad = tick.wheels.t_s;
+        const Matrix5 P = loc.reportedCovariance();
+        const double three_sigma = 3.0 * std::sqrt(std::max(P(0, 0), P(1, 1)));
+        if (tick.wheels.t_s > kidnap_t + 2.0 * sim.scan_period && d > 0.1 && three_sigma < 0.1)
+          ++overconfident;
+      }
+      loc.addScan(scan);
+    }
+    std::cout << "kidnap " << kidnap << ": back under 2 cm after " << last_bad - kidnap_t << " s"
+              << std::endl;
+    EXPECT_LE(last_bad - kidnap_t, 2.0) << "kidnap " << kidnap;
+    EXPECT_EQ(overconfident, 0) << "kidnap " << kidnap;
+  }
+}
+
+TEST(Localizer, ASymmetricRoomIsReportedAmbiguousAndNeverLocksOnAGuess) {
+  // Reflectors mirrored through the centre of a 6 x 4 m room: from anywhere, the view
+  // turned by 180 degrees about the centre is the same.
+  SmallSim sim;
+  sim.labelled = false;
+  sim.reflectors = {{1, {0.0, 1.0}}, {2, {6.0, 3.0}}, {3, {2.0, 0.0}}, {4, {4.0, 4.0}},
+                    {5, {0.0, 3.5}}, {6, {6.0, 0.5}}, {7, {5.0, 0.0}}, {8, {1.0, 4.0}}};
+  Localizer loc(optionsFor(sim));
+  EXPECT_LT(firstPoseAt(sim, loc, 5.0), 0.0) << "locked on one of two equal poses";
+  EXPECT_GE(loc.stats().ambiguous_poses, 10);
+  EXPECT_NE(loc.stats().last_problem.find("KALMAN_AMBIGUOUS_POSE"), std::string::npos);
+  ASSERT_EQ(loc.stats().ambiguous_candidates.size(), 2u);
+  // The candidates: the truth and its twin.
+  const Eigen::Vector2d twin(6.0 - sim.pose.x(), 4.0 - sim.pose.y());
+  const auto& c = loc.stats().ambiguous_candidates;
+  const double to_truth = std::min((c[0].head<2>() - sim.pose.head<2>()).norm(),
+                                   (c[1].head<2>() - sim.pose.head<2>()).norm());
+  const double to_twin = std::min((c[0].head<2>() - twin).norm(), (c[1].head<2>() - twin).norm());
+  EXPECT_LT(to_truth, 0.1);
+  EXPECT_LT(to_twin, 0.1);
 }
 
 TEST(Localizer, BridgesAShortGlitchOfTheNavigatorWithOdometry) {

@@ -20,6 +20,7 @@
 
 #include <nav_world/common.h>
 
+#include "nav_kalman/constellation.h"
 #include "nav_kalman/ekf.h"
 #include "nav_kalman/triangulation.h"
 
@@ -43,12 +44,17 @@ struct LocalizerOptions {
   /// ... when the triangulated heading agrees with the estimate within
   /// recovery_heading_rad (a position-only disagreement: likely a glitch of the data).
   int recovery_scans_translation = 5;
-  double recovery_heading_rad = 0.05;    ///< about 3 deg
-  double triangulation_max_rms = 4.0;    ///< accept a triangulation whose normalized RMS is below
-  double recovery_association_m = 0.75;  ///< unlabelled reflectors, recovery: nearest within this
-  double history_s = 2.0;                ///< how far back a late measurement may reach
-  double reset_sigma_xy_m = 0.05;        ///< covariance after a (re)initialisation
+  double recovery_heading_rad = 0.05;  ///< about 3 deg
+  double triangulation_max_rms = 4.0;  ///< accept a triangulation whose normalized RMS is below
+  /// Unlabelled reflectors (start-up, recovery): the constellation's gate, in sigmas.
+  double global_gate_sigmas = 3.0;
+  double history_s = 2.0;          ///< how far back a late measurement may reach
+  double reset_sigma_xy_m = 0.05;  ///< covariance after a (re)initialisation
   double reset_sigma_theta_rad = 0.035;
+  /// Added to the reported covariance while the newest scan disagrees with the estimate
+  /// (a kidnap, slip: until the recovery), so that a wrong pose never claims to be right.
+  double lost_sigma_xy_m = 0.5;
+  double lost_sigma_theta_rad = 0.35;
   /// Throws ConfigError naming the field.
   void validate() const;
 };
@@ -85,10 +91,15 @@ struct LocalizerStats {
   long unassociated = 0;   ///< unlabelled, no map reflector within the gate
   long ambiguous = 0;      ///< unlabelled, several map reflectors within the gate
   long poses_accepted = 0, poses_rejected = 0;
-  long stale = 0;         ///< older than the history
-  long out_of_order = 0;  ///< wheel samples going back in time
-  long invalid = 0;       ///< NaN/Inf or malformed input
-  long recoveries = 0;    ///< re-initialisations by triangulation
+  long stale = 0;            ///< older than the history
+  long out_of_order = 0;     ///< wheel samples going back in time
+  long invalid = 0;          ///< NaN/Inf or malformed input
+  long recoveries = 0;       ///< re-initialisations by triangulation
+  long global_matches = 0;   ///< constellation matches of unlabelled reflectors tried
+  long ambiguous_poses = 0;  ///< ... that found several poses explaining the data equally
+  /// The candidate poses of the last ambiguous match (base_link in map), until a pose is
+  /// found.
+  std::vector<Eigen::Vector3d> ambiguous_candidates;
   double last_innovation_range_m = 0.0, last_innovation_bearing_rad = 0.0;
   std::string last_problem;  ///< tagged text of the last rejected input
 };
@@ -110,6 +121,10 @@ class Localizer {
   double time() const { return time_; }  ///< time of the current estimate
   const Ekf& ekf() const { return ekf_; }
   Vector5 predictAhead(double dt_s) const { return ekf_.predictAhead(dt_s); }
+  /// The filter's covariance, widened by the lost sigmas while lost() (what to publish).
+  Matrix5 reportedCovariance() const;
+  /// The newest scan's observations mostly disagree with the estimate.
+  bool lost() const { return lost_; }
   const LocalizerStats& stats() const { return stats_; }
   const LocalizerOptions& options() const { return options_; }
 
@@ -144,15 +159,25 @@ class Localizer {
   void applyReflector(Event& e);
   std::optional<int> associate(const Event& e);
   void checkRecovery();
-  /// The observations of `scan`, matched to map reflectors (unlabelled ones: the nearest
-  /// to where the estimate puts them) and moved by odometry to instant t_r, as range and
-  /// bearing from the sensor at t_r.
-  std::vector<MatchedObservation> observationsAt(long scan, double t_r) const;
+  struct MovedObservation {
+    RangeBearing at_r;          ///< from the sensor at t_r
+    Eigen::Vector2d in_base_r;  ///< the reflector in base_link at t_r
+    int id = -1;
+  };
+  /// The observations of `scan`, each moved by odometry from its own instant to t_r.
+  std::vector<MovedObservation> movedObservations(long scan, double t_r) const;
+  /// The observations of `scan` matched to map reflectors (labelled ones), at t_r.
+  std::vector<MatchedObservation> labelledAt(long scan, double t_r) const;
+  /// The unlabelled constellation at t_r: `scan`'s observations and, while a match is
+  /// ambiguous, those of the scans since (up to 1 s back), one per reflector.
+  std::vector<RangeBearing> constellationAt(long scan, double t_r) const;
+  bool hasUnlabelled(long scan) const;
   bool wheelsAt(double t, double* left, double* right, double* vl, double* vr) const;
   void trim();
   void problem(long* counter, const std::string& text);
 
   LocalizerOptions options_;
+  ConstellationMatcher matcher_;
   Ekf ekf_;
   bool initialized_ = false;
   double time_ = 0.0;
@@ -163,6 +188,10 @@ class Localizer {
   std::map<long, ScanOutcome> scans_;
   long scan_count_ = 0;
   long last_checked_scan_ = -1;
+  bool lost_ = false;
+  double reinitialised_t_ = -1e18;  ///< instant of the last re-initialisation by recovery
+  long ambiguous_since_scan_ = -1;  ///< first scan of an unresolved ambiguity (-1: none)
+  double user_pose_t_ = -1e18;      ///< stamp of the last setPose
   LocalizerStats stats_;
 };
 

@@ -1,5 +1,8 @@
 #include "localizer_ros.h"
 
+#include <cstdio>
+#include <string>
+
 #include "conversions.h"
 
 namespace nav_kalman {
@@ -57,6 +60,16 @@ void LocalizerRos::onJointState(const sensor_msgs::JointState& msg) {
     if (pipeline_->rejectedMessages() != problems_before) {
       ROS_WARN_THROTTLE(5.0, "%s: %s", kTag, pipeline_->lastProblem().c_str());
     }
+    // Recoveries (a jump, an overruled 2D Pose Estimate) each, ambiguity now and then.
+    const auto& s = pipeline_->localizer().stats();
+    if (s.recoveries != logged_recoveries_) {
+      logged_recoveries_ = s.recoveries;
+      ROS_WARN("%s: %s", kTag, s.last_problem.c_str());
+    }
+    if (s.ambiguous_poses != logged_ambiguous_) {
+      logged_ambiguous_ = s.ambiguous_poses;
+      ROS_WARN_THROTTLE(5.0, "%s: %s", kTag, s.last_problem.c_str());
+    }
     if (out) {
       filtered_by_stamp_[msg.header.stamp] = toPose3(out->pose.pose.pose);
       keepNewest(&filtered_by_stamp_);
@@ -96,13 +109,18 @@ void LocalizerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   const auto& s = loc.stats();
   if (!loc.initialized()) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
-                   "not initialised: waiting for 3 reflectors or /initialpose");
+                   s.ambiguous_candidates.empty()
+                       ? "not initialised: waiting for 3 reflectors or /initialpose"
+                       : "not initialised: several poses explain the reflectors (symmetric "
+                         "layout?), waiting for more scans or /initialpose");
   } else {
-    const auto& P = loc.ekf().covariance();
+    const Matrix5 P = loc.reportedCovariance();
     const double sigma = std::sqrt(std::max(P(0, 0), P(1, 1)));
     status.summary(sigma < 0.05 ? diagnostic_msgs::DiagnosticStatus::OK
                                 : diagnostic_msgs::DiagnosticStatus::WARN,
-                   sigma < 0.05 ? "localized" : "position uncertain");
+                   loc.lost()     ? "lost: the reflectors disagree with the estimate"
+                   : sigma < 0.05 ? "localized"
+                                  : "position uncertain");
     status.add("sigma_xy_m", sigma);
     status.add("sigma_theta_deg", std::sqrt(P(2, 2)) * 180.0 / M_PI);
   }
@@ -119,6 +137,14 @@ void LocalizerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("out_of_order", s.out_of_order);
   status.add("invalid", s.invalid + pipeline_->rejectedMessages());
   status.add("recoveries", s.recoveries);
+  status.add("global_matches", s.global_matches);
+  status.add("ambiguous_poses", s.ambiguous_poses);
+  for (size_t k = 0; k < s.ambiguous_candidates.size(); ++k) {
+    const auto& c = s.ambiguous_candidates[k];
+    char text[96];
+    std::snprintf(text, sizeof text, "%.3f %.3f %.1f deg", c.x(), c.y(), c(2) * 180.0 / M_PI);
+    status.add("candidate_" + std::to_string(k + 1), std::string(text));
+  }
   status.add("last_innovation_range_m", s.last_innovation_range_m);
   status.add("last_innovation_bearing_deg", s.last_innovation_bearing_rad * 180.0 / M_PI);
   status.add("last_problem", s.last_problem.empty() ? pipeline_->lastProblem() : s.last_problem);

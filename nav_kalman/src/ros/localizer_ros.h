@@ -42,6 +42,8 @@ class LocalizerRos {
   std::map<ros::Time, Eigen::Vector3d> filtered_by_stamp_;  ///< map->base_link per stamp
   std::map<ros::Time, geometry_msgs::Pose> odom_by_stamp_;  ///< odom->base_link per stamp
   ros::Time last_tf_stamp_;
+  long logged_recoveries_ = 0;  ///< localizer stats already logged
+  long logged_ambiguous_ = 0;
 };
 
 }  // namespace nav_kalman

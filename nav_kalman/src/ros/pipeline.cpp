@@ -35,10 +35,11 @@ PipelineOptions loadOptions(nav_ros_util::ParamLoader& p) {
       p.integer("recovery_scans_translation", l.recovery_scans_translation, 1, 100);
   l.recovery_heading_rad = p.number("recovery_heading_rad", l.recovery_heading_rad, 0.0, 3.2);
   l.triangulation_max_rms = p.number("triangulation_max_rms", l.triangulation_max_rms, 0.1, 100.0);
-  l.recovery_association_m =
-      p.number("recovery_association_m", l.recovery_association_m, 0.01, 10.0);
+  l.global_gate_sigmas = p.number("global_gate_sigmas", l.global_gate_sigmas, 0.5, 10.0);
   l.history_s = p.number("history_s", l.history_s, 0.2, 30.0);
   l.reset_sigma_xy_m = p.number("reset_sigma_xy_m", l.reset_sigma_xy_m, 1e-4, 10.0);
+  l.lost_sigma_xy_m = p.number("lost_sigma_xy_m", l.lost_sigma_xy_m, 0.0, 100.0);
+  l.lost_sigma_theta_rad = p.number("lost_sigma_theta_rad", l.lost_sigma_theta_rad, 0.0, 10.0);
   l.reset_sigma_theta_rad = p.number("reset_sigma_theta_rad", l.reset_sigma_theta_rad, 1e-5, 3.2);
   l.range_sigma_min_m = p.number("range_sigma_min_m", l.range_sigma_min_m, 1e-5, 1.0);
   n.wheel_m2_per_m = p.number("wheel_m2_per_m", n.wheel_m2_per_m, 0.0, 1.0);
@@ -86,9 +87,10 @@ std::optional<LocalizerPipeline::Output> LocalizerPipeline::onJointState(
   if (!localizer_.addWheels(*sample) || !localizer_.initialized()) return std::nullopt;
   Output out;
   const auto& ekf = localizer_.ekf();
-  out.pose = toMsg(ekf.state(), ekf.covariance(), msg.header.stamp, options_.map_frame);
+  const Matrix5 covariance = localizer_.reportedCovariance();
+  out.pose = toMsg(ekf.state(), covariance, msg.header.stamp, options_.map_frame);
   out.predicted =
-      toMsg(localizer_.predictAhead(options_.prediction_horizon_s), ekf.covariance(),
+      toMsg(localizer_.predictAhead(options_.prediction_horizon_s), covariance,
             msg.header.stamp + ros::Duration(options_.prediction_horizon_s), options_.map_frame);
   return out;
 }
