@@ -69,6 +69,9 @@ std::unique_ptr<nav_sim::Simulator> makeSimulator(const em::Options& o) {
       kGoal | kDisturbances | kObstacles);
   nav_sim::SimOptions so = nav_sim::simOptionsFromWorld(world, nav_sim::SimOptions{});
   so.seed = o.seed;
+  // The emulated NAV350 holds the layout (its global ids); the driver's use_device_ids
+  // decides whether the localizer sees them.
+  so.nav200_report_ids = true;
   auto sim = std::make_unique<nav_sim::Simulator>(world, so);
   sim->command(0.1, 0.2);  // a slow left circle of 0.6 m radius
   return sim;

@@ -18,8 +18,8 @@
   <arg name="lms291" default="true"/>
   <arg name="seed" default="1"/>
   <arg name="faults" default="" doc="sick_emulator fault options, e.g. --corrupt 0.03"/>
-  <arg name="nav350_device_ids" default="true"
-       doc="landmark mode: the emulated device numbers the reflectors as the world does (false: unlabelled; the localizer then waits for /initialpose)"/>
+  <arg name="nav350_device_ids" default="false"
+       doc="landmark mode: true: the emulated device numbers the reflectors as the world does; false: unlabelled (a device without a landmark layout), the localizer matches the constellation against the map"/>
   <arg name="nav200_device" value="$(eval 'nav200' if arg('nav200_protocol') == 'nav200' else 'nav350')"/>
 
   <node pkg="nav_hil" type="mcu_emulator" name="mcu_emulator" output="screen"

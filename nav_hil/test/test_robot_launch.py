@@ -19,8 +19,8 @@ def rostest_in_netns(*args):
 
 
 class RobotLaunchOnEmulators(unittest.TestCase):
-    def check(self, protocol):
-        rc, out = rostest_in_netns('nav200_protocol:=' + protocol)
+    def check(self, protocol, *extra):
+        rc, out = rostest_in_netns('nav200_protocol:=' + protocol, *extra)
         lines = [line for line in out.splitlines()
                  if 'TANGENT_GOAL_IN_OBSTACLE' not in line and 'OBSTACLES_NO_TF' not in line]
         self.assertEqual(rc, 0, 'rostest robot_launch.test (%s) failed:\n%s'
@@ -30,7 +30,12 @@ class RobotLaunchOnEmulators(unittest.TestCase):
         self.check('nav200')
 
     def test_landmark_mode(self):
+        # Unlabelled reflectors (no landmark layout on the device), no /initialpose: the
+        # localizer starts from the constellation alone (issue 19), /pose flows.
         self.check('nav350_landmark')
+
+    def test_landmark_mode_with_device_ids(self):
+        self.check('nav350_landmark', 'nav350_device_ids:=true')
 
 
 if __name__ == '__main__':

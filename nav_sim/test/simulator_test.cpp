@@ -34,7 +34,9 @@ TEST(Simulator, DrivesStraightWithinTheLimits) {
 }
 
 TEST(Simulator, Nav200SeesEachReflectorAtItsInstantOncePerRevolution) {
-  Simulator sim(fig9(), SimOptions{});
+  SimOptions labelled;
+  labelled.nav200_report_ids = true;
+  Simulator sim(fig9(), labelled);
   sim.step(1.0);
   const auto scans = sim.takeScans();
   ASSERT_EQ(scans.size(), 8u);  // 8 Hz
@@ -51,6 +53,12 @@ TEST(Simulator, Nav200SeesEachReflectorAtItsInstantOncePerRevolution) {
     }
   }
   EXPECT_NEAR(scans[1].stamp_s - scans[0].stamp_s, 0.125, 1e-9);
+  // By default unlabelled, as a device without a landmark layout reports them.
+  Simulator plain(fig9(), SimOptions{});
+  plain.step(0.2);
+  for (const auto& s : plain.takeScans()) {
+    for (int id : s.id) EXPECT_EQ(id, -1);
+  }
 }
 
 TEST(Simulator, SeededRunsAreIdentical) {

@@ -30,12 +30,15 @@ obstacles:
   - {x: 5.30, y: 6.47, radius: 0.14, known: false}
   - {x: 1.02, y: 4.69, radius: 0.21, known: false}
   - {x: 7.77, y: 2.41, radius: 0.14, known: false}
+# Not symmetric under a half turn about the centre (reflectors 2 and 5 are off their
+# mirror places): a NAV200 reporting unlabelled reflectors sees the same from two places
+# in a symmetric layout, and the localizer would report the pose ambiguous (issue 19).
 reflectors:
   - {id: 1, x: 0.0, y: 1.5}
-  - {id: 2, x: 0.0, y: 4.0}
+  - {id: 2, x: 0.0, y: 3.2}
   - {id: 3, x: 0.0, y: 6.5}
   - {id: 4, x: 3.0, y: 8.0}
-  - {id: 5, x: 6.0, y: 8.0}
+  - {id: 5, x: 7.5, y: 8.0}
   - {id: 6, x: 9.0, y: 8.0}
   - {id: 7, x: 12.0, y: 6.5}
   - {id: 8, x: 12.0, y: 4.0}

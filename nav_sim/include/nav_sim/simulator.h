@@ -25,7 +25,9 @@ struct SimOptions {
   double slip_sigma = 0.0;         ///< relative sigma of ground vs wheel motion per step
   unsigned seed = 1;
   // NAV200 (the world's sensors.nav200 gives rate, range, noise and mount)
-  bool nav200_report_ids = true;       ///< landmark mode labels reflectors (else id = -1)
+  /// Landmark mode labels reflectors; false (default): id = -1, as a device without a
+  /// landmark layout reports them (the localizer matches the constellation to the map).
+  bool nav200_report_ids = false;
   double nav200_pose_sigma_m = 0.005;  ///< positioning mode pose noise
   double nav200_pose_sigma_rad = 0.002;
   // The sensors' geometry, rates, ranges and noise are the world's (sensors.sonar,

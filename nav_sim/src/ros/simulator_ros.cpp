@@ -30,7 +30,7 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
     throw nav_ros_util::ParamError("SIM_PARAM: parameter world_file is required");
   SimOptions o;
   o.seed = static_cast<unsigned>(p.integer("seed", 1, 0, 1 << 30));
-  o.nav200_report_ids = p.boolean("nav200_report_ids", true);
+  o.nav200_report_ids = p.boolean("nav200_report_ids", false);
   // The oracle: obstacles published from the world as they come within sighting range.
   // Off by default (nav_tangent/ObstacleDetectorNodelet finds them in /scan and /sonar);
   // on for runs that leave detection out (hardware in the loop without a laser).
