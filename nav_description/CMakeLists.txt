@@ -32,6 +32,6 @@ if(CATKIN_ENABLE_TESTING)
   # robot_state_publisher's tf of the generated URDF against the world's mounts, on the
   # format's defaults (fig9) and on a robot with every mount moved (custom_mounts.yaml).
   add_rostest(test/description.test DEPENDENCIES urdf_from_world)
-  add_rostest(test/description.test ARGS world:=${nav_world_SOURCE_PREFIX}/worlds/fig9.yaml
+  add_rostest(test/description.test ARGS world:=${nav_world_SOURCE_PREFIX}/worlds/fig9.yaml case:=fig9
     DEPENDENCIES urdf_from_world)
 endif()
