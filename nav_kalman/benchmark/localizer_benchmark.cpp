@@ -54,6 +54,7 @@ void BM_GlobalMatchSixObserved(benchmark::State& state) {
   const Eigen::Vector2d at =
       state.range(0) == 8 ? Eigen::Vector2d(2.5, 2.0) : Eigen::Vector2d(15, 10);
   std::vector<std::pair<double, Eigen::Vector2d>> by_range;
+  by_range.reserve(map.size());
   for (const auto& [id, p] : map) by_range.emplace_back((p - at).norm(), p);
   std::sort(by_range.begin(), by_range.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -507,13 +507,15 @@ void Localizer::checkRecovery() {
     if (g.ambiguous) {
       if (ambiguous_since_scan_ < 0) ambiguous_since_scan_ = candidate;
       stats_.ambiguous_candidates.clear();
+      const int best = g.candidates.front().explained;
+      const auto equal = std::count_if(g.candidates.begin(), g.candidates.end(),
+                                       [&](const PoseCandidate& c) { return c.explained == best; });
       std::ostringstream text;
-      text << "KALMAN_AMBIGUOUS_POSE: " << g.candidates.size()
-           << " poses explain the reflectors equally well (" << g.candidates.front().explained
-           << " each):";
+      text << "KALMAN_AMBIGUOUS_POSE: " << equal << " poses explain the reflectors equally well ("
+           << best << " each):";
       for (size_t k = 0; k < g.candidates.size() && k < 4; ++k) {
         const auto& p = g.candidates[k];
-        if (p.explained < g.candidates.front().explained) break;
+        if (p.explained < best) break;
         stats_.ambiguous_candidates.push_back(p.pose);
         text << " (" << p.pose.x() << ", " << p.pose.y() << ", " << p.pose(2) << ")";
       }
