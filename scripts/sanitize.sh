@@ -54,7 +54,9 @@ export NAV_CMAKE_ARGS="-DNAV_SANITIZE=${sanitize} -DNAV_WERROR=ON ${NAV_CMAKE_AR
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:log_path=${reports}/asan"
 export LSAN_OPTIONS="suppressions=${supp}/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=${reports}/ubsan"
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=${supp}/tsan.supp:log_path=${reports}/tsan"
+# Frames with the module's full path and offset, so that tsan_filter.py can symbolize
+# offline what the process's own symbolizer could not.
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=${supp}/tsan.supp:log_path=${reports}/tsan:stack_trace_format='    #%n %f %S (%m+%o)'"
 export NAV_MANAGER_PREFIX="env LD_PRELOAD=${preload}"
 
 # Canary: a program with a known bug, built with the same flags and run with the same
@@ -79,6 +81,11 @@ if ((${#canary_reports[@]} == 0)); then
   echo "[sanitize] ${mode}: the canary's bug left no report in ${reports}: gate broken" >&2
   exit 1
 fi
+if [[ "${mode}" == thread ]] &&
+  python3 "${supp}/tsan_filter.py" "${supp}/tsan.supp" "${canary_reports[@]}" > /dev/null; then
+  echo "[sanitize] thread: tsan_filter.py suppressed the canary's race: gate broken" >&2
+  exit 1
+fi
 rm -f "${canary}" "${canary}.cpp" "${canary_reports[@]}"
 echo "[sanitize] ${mode}: canary reported, as it must"
 
@@ -90,21 +97,29 @@ if [[ "${mode}" == thread && -z "${NAV_TSAN_SKIP_STACK:-}" ]]; then
   # nodelet busy) with the manager on 4 worker threads, so that the nodelets' callbacks,
   # timers and the simulator's thread really run side by side. Debian's ROS libraries are
   # not instrumented: ignore_noninstrumented_modules keeps TSan out of their own
-  # interceptor calls (tsan.supp says why each remaining suppression is ROS's).
+  # interceptor calls (tsan.supp says why each remaining suppression is ROS's). A report
+  # does not stop the run (halt_on_error=0, exitcode=0): tsan_filter.py below judges the
+  # reports, with the same suppressions, after symbolizing offline what the process's
+  # symbolizer left "<null>" (it did so in one CI run for all of libnav_sim_nodelet.so).
   echo "[sanitize] thread: the whole stack, Fig. 9, 4 worker threads"
   export PATH="/usr/bin:/bin:${PATH}"
   set +u
   # shellcheck disable=SC1091
   source "${build_dir}/devel/setup.bash"
   set -u
-  TSAN_OPTIONS="${TSAN_OPTIONS}:ignore_noninstrumented_modules=1" \
+  TSAN_OPTIONS="${TSAN_OPTIONS}:ignore_noninstrumented_modules=1:halt_on_error=0:exitcode=0" \
     rosrun nav_sim run_scenario --world "${repo}/nav_world/worlds/fig9.yaml" \
     --out "${build_dir}/tsan_fig9" --arg num_worker_threads:=4 --progress-period 10 \
     > "${build_dir}/tsan_fig9.json" || status=$?
 fi
 
 found=("${reports}"/*)
-if ((${#found[@]} > 0)); then
+if [[ "${mode}" == thread ]] && ((${#found[@]} > 0)); then
+  if ! python3 "${supp}/tsan_filter.py" "${supp}/tsan.supp" "${found[@]}"; then
+    echo "[sanitize] thread: report(s) above" >&2
+    exit 1
+  fi
+elif ((${#found[@]} > 0)); then
   for f in "${found[@]}"; do
     echo "===== sanitizer report ${f}"
     cat "${f}"
