@@ -21,6 +21,7 @@ add_library(${PROJECT_NAME}
   src/constellation.cpp
   src/ekf.cpp
   src/localizer.cpp
+  src/localizer_recovery.cpp
   src/triangulation.cpp
   src/world_options.cpp
 )
