@@ -200,21 +200,29 @@ void ObstacleDetectorRos::report(const ros::Time& stamp) {
   nav_stack_msgs::CircleObstacleArray out;
   out.header.frame_id = options_.map_frame;
   out.header.stamp = last_report_;  // the newest reading the list accounts for
+  for (const auto& t : detector_.tracks()) {
+    if (!t.confirmed) continue;
+    nav_stack_msgs::CircleObstacle o;
+    o.center = toMsg(t.circle.center);
+    o.radius = t.circle.radius;
+    o.id = t.id;
+    out.obstacles.push_back(o);
+  }
+  obstacles_pub_.publish(out);
+  if (changed) marker_pub_.publish(markers(out.header));
+  ++published_;
+}
+
+visualization_msgs::MarkerArray ObstacleDetectorRos::markers(const std_msgs::Header& header) const {
+  // Every track: confirmed ones red, tentative ones grey, more opaque as confidence grows.
   visualization_msgs::MarkerArray markers;
   visualization_msgs::Marker clear;
   clear.header.frame_id = options_.map_frame;
   clear.action = visualization_msgs::Marker::DELETEALL;
   markers.markers.push_back(clear);
   for (const auto& t : detector_.tracks()) {
-    if (t.confirmed) {
-      nav_stack_msgs::CircleObstacle o;
-      o.center = toMsg(t.circle.center);
-      o.radius = t.circle.radius;
-      o.id = t.id;
-      out.obstacles.push_back(o);
-    }
     visualization_msgs::Marker m;
-    m.header = out.header;
+    m.header = header;
     m.ns = t.confirmed ? "obstacles" : "tentative";
     m.id = static_cast<int>(t.id);
     m.type = visualization_msgs::Marker::CYLINDER;
@@ -229,9 +237,7 @@ void ObstacleDetectorRos::report(const ros::Time& stamp) {
     m.color.a = static_cast<float>(0.3 + 0.6 * t.confidence(options_.detector));
     markers.markers.push_back(m);
   }
-  obstacles_pub_.publish(out);
-  if (changed) marker_pub_.publish(markers);
-  ++published_;
+  return markers;
 }
 
 void ObstacleDetectorRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {

@@ -13,6 +13,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <nav_world/common.h>
 
@@ -50,6 +51,8 @@ class ObstacleDetectorRos {
   void onSonar(const sensor_msgs::Range::ConstPtr& msg);
   /// Publishes /obstacles when they changed or report_period_s after the last report.
   void report(const ros::Time& stamp);
+  /// rviz markers of every track (confirmed and tentative), replacing the previous set.
+  visualization_msgs::MarkerArray markers(const std_msgs::Header& header) const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   DetectorRosOptions options_;
