@@ -43,14 +43,19 @@ foreach(monitor scenario_monitor soak_monitor)
 endforeach()
 
 # The localization evaluation (ROS-free): simulator + nav_kalman's core, many seeds.
+# Global localization (start-up without a pose, jumps, kidnaps) in its own library, for
+# evaluate_localization --global and its test.
 find_package(nav_kalman REQUIRED)
+add_library(${PROJECT_NAME}_localization_eval src/global_localization_eval.cpp)
+target_include_directories(${PROJECT_NAME}_localization_eval SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_localization_eval ${PROJECT_NAME} ${nav_kalman_LIBRARIES})
 add_executable(evaluate_localization src/evaluate_localization.cpp)
 target_include_directories(evaluate_localization SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
-target_link_libraries(evaluate_localization ${PROJECT_NAME} ${nav_kalman_LIBRARIES})
+target_link_libraries(evaluate_localization ${PROJECT_NAME}_localization_eval)
 
 catkin_install_python(PROGRAMS scripts/run_scenario DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/evaluate_localization.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_nodelet scenario_monitor soak_monitor
+install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_localization_eval ${PROJECT_NAME}_nodelet scenario_monitor soak_monitor
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -69,6 +74,11 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE
       NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds" NAV_SIM_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/artifacts/${PROJECT_NAME}")
   endforeach()
+  catkin_add_gtest(${PROJECT_NAME}_global_localization_test test/global_localization_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_global_localization_test
+    ${PROJECT_NAME}_localization_eval GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_global_localization_test PRIVATE
+    NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds")
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/artifacts/${PROJECT_NAME})
   # The paper's scenarios end to end through run_scenario (real master, all nodelets).
   catkin_add_nosetests(test/test_scenarios.py

@@ -1,5 +1,6 @@
 // rosrun nav_sim evaluate_localization --world W.yaml [--seeds N] [--duration S] [--speed V]
 // [--slip SIGMA]
+// rosrun nav_sim evaluate_localization --global --world W.yaml [--seeds N] [--rounds R]
 //
 // The localization evaluation of nav_kalman (ROS-free, as fast as it can): the simulator
 // drives the robot open-loop on a circle through the room at constant speed, and the
@@ -8,17 +9,24 @@
 // heading RMS, and the same for triangulation alone (each scan on its own) and odometry
 // alone (dead reckoning from the true start); then runs with the world's disturbances
 // (Fig. 7) and reports the recovery times (back under 2 cm for good). One table on stdout.
+//
+// --global: global localization with unlabelled reflectors and no initial pose
+// (nav_sim/global_localization_eval.h): per seed, the start at a random pose, then R rounds
+// of a 0.3 m / 10 deg jump and a kidnap to a random pose; every episode on a line, then
+// the worst figures against issue 19's targets.
 #include <nav_kalman/localizer.h>
 #include <nav_kalman/triangulation.h>
 #include <nav_kalman/world_options.h>
 #include <nav_world/common.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "nav_sim/global_localization_eval.h"
 #include "nav_sim/simulator.h"
 
 namespace {
@@ -120,11 +128,64 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
   return r;
 }
 
+int runGlobal(const nav_world::World& world, const std::string& path, int seeds, int rounds,
+              double slip) {
+  std::printf(
+      "world %s, %d seeds, unlabelled reflectors, no initial pose; per seed the start, "
+      "then %d x (0.3 m / 10 deg jump, kidnap), 4 s each\n",
+      path.c_str(), seeds, rounds);
+  std::printf("%-5s %-7s %8s | %8s %8s %10s | %12s %8s\n", "seed", "event", "t s", "view s",
+              "pose s", "right s", "overconf. s", "max m");
+  double worst_start = 0, worst_jump = 0, worst_kidnap = 0, worst_overconfident = -1;
+  int never = 0;
+  long ambiguous = 0;
+  double grace = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    nav_sim::GlobalEvalOptions o;
+    o.seed = static_cast<unsigned>(seed);
+    o.rounds = rounds;
+    o.slip_sigma = slip;
+    const auto r = nav_sim::evaluateGlobalLocalization(world, o);
+    grace = 2.0 * r.scan_period_s;
+    ambiguous += r.ambiguous_reports;
+    for (const auto& e : r.episodes) {
+      std::printf("%-5d %-7s %8.2f | %8.3f %8.3f %10.3f | %12.3f %8.3f\n", seed,
+                  nav_sim::toString(e.kind), e.t_s, e.view_s, e.first_pose_s, e.correct_s,
+                  e.overconfident_s, e.max_error_m);
+      if (e.correct_s < 0) ++never;
+      switch (e.kind) {
+        case nav_sim::EpisodeResult::Kind::kStart:
+          worst_start = std::max(worst_start, e.correct_s - e.view_s);
+          break;
+        case nav_sim::EpisodeResult::Kind::kJump:
+          worst_jump = std::max(worst_jump, e.correct_s);
+          break;
+        case nav_sim::EpisodeResult::Kind::kKidnap:
+          worst_kidnap = std::max(worst_kidnap, e.correct_s);
+          break;
+      }
+      worst_overconfident = std::max(worst_overconfident, e.overconfident_s);
+    }
+  }
+  std::printf(
+      "\nright within 2 cm / 1 deg: start %.3f s after the first scan with 3 reflectors "
+      "(target 1 s), jump %.3f s (target 0.5 s), kidnap %.3f s (target 2 s); never "
+      "right: %d episode(s)\n",
+      worst_start, worst_jump, worst_kidnap, never);
+  std::printf(
+      "overconfident (error > 10 cm, 3 sigma < 10 cm): last %.3f s after an event "
+      "(negative: never; allowed: %.3f s, two scans); KALMAN_AMBIGUOUS_POSE %ld "
+      "times\n",
+      worst_overconfident, grace, ambiguous);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string world_path;
-  int seeds = 10;
+  int seeds = 10, rounds = 3;
+  bool global = false;
   double duration = 300.0, speed = 0.45, slip = 0.05;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -138,9 +199,13 @@ int main(int argc, char** argv) {
       speed = std::stod(argv[++i]);
     else if (a == "--slip" && i + 1 < argc)
       slip = std::stod(argv[++i]);
+    else if (a == "--global")
+      global = true;
+    else if (a == "--rounds" && i + 1 < argc)
+      rounds = std::stoi(argv[++i]);
     else {
       std::cerr << "evaluate_localization: usage: --world W.yaml [--seeds N] [--duration S] "
-                   "[--speed V] [--slip SIGMA]"
+                   "[--speed V] [--slip SIGMA] [--global [--rounds R]]"
                 << std::endl;
       return 2;
     }
@@ -150,7 +215,8 @@ int main(int argc, char** argv) {
     const World world = loadWorld(
         world_path,
         kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
-        kGoal | kDisturbances | kObstacles);
+        kStart | kGoal | kDisturbances | kObstacles);
+    if (global) return runGlobal(world, world_path, seeds, rounds, slip);
     std::printf(
         "world %s, %d seeds, %.0f s each at %.2f m/s on a circle, NAV200 %.0f Hz, +-%.1f %% range, "
         "+-%.2f deg bearing, wheel slip sigma %.3f per ms\n",

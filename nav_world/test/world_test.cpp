@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -139,7 +140,8 @@ TEST(World, RoomContainsWithMargin) {
 }
 
 TEST(World, ShippedWorldsLoad) {
-  for (const char* name : {"fig7.yaml", "fig8.yaml", "fig9.yaml", "large_room.yaml"}) {
+  for (const char* name :
+       {"fig7.yaml", "fig8.yaml", "fig9.yaml", "large_room.yaml", "symmetric_room.yaml"}) {
     const std::string path = std::string(NAV_WORLD_DIR) + "/" + name;
     SCOPED_TRACE(path);
     const World w = loadWorld(path, kAll, kDisturbances);
@@ -148,6 +150,22 @@ TEST(World, ShippedWorldsLoad) {
     EXPECT_TRUE(w.room.contains(w.goal(), w.robot.radius_m));
   }
   EXPECT_THROW(loadWorld("/nonexistent/world.yaml", kRoom), WorldError);
+}
+
+TEST(World, SymmetricRoomIsTheSameAfterAHalfTurn) {
+  // What nav_sim's global localization test relies on: every reflector has a twin at the
+  // half-turned place (about the room's centre).
+  const World w =
+      loadWorld(std::string(NAV_WORLD_DIR) + "/symmetric_room.yaml", kAll, kDisturbances);
+  const Eigen::Vector2d centre(0.5 * (w.room.x_min_m + w.room.x_max_m),
+                               0.5 * (w.room.y_min_m + w.room.y_max_m));
+  for (const auto& r : w.reflectors) {
+    const Eigen::Vector2d twin = 2.0 * centre - r.position_m;
+    const bool found = std::any_of(w.reflectors.begin(), w.reflectors.end(), [&](const auto& o) {
+      return (o.position_m - twin).norm() < 1e-9;
+    });
+    EXPECT_TRUE(found) << "reflector " << r.id << " has no half-turned twin";
+  }
 }
 
 TEST(World, SonarAndLaserSectionsAreTypedAndChecked) {
