@@ -99,7 +99,17 @@ catkin_workspace()
 # /usr/bin first on PATH (see ../shared/ROS_ON_DEBIAN.md: the pyenv python3 does not
 # see catkin_pkg).
 find_program(CATKIN_LINT_EXECUTABLE catkin_lint PATHS /usr/bin NO_DEFAULT_PATH)
-if(CATKIN_ENABLE_TESTING AND CATKIN_LINT_EXECUTABLE)
+# With testing on, a missing test tool fails here rather than silently dropping its tests
+# (catkin only warns when it finds no GTest; rostest is REQUIRED in every package).
+if(CATKIN_ENABLE_TESTING AND NOT GTEST_FOUND)
+  message(FATAL_ERROR "GTest not found (catkin's gtest.cmake): install googletest "
+                      "(scripts/install_deps.sh), or configure with -DCATKIN_ENABLE_TESTING=OFF")
+endif()
+if(CATKIN_ENABLE_TESTING AND NOT CATKIN_LINT_EXECUTABLE)
+  message(FATAL_ERROR "catkin_lint not found in /usr/bin: install catkin-lint "
+                      "(scripts/install_deps.sh), or configure with -DCATKIN_ENABLE_TESTING=OFF")
+endif()
+if(CATKIN_ENABLE_TESTING)
   add_test(NAME catkin_lint
     COMMAND ${CMAKE_COMMAND} -E env PATH=/usr/bin:/bin
             ${CATKIN_LINT_EXECUTABLE} -W2 --strict ${CMAKE_SOURCE_DIR})

@@ -23,4 +23,4 @@ source "${build_dir}/devel/setup.bash"
 set -u
 
 cd "${build_dir}"
-ctest --output-on-failure -j"${JOBS:-2}" "$@"
+ctest --output-on-failure --no-tests=error -j"${JOBS:-2}" "$@"
