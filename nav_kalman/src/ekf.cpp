@@ -2,22 +2,43 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 
 namespace nav_kalman {
-namespace {
-using nav_world::kPi;
 
-/// Measurement model of a reflector at map position m: z = h(s) = (range, bearing) with
-/// p_s = p + R(theta) t (the mount offset t), range = |m - p_s|,
-/// bearing = atan2(m - p_s) - theta - mount yaw; and H = dh/ds.
-struct ReflectorModel {
-  bool ok = false;
-  Eigen::Vector2d z = Eigen::Vector2d::Zero();
-  Eigen::Matrix<double, 2, 5> H = Eigen::Matrix<double, 2, 5>::Zero();
-};
+MotionModel motionModel(const Vector5& x, const OdometryIncrement& u, double wheel_base_m) {
+  // Paper eq. 3-5, exact for a constant curvature over the step to second order.
+  const double ds = 0.5 * (u.left_m + u.right_m);
+  const double dtheta = (u.right_m - u.left_m) / wheel_base_m;
+  const double phi = x(kTheta) + 0.5 * dtheta;
+  const double c = std::cos(phi), s = std::sin(phi);
+  MotionModel out;
+  out.x = x;
+  out.x(kX) += ds * c;
+  out.x(kY) += ds * s;
+  out.x(kTheta) = wrapPi(x(kTheta) + dtheta);
+  out.x(kV) = u.v_mps;
+  out.x(kOmega) = u.omega_radps;
+  // F = df/ds. v and omega are replaced by the wheel velocities (input): their rows are 0.
+  out.F(kX, kTheta) = -ds * s;
+  out.F(kY, kTheta) = ds * c;
+  out.F(kV, kV) = 0.0;
+  out.F(kOmega, kOmega) = 0.0;
+  // G = df/d(dL, dR) (phi moves with dtheta as well).
+  const double k = ds / (2.0 * wheel_base_m);
+  out.G(kX, 0) = 0.5 * c + k * s;
+  out.G(kX, 1) = 0.5 * c - k * s;
+  out.G(kY, 0) = 0.5 * s - k * c;
+  out.G(kY, 1) = 0.5 * s + k * c;
+  out.G(kTheta, 0) = -1.0 / wheel_base_m;
+  out.G(kTheta, 1) = 1.0 / wheel_base_m;
+  return out;
+}
 
 ReflectorModel reflectorModel(const Vector5& x, const Eigen::Vector2d& m, const Mount& mount) {
+  // p_s = p + R(theta) t (the mount offset t), range = |m - p_s|,
+  // bearing = atan2(m - p_s) - theta - mount yaw.
   ReflectorModel out;
   const double c = std::cos(x(kTheta)), s = std::sin(x(kTheta));
   const Eigen::Vector2d ps(x(kX) + c * mount.x_m - s * mount.y_m,
@@ -38,7 +59,18 @@ ReflectorModel reflectorModel(const Vector5& x, const Eigen::Vector2d& m, const 
   return out;
 }
 
-}  // namespace
+SensorPoseModel sensorPoseModel(const Vector5& x, const Mount& mount) {
+  const double c = std::cos(x(kTheta)), s = std::sin(x(kTheta));
+  SensorPoseModel out;
+  out.h << x(kX) + c * mount.x_m - s * mount.y_m, x(kY) + s * mount.x_m + c * mount.y_m,
+      x(kTheta) + mount.yaw_rad;
+  out.H(0, kX) = 1.0;
+  out.H(1, kY) = 1.0;
+  out.H(0, kTheta) = -s * mount.x_m - c * mount.y_m;
+  out.H(1, kTheta) = c * mount.x_m - s * mount.y_m;
+  out.H(2, kTheta) = 1.0;
+  return out;
+}
 
 void Ekf::reset(const Vector5& state, const Matrix5& covariance) {
   x_ = state;
@@ -47,49 +79,22 @@ void Ekf::reset(const Vector5& state, const Matrix5& covariance) {
 }
 
 void Ekf::predict(const OdometryIncrement& u, double wheel_base_m, const NoiseModel& noise) {
-  // (1) Motion of the midpoint between the wheels (paper eq. 3-5, exact for a constant
-  //     curvature over the step to second order): ds = (dL + dR) / 2, dtheta = (dR - dL) / b.
-  const double ds = 0.5 * (u.left_m + u.right_m);
-  const double dtheta = (u.right_m - u.left_m) / wheel_base_m;
-  const double phi = x_(kTheta) + 0.5 * dtheta;
-  const double c = std::cos(phi), s = std::sin(phi);
-
-  // (2) Jacobian of f with respect to the state: F = df/ds. v and omega are replaced by
-  //     the wheel velocities (input), so their rows are zero.
-  Matrix5 F = Matrix5::Identity();
-  F(kX, kTheta) = -ds * s;
-  F(kY, kTheta) = ds * c;
-  F(kV, kV) = 0.0;
-  F(kOmega, kOmega) = 0.0;
-
-  // (3) Jacobian with respect to the wheel distances (dL, dR), and their variances
-  //     growing with the distance each wheel rolled.
-  Eigen::Matrix<double, 5, 2> G = Eigen::Matrix<double, 5, 2>::Zero();
-  const double k = ds / (2.0 * wheel_base_m);
-  G(kX, 0) = 0.5 * c + k * s;
-  G(kX, 1) = 0.5 * c - k * s;
-  G(kY, 0) = 0.5 * s - k * c;
-  G(kY, 1) = 0.5 * s + k * c;
-  G(kTheta, 0) = -1.0 / wheel_base_m;
-  G(kTheta, 1) = 1.0 / wheel_base_m;
+  // (1) s' = f(s, u) with F = df/ds and G = df/d(dL, dR) (motionModel).
+  const MotionModel model = motionModel(x_, u, wheel_base_m);
+  // (2) The wheel distances' variances grow with the distance each wheel rolled; the
+  //     position and heading take a random walk for unmodelled slip.
   const Eigen::Vector2d wheel_var(noise.wheel_m2_per_m * std::abs(u.left_m) + noise.wheel_m2,
                                   noise.wheel_m2_per_m * std::abs(u.right_m) + noise.wheel_m2);
-
-  Matrix5 Q = G * wheel_var.asDiagonal() * G.transpose();
+  Matrix5 Q = model.G * wheel_var.asDiagonal() * model.G.transpose();
   const double dt = std::max(0.0, u.dt_s);
   Q(kX, kX) += noise.slip_xy_m2_per_s * dt;
   Q(kY, kY) += noise.slip_xy_m2_per_s * dt;
   Q(kTheta, kTheta) += noise.slip_theta_rad2_per_s * dt;
   Q(kV, kV) += noise.velocity_m2ps2;
   Q(kOmega, kOmega) += noise.omega_rad2ps2;
-
-  // (4) s' = f(s, u); P' = F P F' + Q.
-  x_(kX) += ds * c;
-  x_(kY) += ds * s;
-  x_(kTheta) = wrapPi(x_(kTheta) + dtheta);
-  x_(kV) = u.v_mps;
-  x_(kOmega) = u.omega_radps;
-  P_ = F * P_ * F.transpose() + Q;
+  // (3) P' = F P F' + Q.
+  x_ = model.x;
+  P_ = model.F * P_ * model.F.transpose() + Q;
   P_ = 0.5 * (P_ + P_.transpose());
 }
 
@@ -146,18 +151,10 @@ Correction Ekf::correctReflector(const Eigen::Vector2d& reflector, double range_
 Correction Ekf::correctSensorPose(const Eigen::Vector3d& sensor_pose,
                                   const Eigen::Matrix3d& covariance, const Mount& mount,
                                   double gate_chi2) {
-  const double c = std::cos(x_(kTheta)), s = std::sin(x_(kTheta));
-  Eigen::Matrix<double, 3, 5> H = Eigen::Matrix<double, 3, 5>::Zero();
-  H(0, kX) = 1.0;
-  H(1, kY) = 1.0;
-  H(0, kTheta) = -s * mount.x_m - c * mount.y_m;
-  H(1, kTheta) = c * mount.x_m - s * mount.y_m;
-  H(2, kTheta) = 1.0;
-  const Eigen::Vector3d h(x_(kX) + c * mount.x_m - s * mount.y_m,
-                          x_(kY) + s * mount.x_m + c * mount.y_m, x_(kTheta) + mount.yaw_rad);
-  Eigen::Vector3d nu = sensor_pose - h;
+  const SensorPoseModel model = sensorPoseModel(x_, mount);
+  Eigen::Vector3d nu = sensor_pose - model.h;
   nu(2) = wrapPi(nu(2));
-  return apply<3>(nu, H, covariance, gate_chi2);
+  return apply<3>(nu, model.H, covariance, gate_chi2);
 }
 
 Vector5 Ekf::predictAhead(double dt_s) const {

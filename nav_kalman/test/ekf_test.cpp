@@ -4,6 +4,8 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 namespace nav_kalman {
 namespace {
@@ -32,34 +34,128 @@ TEST(Ekf, PredictStraightAndTurning) {
   EXPECT_GT(std::abs(ekf.covariance()(kY, kTheta)), 0.0);
 }
 
-TEST(Ekf, ReflectorJacobianMatchesFiniteDifferences) {
-  // S = H P H' + R: with P = e_i e_i' the (0,0) and (1,1) entries give H(., i)^2, so the
-  // model Jacobian can be checked against central differences of the predicted z.
-  const Mount mount{0.12, -0.05, 0.2};
-  const Eigen::Vector2d m(4.0, 3.0);
-  const Vector5 s = stateOf(1.0, 0.5, 0.7);
-  Ekf ekf;
-  for (int i = 0; i < 3; ++i) {
-    Matrix5 P = Matrix5::Zero();
-    P(i, i) = 1.0;
-    ekf.reset(s, P);
-    Eigen::Vector2d z;
-    Eigen::Matrix2d S;
-    ekf.predictReflector(m, mount, 0.0, 0.0, &z, &S);
-    const double h = 1e-6;
-    Vector5 plus = s, minus = s;
-    plus(i) += h;
-    minus(i) -= h;
-    Eigen::Vector2d zp, zm;
-    ekf.reset(plus, P);
-    ekf.predictReflector(m, mount, 0.0, 0.0, &zp, nullptr);
-    ekf.reset(minus, P);
-    ekf.predictReflector(m, mount, 0.0, 0.0, &zm, nullptr);
-    const Eigen::Vector2d numeric((zp(0) - zm(0)) / (2 * h), wrapPi(zp(1) - zm(1)) / (2 * h));
-    EXPECT_NEAR(S(0, 0), numeric(0) * numeric(0), 1e-6) << "range, state " << i;
-    EXPECT_NEAR(S(1, 1), numeric(1) * numeric(1), 1e-6) << "bearing, state " << i;
-    EXPECT_NEAR(S(0, 1), numeric(0) * numeric(1), 1e-6) << "cross, state " << i;
+// Every Jacobian element against central differences of its own model, at random states,
+// mounts and steps: a flipped sign, a swapped column or a missing term in any element
+// fails (the angle outputs are differenced through wrapPi).
+constexpr double kStep = 1e-6;
+constexpr double kTolerance = 1e-6;
+
+template <int M, typename Model>
+Eigen::Matrix<double, M, 5> numericJacobian(const Vector5& x, const Model& model,
+                                            const std::vector<int>& angle_rows) {
+  Eigen::Matrix<double, M, 5> J;
+  for (int i = 0; i < 5; ++i) {
+    Vector5 plus = x, minus = x;
+    plus(i) += kStep;
+    minus(i) -= kStep;
+    Eigen::Matrix<double, M, 1> d = model(plus) - model(minus);
+    for (int row : angle_rows) d(row) = wrapPi(d(row));
+    J.col(i) = d / (2.0 * kStep);
   }
+  return J;
+}
+
+struct RandomCase {
+  Vector5 x;
+  Mount mount;
+  Eigen::Vector2d reflector;
+  OdometryIncrement u;
+};
+
+RandomCase randomCase(std::mt19937& rng) {
+  std::uniform_real_distribution<double> pos(-5.0, 5.0), angle(-3.1, 3.1), speed(-0.5, 0.5),
+      offset(-0.3, 0.3), wheel(-0.02, 0.02);
+  RandomCase c;
+  c.x << pos(rng), pos(rng), angle(rng), speed(rng), speed(rng);
+  c.mount = {offset(rng), offset(rng), angle(rng)};
+  do {
+    c.reflector = Eigen::Vector2d(pos(rng), pos(rng));
+  } while ((c.reflector - c.x.head<2>()).norm() < 1.0);
+  c.u = {wheel(rng), wheel(rng), 0.01, speed(rng), speed(rng)};
+  return c;
+}
+
+TEST(Ekf, MotionJacobiansMatchCentralDifferences) {
+  std::mt19937 rng(7);
+  const double b = 0.4;
+  for (int n = 0; n < 200; ++n) {
+    const RandomCase c = randomCase(rng);
+    const MotionModel m = motionModel(c.x, c.u, b);
+    const auto f = [&](const Vector5& x) { return motionModel(x, c.u, b).x; };
+    const Matrix5 F = numericJacobian<5>(c.x, f, {kTheta});
+    // G: the derivative with respect to the wheel distances (dL, dR).
+    Eigen::Matrix<double, 5, 2> G;
+    for (int j = 0; j < 2; ++j) {
+      OdometryIncrement plus = c.u, minus = c.u;
+      (j == 0 ? plus.left_m : plus.right_m) += kStep;
+      (j == 0 ? minus.left_m : minus.right_m) -= kStep;
+      Vector5 d = motionModel(c.x, plus, b).x - motionModel(c.x, minus, b).x;
+      d(kTheta) = wrapPi(d(kTheta));
+      G.col(j) = d / (2.0 * kStep);
+    }
+    for (int r = 0; r < 5; ++r) {
+      for (int col = 0; col < 5; ++col)
+        ASSERT_NEAR(m.F(r, col), F(r, col), kTolerance)
+            << "F(" << r << ", " << col << "), case " << n;
+      for (int col = 0; col < 2; ++col)
+        ASSERT_NEAR(m.G(r, col), G(r, col), kTolerance)
+            << "G(" << r << ", " << col << "), case " << n;
+    }
+  }
+}
+
+TEST(Ekf, ReflectorJacobianMatchesCentralDifferences) {
+  std::mt19937 rng(11);
+  for (int n = 0; n < 200; ++n) {
+    const RandomCase c = randomCase(rng);
+    const ReflectorModel m = reflectorModel(c.x, c.reflector, c.mount);
+    ASSERT_TRUE(m.ok);
+    const auto h = [&](const Vector5& x) { return reflectorModel(x, c.reflector, c.mount).z; };
+    const Eigen::Matrix<double, 2, 5> H = numericJacobian<2>(c.x, h, {1});
+    for (int r = 0; r < 2; ++r)
+      for (int col = 0; col < 5; ++col)
+        ASSERT_NEAR(m.H(r, col), H(r, col), kTolerance)
+            << "H(" << r << ", " << col << "), case " << n;
+  }
+  // The reflector at the sensor has no direction: no model, and the filter never uses it.
+  EXPECT_FALSE(reflectorModel(Vector5::Zero(), Eigen::Vector2d(0.1, 0.0), Mount{0.1, 0.0, 0.0}).ok);
+}
+
+TEST(Ekf, SensorPoseJacobianMatchesCentralDifferences) {
+  std::mt19937 rng(13);
+  for (int n = 0; n < 200; ++n) {
+    const RandomCase c = randomCase(rng);
+    const SensorPoseModel m = sensorPoseModel(c.x, c.mount);
+    const auto h = [&](const Vector5& x) { return sensorPoseModel(x, c.mount).h; };
+    const Eigen::Matrix<double, 3, 5> H = numericJacobian<3>(c.x, h, {2});
+    for (int r = 0; r < 3; ++r)
+      for (int col = 0; col < 5; ++col)
+        ASSERT_NEAR(m.H(r, col), H(r, col), kTolerance)
+            << "H(" << r << ", " << col << "), case " << n;
+  }
+}
+
+TEST(Ekf, FilterUsesItsModels) {
+  // What predict and predictReflector compute is what the models say (so that the checks
+  // above are checks of the filter): the state, and S = H P H' + R element by element.
+  std::mt19937 rng(17);
+  const RandomCase c = randomCase(rng);
+  Matrix5 P = Matrix5::Identity() * 0.01;
+  P(kX, kTheta) = P(kTheta, kX) = 0.002;
+  Ekf ekf;
+  ekf.reset(c.x, P);
+  Eigen::Vector2d z;
+  Eigen::Matrix2d S;
+  ekf.predictReflector(c.reflector, c.mount, 0.03, 0.002, &z, &S);
+  const ReflectorModel m = reflectorModel(c.x, c.reflector, c.mount);
+  Eigen::Matrix2d expected = m.H * P * m.H.transpose();
+  expected(0, 0) += 0.03 * 0.03;
+  expected(1, 1) += 0.002 * 0.002;
+  EXPECT_TRUE(z.isApprox(m.z, 1e-12));
+  EXPECT_TRUE(S.isApprox(expected, 1e-12)) << S << "\n" << expected;
+  ekf.predict(c.u, 0.4, NoiseModel{});
+  const Vector5 next = motionModel(c.x, c.u, 0.4).x;
+  EXPECT_TRUE(ekf.state().isApprox(next, 1e-12)) << ekf.state().transpose();
 }
 
 TEST(Ekf, PredictedRangeAndBearingWithMount) {

@@ -49,6 +49,31 @@ struct Correction {
   Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  ///< (range m, bearing rad) or pose
 };
 
+/// The models and their Jacobians (ekf.cpp's, exposed so that tests can compare every
+/// element with central differences).
+struct MotionModel {
+  Vector5 x = Vector5::Zero();                                          ///< s' = f(s, u)
+  Matrix5 F = Matrix5::Identity();                                      ///< df/ds
+  Eigen::Matrix<double, 5, 2> G = Eigen::Matrix<double, 5, 2>::Zero();  ///< df/d(dL, dR)
+};
+/// Motion of the midpoint between the wheels over one step: ds = (dL + dR) / 2,
+/// dtheta = (dR - dL) / b, along the mid-step heading; v and omega from the input.
+MotionModel motionModel(const Vector5& x, const OdometryIncrement& u, double wheel_base_m);
+
+struct ReflectorModel {
+  bool ok = false;  ///< false: the reflector is at the sensor (no direction)
+  Eigen::Vector2d z = Eigen::Vector2d::Zero();  ///< range (m), bearing (rad, wrapped)
+  Eigen::Matrix<double, 2, 5> H = Eigen::Matrix<double, 2, 5>::Zero();  ///< dz/ds
+};
+/// A reflector at map position m seen from the NAV200 on `mount`.
+ReflectorModel reflectorModel(const Vector5& x, const Eigen::Vector2d& m, const Mount& mount);
+
+struct SensorPoseModel {
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();  ///< nav200_link in map (heading unwrapped)
+  Eigen::Matrix<double, 3, 5> H = Eigen::Matrix<double, 3, 5>::Zero();  ///< dh/ds
+};
+SensorPoseModel sensorPoseModel(const Vector5& x, const Mount& mount);
+
 class Ekf {
  public:
   Ekf() { reset(Vector5::Zero(), Matrix5::Identity()); }
