@@ -311,16 +311,16 @@ void Localizer::applyEvent(Event& e) {
   }
 }
 
-std::optional<int> Localizer::associate(const Event& e) {
+std::optional<int> Localizer::associate(double range_m, double bearing_rad) const {
   // (3) Nearest neighbour by Mahalanobis distance; two candidates inside the gate: drop.
   int best = -1, candidates = 0;
   double best_d2 = options_.association_gate_chi2;
-  const double sr = std::max(options_.range_sigma_fraction * e.range, options_.range_sigma_min_m);
+  const double sr = std::max(options_.range_sigma_fraction * range_m, options_.range_sigma_min_m);
   for (const auto& [id, position] : options_.reflectors) {
     Eigen::Vector2d z;
     Eigen::Matrix2d S;
     ekf_.predictReflector(position, options_.mount, sr, options_.bearing_sigma_rad, &z, &S);
-    const Eigen::Vector2d nu(e.range - z(0), wrapPi(e.bearing - z(1)));
+    const Eigen::Vector2d nu(range_m - z(0), wrapPi(bearing_rad - z(1)));
     const double d2 = nu.dot(S.ldlt().solve(nu));
     if (d2 <= options_.association_gate_chi2) {
       ++candidates;
@@ -330,7 +330,7 @@ std::optional<int> Localizer::associate(const Event& e) {
       }
     }
   }
-  if (candidates > 1) return -2;
+  if (candidates > 1) return kAmbiguousMatch;
   if (best < 0) return std::nullopt;
   return best;
 }
@@ -343,14 +343,14 @@ void Localizer::applyReflector(Event& e) {
   if (first) ++stats_.observations;
   int id = e.id;
   if (id < 0) {
-    const auto match = associate(e);
+    const auto match = associate(e.range, e.bearing);
     if (!match) {
       if (first)
         problem(&stats_.unassociated, "KALMAN_ASSOCIATION: no map reflector within the gate");
       if (outcome != scans_.end()) ++outcome->second.failed;
       return;
     }
-    if (*match == -2) {
+    if (*match == kAmbiguousMatch) {
       if (first) problem(&stats_.ambiguous, "KALMAN_ASSOCIATION: ambiguous reflector dropped");
       return;
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <random>
 
 #include "small_sim.h"
@@ -91,6 +92,51 @@ TEST(Localizer, AssociatesUnlabelledReflectors) {
   const Errors e = run(sim, loc, 20.0, 2.0);
   EXPECT_LT(e.rms_m, 0.005);
   EXPECT_GT(loc.stats().accepted, 0.9 * static_cast<double>(loc.stats().observations));
+  EXPECT_EQ(loc.stats().unknown_id, 0);
+}
+
+TEST(Localizer, MatchesEachUnlabelledObservationToTheRightReflector) {
+  // A map with two reflectors 10 cm apart (closer than the gate at 3 m: ambiguous) and
+  // three single ones; the robot at the origin facing +x, the NAV200 mounted ahead.
+  LocalizerOptions o;
+  o.wheel_radius_m = 0.075;
+  o.wheel_base_m = 0.4;
+  o.mount = {0.1, 0.0, 0.0};
+  o.reflectors = {
+      {1, {3.0, 0.0}}, {2, {0.0, 3.0}}, {3, {-3.0, 0.0}}, {4, {0.0, -3.0}}, {5, {0.0, -2.9}}};
+  Localizer loc(o);
+  loc.setPose(0.0, Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(1e-4, 1e-4, 1e-5).asDiagonal());
+  ASSERT_TRUE(loc.addWheels({0.0, 0.0, 0.0, 0.0, 0.0}));
+  // Range and bearing from the sensor at (0.1, 0) to a map point.
+  auto seen = [](double x, double y) {
+    return std::make_pair(std::hypot(x - 0.1, y), std::atan2(y, x - 0.1));
+  };
+  for (const auto& [id, position] : o.reflectors) {
+    if (id >= 4) continue;
+    const auto [range, bearing] = seen(position.x(), position.y());
+    EXPECT_EQ(loc.associate(range, bearing), std::optional<int>(id)) << "reflector " << id;
+    // 2 cm and 0.2 deg off: still the same reflector.
+    EXPECT_EQ(loc.associate(range + 0.02, bearing + 0.0035), std::optional<int>(id));
+  }
+  const auto [r45, b45] = seen(0.0, -2.95);
+  EXPECT_EQ(loc.associate(r45, b45), std::optional<int>(Localizer::kAmbiguousMatch));
+  const auto [r_none, b_none] = seen(2.0, 2.0);  // no reflector there
+  EXPECT_EQ(loc.associate(r_none, b_none), std::nullopt);
+
+  // The same three through a scan: one accepted, one dropped as ambiguous, one unassociated.
+  ReflectorScan scan;
+  scan.stamp_s = 0.005;
+  scan.scan_time_s = 0.0;
+  const auto [r2, b2] = seen(0.0, 3.0);
+  scan.range_m = {r2, r45, r_none};
+  scan.bearing_rad = {b2, b45, b_none};
+  scan.id = {-1, -1, -1};
+  loc.addScan(scan);
+  ASSERT_TRUE(loc.addWheels({0.01, 0.0, 0.0, 0.0, 0.0}));
+  EXPECT_EQ(loc.stats().observations, 3);
+  EXPECT_EQ(loc.stats().accepted, 1);
+  EXPECT_EQ(loc.stats().ambiguous, 1);
+  EXPECT_EQ(loc.stats().unassociated, 1);
   EXPECT_EQ(loc.stats().unknown_id, 0);
 }
 

@@ -127,6 +127,12 @@ class Localizer {
   bool lost() const { return lost_; }
   const LocalizerStats& stats() const { return stats_; }
   const LocalizerOptions& options() const { return options_; }
+  /// The map reflector an unlabelled observation (range m, bearing rad in nav200_link)
+  /// would be matched to from the current estimate: the nearest by Mahalanobis distance
+  /// within association_gate_chi2; kAmbiguousMatch when two or more are within the gate,
+  /// nothing when none is.
+  static constexpr int kAmbiguousMatch = -2;
+  std::optional<int> associate(double range_m, double bearing_rad) const;
 
  private:
   struct Event {
@@ -157,7 +163,6 @@ class Localizer {
   void predictTo(double t);
   void applyEvent(Event& e);
   void applyReflector(Event& e);
-  std::optional<int> associate(const Event& e);
   void checkRecovery();
   struct MovedObservation {
     RangeBearing at_r;          ///< from the sensor at t_r
