@@ -144,7 +144,8 @@ GlobalEvalResult evaluateGlobalLocalization(const nav_world::World& world_in,
           right_since = -1.0;
           continue;
         }
-        if (ep.first_pose_s < 0.0) ep.first_pose_s = w.t_s - ep.t_s;
+        if (kind == EpisodeResult::Kind::kStart && ep.first_pose_s < 0.0)
+          ep.first_pose_s = w.t_s - ep.t_s;
         const auto& s = loc.ekf().state();
         const double error = std::hypot(s(0) - now.x, s(1) - now.y);
         const double heading_deg = std::abs(wrapPi(s(2) - now.yaw)) * kDegPerRad;
