@@ -81,10 +81,13 @@ if ((${#canary_reports[@]} == 0)); then
   echo "[sanitize] ${mode}: the canary's bug left no report in ${reports}: gate broken" >&2
   exit 1
 fi
-if [[ "${mode}" == thread ]] &&
-  python3 "${supp}/tsan_filter.py" "${supp}/tsan.supp" "${canary_reports[@]}" > /dev/null; then
-  echo "[sanitize] thread: tsan_filter.py suppressed the canary's race: gate broken" >&2
-  exit 1
+if [[ "${mode}" == thread ]]; then
+  # The filter must keep the canary's race, and print it (a crash of the script is no pass).
+  kept="$(python3 "${supp}/tsan_filter.py" "${supp}/tsan.supp" "${canary_reports[@]}" 2>/dev/null)" || true
+  if [[ "${kept}" != *"WARNING: ThreadSanitizer: data race"* ]]; then
+    echo "[sanitize] thread: tsan_filter.py did not keep the canary's race: gate broken" >&2
+    exit 1
+  fi
 fi
 rm -f "${canary}" "${canary}.cpp" "${canary_reports[@]}"
 echo "[sanitize] ${mode}: canary reported, as it must"
