@@ -72,6 +72,23 @@ class ScenarioTest(unittest.TestCase):
         near, far = m['detections'][1], m['detections'][0]  # obstacle 1 is the near one
         self.assertLess(near['detected_s'], far['detected_s'], m)
 
+    def test_fig9_paper_method_whole_stack(self):
+        # The paper's planner (--method paper) in the whole stack: the obstacles found on the
+        # way, the route round them by corners (eq. 6-11) instead of arcs. The driven path is
+        # collision-free, so never shorter than the exact plan with every obstacle known
+        # (plan CLI); the corners make it longer (measured on seed 1: 3.98 and 4.04 m against
+        # 3.56 m). Tracking is not asserted: a replan that starts at a kink to the robot's
+        # heading (issue 18) gave 0.8 mm on one run and 113 mm on the next.
+        out = tempfile.mkdtemp(prefix='fig9_paper_')
+        m = run_scenario('fig9.yaml', out, '--method', 'paper')
+        self.check(m, out, tracking=False)
+        self.check_detection(m, 2, 0.02)
+        r = subprocess.run(['rosrun', 'nav_tangent', 'plan', '--world', os.path.join(WORLDS, 'fig9.yaml')],
+                           capture_output=True, text=True, timeout=60)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        exact = json.loads(r.stdout)['length']
+        self.assertGreaterEqual(m['path_length_m'], exact + 0.2, m)
+
     def test_fig9_recorded_run_replays(self):
         # The localizer's replay, on a run without the laser (the simulator's oracle
         # reports the obstacles): 75 scans a second more on the one worker thread reorder

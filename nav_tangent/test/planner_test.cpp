@@ -6,6 +6,7 @@
 #include <iostream>
 #include <random>
 
+#include "brute_force_reference.h"
 #include "slow_reference.h"
 
 namespace nav_tangent {
@@ -41,6 +42,37 @@ void expectContinuous(const Path& path, const Vector2d& start, const Vector2d& g
   for (size_t i = 1; i < path.segments.size(); ++i) {
     EXPECT_NEAR((path.segments[i].start - path.segments[i - 1].end).norm(), 0.0, 1e-9);
   }
+}
+
+/// A random world for the planner comparisons: 2 to 10 collision circles in a 6 m square
+/// with radii 0.1 to 0.8 m (overlapping ones included), the start near the left edge and
+/// the goal near the right one (so the path has circles to go round), both outside them.
+struct RandomWorld {
+  Vector2d start, goal;
+  std::vector<Circle> circles;
+};
+
+std::vector<RandomWorld> randomWorlds(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(0.0, 6.0);
+  std::uniform_real_distribution<double> rad(0.1, 0.8);
+  std::uniform_real_distribution<double> edge(0.0, 0.8);
+  std::uniform_int_distribution<int> how_many(2, 10);
+  std::vector<RandomWorld> worlds;
+  while (static_cast<int>(worlds.size()) < count) {
+    RandomWorld w;
+    const int n = how_many(rng);
+    for (int i = 0; i < n; ++i) w.circles.push_back(Circle{{pos(rng), pos(rng)}, rad(rng)});
+    w.start = Vector2d(edge(rng), pos(rng));
+    w.goal = Vector2d(6.0 - edge(rng), pos(rng));
+    bool inside = false;
+    for (const auto& c : w.circles) {
+      inside |= (w.start - c.center).norm() < c.radius + 1e-6 ||
+                (w.goal - c.center).norm() < c.radius + 1e-6;
+    }
+    if (!inside) worlds.push_back(std::move(w));
+  }
+  return worlds;
 }
 
 TEST(ExactPlanner, StraightWhenNothingBlocks) {
@@ -126,6 +158,49 @@ TEST(ExactPlanner, MatchesSlowReferenceOnRandomWorlds) {
   }
   std::cout << compared << " worlds compared, " << unreachable << " unreachable" << std::endl;
   EXPECT_GE(compared, 20);
+}
+
+// SPEC: the exact planner's length within 1e-6 m of the true shortest path. The reference
+// tries every sequence of wrapped circles in closed form (brute_force_reference.h), pruned
+// by the polygon method's upper bound (slow_reference.h), both independent of the planner.
+TEST(ExactPlanner, MatchesTheBruteForceOptimumTo1e6OnRandomWorlds) {
+  const unsigned seed = 20261217;
+  std::cout << "seed " << seed << std::endl;
+  int compared = 0;
+  int unreachable = 0;
+  int wrapping_two_or_more = 0;
+  long long tried = 0;
+  double largest_difference = 0.0;
+  const auto worlds = randomWorlds(seed, 200);
+  for (size_t k = 0; k < worlds.size(); ++k) {
+    const auto& w = worlds[k];
+    SCOPED_TRACE("world " + std::to_string(k));
+    const double bound = testing::slowShortestPath(w.start, w.goal, w.circles, 90);
+    testing::BruteForceShortestPath brute(w.start, w.goal, w.circles,
+                                          std::isfinite(bound) ? bound + 1e-9 : bound);
+    const double optimum = brute.solve();
+    tried += brute.tried();
+    const auto r = planExact(w.start, w.goal, w.circles, 1e-9);
+    if (!r.ok()) {
+      EXPECT_EQ(r.status, PlanStatus::kUnreachable) << r.message;
+      EXPECT_FALSE(std::isfinite(optimum)) << "a path of " << optimum << " m exists";
+      ++unreachable;
+      continue;
+    }
+    ASSERT_TRUE(std::isfinite(optimum)) << "planner found " << r.path.length() << " m";
+    expectContinuous(r.path, w.start, w.goal);
+    expectCollisionFree(r.path, w.circles);
+    EXPECT_NEAR(r.path.length(), optimum, 1e-6) << brute.sequence().size() << " circles wrapped";
+    largest_difference = std::max(largest_difference, std::abs(r.path.length() - optimum));
+    wrapping_two_or_more += brute.sequence().size() >= 2 ? 1 : 0;
+    ++compared;
+  }
+  std::cout << compared << " worlds compared (" << wrapping_two_or_more
+            << " wrapping two circles or more), " << unreachable << " unreachable, " << tried
+            << " partial paths tried, largest difference " << largest_difference << " m"
+            << std::endl;
+  EXPECT_GE(compared, 150);
+  EXPECT_GE(wrapping_two_or_more, 30);
 }
 
 TEST(ExactPlanner, OverlappingCirclesActAsOneObstacle) {
@@ -271,6 +346,56 @@ TEST(PaperPlanner, Fig9NeverShorterThanExact) {
   EXPECT_GE(paper.path.length(), exact.path.length() - 1e-12);
   // Two corners: one for each obstacle, the near one first.
   EXPECT_EQ(paper.path.segments.size(), 3u);
+}
+
+// The paper's method on the same kind of random worlds: a path whenever it returns one is
+// continuous and collision-free and never shorter than the exact optimum; when it finds no
+// corner it says so with its tag, and it never claims a path where none exists.
+TEST(PaperPlanner, RandomWorldsValidNeverShorterAndFailureTagged) {
+  const unsigned seed = 20261218;
+  std::cout << "seed " << seed << std::endl;
+  int planned = 0;
+  int failed = 0;
+  int longer = 0;
+  const auto worlds = randomWorlds(seed, 200);
+  for (size_t k = 0; k < worlds.size(); ++k) {
+    const auto& w = worlds[k];
+    SCOPED_TRACE("world " + std::to_string(k));
+    const auto exact = planExact(w.start, w.goal, w.circles, 1e-9);
+    const auto paper = planPaper(w.start, w.goal, w.circles, 1e-9, 64);
+    if (!paper.ok()) {
+      EXPECT_EQ(paper.status, PlanStatus::kNoCorner);
+      EXPECT_STREQ(toString(paper.status), "TANGENT_NO_CORNER");
+      EXPECT_NE(paper.message.find("no admissible corner route around obstacle"), std::string::npos)
+          << paper.message;
+      ++failed;
+      continue;
+    }
+    ASSERT_TRUE(exact.ok()) << "paper method found a path where none exists";
+    expectContinuous(paper.path, w.start, w.goal);
+    expectCollisionFree(paper.path, w.circles);
+    EXPECT_GE(paper.path.length(), exact.path.length() - 1e-9);
+    longer += paper.path.length() > exact.path.length() + 1e-6 ? 1 : 0;
+    ++planned;
+  }
+  std::cout << planned << " planned (" << longer << " longer than exact), " << failed
+            << " without a corner" << std::endl;
+  EXPECT_GE(planned, 150);
+  EXPECT_GE(longer, 30);  // corners instead of arcs: the paper's path is longer when it bends
+}
+
+TEST(PaperPlanner, EnclosedGoalIsNoCornerWithTheBlockingObstacle) {
+  // A ring of overlapping circles round the goal: no corner of the ring's first circle is
+  // outside the others, so the method stops and names the obstacle.
+  std::vector<Circle> ring;
+  for (int k = 0; k < 8; ++k) {
+    const double a = kTwoPi * k / 8;
+    ring.push_back(Circle{{3.0 + 1.0 * std::cos(a), 3.0 + 1.0 * std::sin(a)}, 0.5});
+  }
+  const auto r = planPaper({0.0, 3.0}, {3.0, 3.0}, ring, 1e-9, 64);
+  EXPECT_EQ(r.status, PlanStatus::kNoCorner);
+  EXPECT_NE(r.message.find("around obstacle"), std::string::npos) << r.message;
+  EXPECT_EQ(planExact({0.0, 3.0}, {3.0, 3.0}, ring, 1e-9).status, PlanStatus::kUnreachable);
 }
 
 }  // namespace
