@@ -7,14 +7,15 @@
 #include <cmath>
 #include <vector>
 
+#include "golden_telegrams.h"
+
 namespace nav_drivers::lms2xx {
 namespace {
 
 using Bytes = std::vector<uint8_t>;
 
 TEST(Lms2xxProtocol, RequestsMatchThePublishedBytes) {
-  EXPECT_EQ(encode(changeModeRequest(kModeContinuous)),
-            (Bytes{0x02, 0x00, 0x02, 0x00, 0x20, 0x24, 0x34, 0x08}));
+  EXPECT_EQ(encode(changeModeRequest(kModeContinuous)), golden::kLmsContinuousRequest);
   EXPECT_EQ(encode(changeModeRequest(0x25)),  // stop continuous output
             (Bytes{0x02, 0x00, 0x02, 0x00, 0x20, 0x25, 0x35, 0x08}));
   EXPECT_EQ(encode(changeModeRequest(*baudModeByte(500000))),
@@ -28,7 +29,7 @@ TEST(Lms2xxProtocol, RequestsMatchThePublishedBytes) {
 
 TEST(Lms2xxProtocol, ModeChangeAcknowledgement) {
   // ACK, then the sensor's 0xA0 reply (status 0x00, 0x10), CRC 0A16.
-  const Bytes bytes{0x06, 0x02, 0x80, 0x03, 0x00, 0xA0, 0x00, 0x10, 0x16, 0x0A};
+  const Bytes& bytes = golden::kLmsModeChangeReply;
   Parser parser;
   const auto t = parser.feed(bytes.data(), bytes.size());
   ASSERT_EQ(t.size(), 1U);
@@ -50,6 +51,15 @@ TEST(Lms2xxProtocol, ScanReplyByHand) {
   EXPECT_TRUE(s->millimetres);
   EXPECT_EQ(s->status, 0x10);
   EXPECT_EQ(scanReply({1.0, INFINITY, 0.25}).data, t.data);
+  // The whole telegram, framing and CRC included, parsed from the golden bytes.
+  Parser parser;
+  const auto& g = golden::kLmsThreeValueScan;
+  const auto parsed = parser.feed(g.data(), g.size());
+  ASSERT_EQ(parsed.size(), 1U);
+  EXPECT_EQ(parsed[0].address, kAddressSensor);
+  EXPECT_EQ(parsed[0].command, kReplyScan);
+  EXPECT_EQ(parsed[0].data, t.data);
+  EXPECT_EQ(encode(scanReply({1.0, INFINITY, 0.25})), g);
   t.data.pop_back();  // count and size disagree
   EXPECT_FALSE(decodeScan(t).has_value());
   Telegram cm{kAddressSensor, kReplyScan, {0x01, 0x00, 0x64, 0x00, 0x10}};  // 100 cm

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <vector>
 
+#include "golden_telegrams.h"
+
 namespace nav_drivers::nav200 {
 namespace {
 
@@ -14,17 +16,13 @@ using Bytes = std::vector<uint8_t>;
 
 TEST(Nav200Protocol, RequestsByHand) {
   // 02 ^ 05 ^ 'P'(50) ^ 'P'(50) = 07
-  EXPECT_EQ(encode(positionRequest()), (Bytes{0x02, 0x05, 'P', 'P', 0x07}));
+  EXPECT_EQ(encode(positionRequest()), golden::kNav200PositionRequest);
   EXPECT_EQ(encode(standbyRequest()), (Bytes{0x02, 0x05, 'S', 'A', 0x02 ^ 0x05 ^ 'S' ^ 'A'}));
   EXPECT_EQ(encode(positioningModeRequest()),
             (Bytes{0x02, 0x05, 'P', 'A', 0x02 ^ 0x05 ^ 'P' ^ 'A'}));
   EXPECT_EQ(encode(downloadModeRequest()), (Bytes{0x02, 0x05, 'D', 'A', 0x02 ^ 0x05 ^ 'D' ^ 'A'}));
   // Pv with vx = 0.3 m/s (300 = 2C 01), vy = -0.1 m/s (-100 = 9C FF)
-  const Bytes pv = encode(positionWithSpeedRequest(0.3, -0.1));
-  const Bytes head{0x02, 0x09, 'P', 'v', 0x2C, 0x01, 0x9C, 0xFF};
-  ASSERT_EQ(pv.size(), 9U);
-  EXPECT_EQ(Bytes(pv.begin(), pv.end() - 1), head);
-  EXPECT_EQ(pv.back(), 0x02 ^ 0x09 ^ 'P' ^ 'v' ^ 0x2C ^ 0x01 ^ 0x9C ^ 0xFF);
+  EXPECT_EQ(encode(positionWithSpeedRequest(0.3, -0.1)), golden::kNav200PositionWithSpeedRequest);
   // DR: layer 0, reflector 7 at (1.5 m, -0.25 m): 1500 = DC 05 00 00, -250 = 06 FF FF FF
   const Bytes dr = encode(downloadReflectorRequest(0, 7, 1.5, -0.25));
   EXPECT_EQ(Bytes(dr.begin(), dr.end() - 1), (Bytes{0x02, 0x0F, 'D', 'R', 0x00, 0x07, 0xDC, 0x05,
@@ -33,8 +31,7 @@ TEST(Nav200Protocol, RequestsByHand) {
 
 TEST(Nav200Protocol, PositionReplyByHand) {
   // x = 1000 mm, y = -2 mm, heading 16384 (pi/2), quality 80, 5 reflectors; LEN 17; BCC EC.
-  const Bytes reply{0x02, 0x11, 'P',  'P',  0xE8, 0x03, 0x00, 0x00, 0xFE,
-                    0xFF, 0xFF, 0xFF, 0x00, 0x40, 0x50, 0x05, 0xEC};
+  const Bytes& reply = golden::kNav200PositionReply;
   Parser parser;
   const auto telegrams = parser.feed(reply.data(), reply.size());
   ASSERT_EQ(telegrams.size(), 1U);

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "golden_telegrams.h"
+
 namespace nav_drivers::nav350 {
 namespace {
 
@@ -19,17 +21,11 @@ Tokens parseOne(const std::string& s) {
   return out.empty() ? Tokens{} : out[0];
 }
 
-// Two reflectors: the first polar with the optional block (id 7, quality 90), the second
-// cartesian and polar without it; then no scan data.
-const char kLandmarkAnswer[] =
-    "\x02sAN mNLMDGetData 0 0 1 0 1 0 2 "
-    "0 1 1F40 15F90 1 1 7 0 0 5A 3E8 50 C 64 0 0 "
-    "1 +1500 -200 1 1388 2BF20 0 "
-    "0\x03";
+using golden::kNav350LandmarkAnswer;  // two reflectors, field by field in golden_telegrams.h
 
 TEST(Nav350, RequestsAreTheListedBytes) {
   EXPECT_EQ(encode(changeStateRequest(kStateLandmark)), bytes("\x02sMN mNEVAChangeState 3\x03"));
-  EXPECT_EQ(encode(landmarkDataRequest(true, 0)), bytes("\x02sMN mNLMDGetData 1 0\x03"));
+  EXPECT_EQ(encode(landmarkDataRequest(true, 0)), bytes(golden::kNav350LandmarkRequest));
   EXPECT_EQ(encode(landmarkDataRequest(false, 2)), bytes("\x02sMN mNLMDGetData 0 2\x03"));
   EXPECT_THROW(encode({"sMN", "two words"}), std::invalid_argument);
   EXPECT_THROW(encode({"sMN", ""}), std::invalid_argument);
@@ -53,7 +49,7 @@ TEST(Nav350, NumbersAreHexOrSignedDecimal) {
 }
 
 TEST(Nav350, DecodesAHandWrittenLandmarkAnswer) {
-  const auto d = decodeLandmarkData(parseOne(kLandmarkAnswer));
+  const auto d = decodeLandmarkData(parseOne(kNav350LandmarkAnswer));
   ASSERT_TRUE(d);
   EXPECT_EQ(d->error, 0);
   EXPECT_EQ(d->wait, 1);
@@ -81,7 +77,7 @@ TEST(Nav350, DecodesAHandWrittenLandmarkAnswer) {
 }
 
 TEST(Nav350, RefusesBrokenLandmarkAnswers) {
-  const std::string good = kLandmarkAnswer;
+  const std::string good = kNav350LandmarkAnswer;
   const auto broken = [&](const std::string& from, const std::string& to) {
     std::string s = good;
     s.replace(s.find(from), from.size(), to);

@@ -13,13 +13,9 @@
 #include "device_loop.h"
 
 namespace nav_hil::emulator {
-namespace {
 
 namespace c = nav_drivers::nav350;
 
-/// One head revolution as the landmark data of an mNLMDGetData answer: per reflector the
-/// range (mm), bearing (mdeg, modulo 360000), the world's id as global id (0: none) and
-/// the time the beam passed it (ms, simulator time).
 c::LandmarkData landmarkData(const nav_sim::Nav200Scan& scan) {
   c::LandmarkData d;
   d.wait = 1;
@@ -38,8 +34,6 @@ c::LandmarkData landmarkData(const nav_sim::Nav200Scan& scan) {
   }
   return d;
 }
-
-}  // namespace
 
 int runNav350(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& faults) {
   c::Parser parser;

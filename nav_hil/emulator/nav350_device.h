@@ -2,6 +2,7 @@
 // the reflectors of nav_sim's simulated head revolutions, through the fault injector.
 #pragma once
 
+#include <nav_drivers/nav350_protocol.h>
 #include <nav_sim/simulator.h>
 
 #include "emulator_options.h"
@@ -9,6 +10,11 @@
 #include "pseudo_terminal.h"
 
 namespace nav_hil::emulator {
+
+/// One head revolution as the landmark data of an mNLMDGetData answer: per reflector the
+/// range (mm), bearing (mdeg, modulo 360000), the world's id as global id (0: none), quality
+/// 100 and the time the beam passed it (ms, simulator time); wait 1.
+nav_drivers::nav350::LandmarkData landmarkData(const nav_sim::Nav200Scan& scan);
 
 /// Serves the NAV350 on `pty` until a stop request or --duration-s, the simulator moving
 /// on in real time: mNEVAChangeState (states 0..4, else sFA 5), mNLMDGetData in the
