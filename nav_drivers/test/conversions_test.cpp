@@ -1,10 +1,18 @@
 #include <nav_drivers/ros/conversions.h>
 
 #include <gtest/gtest.h>
+#include <nav_drivers/nav350_session.h>
+#include <nav_world/common.h>
 #include <nav_drivers/nav_lcm/mcu_status_t.hpp>
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fake_port.h"
+#include "golden_telegrams.h"
 
 namespace nav_drivers {
 namespace {
@@ -74,6 +82,61 @@ TEST(Conversions, FaultsAreSpelledOut) {
   EXPECT_EQ(describeFaults(S::FAULT_OVERCURRENT_LEFT | S::FAULT_UNDERVOLTAGE),
             "overcurrent left, undervoltage");
   EXPECT_EQ(describeFaults(0x100), "unknown bits 0x100");
+}
+
+// The NAV350 in landmark mode to the message, value by value: the golden answer's bytes as
+// the device sends them, through Nav350Session (mm -> m, mdeg -> rad, the mount's angle
+// offset, wrapped; the device's ids) and toReflectorScan / revolutionStart (float32; the
+// stamp back-dated by the latency and one revolution).
+TEST(Conversions, Nav350GoldenAnswerToReflectorScanValueByValue) {
+  using Bytes = std::vector<uint8_t>;
+  const auto bytes = [](const std::string& s) { return Bytes(s.begin(), s.end()); };
+  testing::FakePort port;
+  port.device = [&](const Bytes& request) {
+    if (request == bytes("\x02sMN mNEVAChangeState 3\x03")) {
+      return bytes("\x02sAN mNEVAChangeState 0 3\x03");
+    }
+    if (request == bytes(golden::kNav350LandmarkRequest)) {
+      return bytes(golden::kNav350LandmarkAnswer);
+    }
+    return Bytes{};
+  };
+  Nav350SessionOptions options;
+  options.use_device_ids = true;
+  options.angle_offset_rad = 270.0 * nav_world::kRadPerDeg;  // 90 + 270 wraps to 0
+  options.reply_timeout_s = 0.05;
+  Nav350Session session(port, options);
+  ASSERT_TRUE(session.connect());
+  const auto scan = session.requestLandmarks();
+  ASSERT_TRUE(scan.has_value());
+  const auto msg =
+      toReflectorScan(scan->range_m, scan->bearing_rad, scan->id,
+                      revolutionStart(ros::Time(100.0), 0.05, 0.125), 0.125, "nav200_link");
+  EXPECT_EQ(msg.header.frame_id, "nav200_link");
+  EXPECT_EQ(msg.header.stamp, ros::Time(99.825));
+  EXPECT_FLOAT_EQ(msg.scan_time, 0.125F);
+  ASSERT_EQ(msg.range.size(), 2U);
+  ASSERT_EQ(msg.bearing.size(), 2U);
+  EXPECT_FLOAT_EQ(msg.range[0], 8.0F);  // 1F40 mm
+  EXPECT_FLOAT_EQ(msg.range[1], 5.0F);  // 1388 mm
+  EXPECT_GE(msg.bearing[0], 0.0F);      // 15F90 mdeg = 90 deg, + 270 deg
+  EXPECT_LT(msg.bearing[0], 1e-6F);
+  EXPECT_NEAR(msg.bearing[1], nav_world::kPi / 2.0, 1e-6);  // 2BF20 mdeg = 180 deg, + 270
+  EXPECT_EQ(msg.id, (std::vector<int>{7, -1}));  // the second has no optional block: no id
+}
+
+TEST(Conversions, ReflectorScanKeepsItsBearingRangeAndChecksItsLengths) {
+  // Just below 2 pi in double is 2 pi in float32: written as 0, the same direction.
+  const auto msg = toReflectorScan({1.0, 2.0}, {nav_world::kTwoPi - 1e-9, 1.0}, {-1, 3},
+                                   ros::Time(5.0), 0.0, "nav200_link");
+  EXPECT_EQ(msg.bearing[0], 0.0F);
+  EXPECT_FLOAT_EQ(msg.bearing[1], 1.0F);
+  EXPECT_LT(static_cast<double>(msg.bearing[1]), nav_world::kTwoPi);
+  EXPECT_THROW(toReflectorScan({1.0}, {}, {-1}, ros::Time(5.0), 0.0, "f"), std::invalid_argument);
+  EXPECT_THROW(toReflectorScan({1.0}, {0.0}, {}, ros::Time(5.0), 0.0, "f"), std::invalid_argument);
+  // A revolution that would start before time 0 (sim time just begun) keeps the receipt.
+  EXPECT_EQ(revolutionStart(ros::Time(0.1), 0.05, 0.125), ros::Time(0.1));
+  EXPECT_EQ(revolutionStart(ros::Time(1.0), 0.05, 0.125), ros::Time(0.825));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <nav_drivers/nav_lcm/mcu_status_t.hpp>
 
 #include <cstdio>
+#include <stdexcept>
 
 namespace nav_drivers {
 
@@ -57,6 +58,35 @@ geometry_msgs::PoseWithCovarianceStamped toPoseWithCovariance(double x_m, double
   msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] = kUnknown;
   msg.pose.covariance[35] = sigma_rad * sigma_rad;
   return msg;
+}
+
+nav_stack_msgs::ReflectorScan toReflectorScan(const std::vector<double>& range_m,
+                                              const std::vector<double>& bearing_rad,
+                                              const std::vector<int>& id, const ros::Time& stamp,
+                                              double scan_time_s, const std::string& frame) {
+  if (bearing_rad.size() != range_m.size() || id.size() != range_m.size()) {
+    throw std::invalid_argument("toReflectorScan: " + std::to_string(range_m.size()) + " ranges, " +
+                                std::to_string(bearing_rad.size()) + " bearings, " +
+                                std::to_string(id.size()) + " ids");
+  }
+  constexpr auto kTwoPiF = static_cast<float>(nav_world::kTwoPi);  // rounds above 2 pi
+  nav_stack_msgs::ReflectorScan msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  msg.scan_time = static_cast<float>(scan_time_s);
+  msg.range.assign(range_m.begin(), range_m.end());
+  msg.bearing.reserve(bearing_rad.size());
+  for (const double b : bearing_rad) {
+    const auto f = static_cast<float>(b);
+    msg.bearing.push_back(f >= kTwoPiF ? 0.0F : f);
+  }
+  msg.id = id;
+  return msg;
+}
+
+ros::Time revolutionStart(const ros::Time& received, double latency_s, double revolution_s) {
+  const double back = latency_s + revolution_s;
+  return received.toSec() > back ? received - ros::Duration(back) : received;
 }
 
 sensor_msgs::Range toRange(double range_m, const ros::Time& stamp, const std::string& frame,

@@ -142,17 +142,9 @@ void Nav200DriverRos::cycleLandmark() {
   const auto scan = nav350_->requestLandmarks();
   const ros::Time received = ros::Time::now();
   if (!scan) return;
-  nav_stack_msgs::ReflectorScan msg;
-  const double back = latency_s_ + revolution_s_;
-  msg.header.stamp = received.toSec() > back ? received - ros::Duration(back) : received;
-  msg.header.frame_id = sensor_frame_id_;
-  msg.scan_time = static_cast<float>(revolution_s_);
-  for (size_t i = 0; i < scan->range_m.size(); ++i) {
-    msg.range.push_back(static_cast<float>(scan->range_m[i]));
-    msg.bearing.push_back(static_cast<float>(scan->bearing_rad[i]));
-    msg.id.push_back(scan->id[i]);
-  }
-  reflectors_pub_.publish(msg);
+  reflectors_pub_.publish(toReflectorScan(scan->range_m, scan->bearing_rad, scan->id,
+                                          revolutionStart(received, latency_s_, revolution_s_),
+                                          revolution_s_, sensor_frame_id_));
   std::lock_guard<std::mutex> lock(mutex_);
   ++published_;
 }

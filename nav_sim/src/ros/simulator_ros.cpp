@@ -292,14 +292,9 @@ void SimulatorRos::publishOutputs() {
     truth_pub_.publish(truth);
   }
   for (const auto& s : sim_->takeScans()) {
-    nav_stack_msgs::ReflectorScan msg;
-    msg.header.stamp = ros::Time(std::max(s.stamp_s, 1e-6));
-    msg.header.frame_id = nav_world::frames::kNav200;
-    msg.scan_time = static_cast<float>(s.scan_time_s);
-    msg.range.assign(s.range_m.begin(), s.range_m.end());
-    msg.bearing.assign(s.bearing_rad.begin(), s.bearing_rad.end());
-    msg.id = s.id;
-    nav200_scan_pub_.publish(msg);
+    nav200_scan_pub_.publish(nav_drivers::toReflectorScan(
+        s.range_m, s.bearing_rad, s.id, ros::Time(std::max(s.stamp_s, 1e-6)), s.scan_time_s,
+        nav_world::frames::kNav200));
   }
   for (const auto& pose : sim_->takePoses()) {
     if (pose.quality == 0) continue;  // invalid: the device reports no position

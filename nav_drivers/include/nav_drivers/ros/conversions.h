@@ -6,10 +6,12 @@
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_stack_msgs/ReflectorScan.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/Range.h>
 
 #include <string>
+#include <vector>
 
 #include <nav_drivers/encoder_odometry.h>
 
@@ -29,6 +31,20 @@ geometry_msgs::PoseWithCovarianceStamped toPoseWithCovariance(double x_m, double
                                                               double sigma_rad,
                                                               const ros::Time& stamp,
                                                               const std::string& frame);
+/// One revolution's reflectors as /nav200/reflectors (SPEC): ranges (m) and bearings (rad,
+/// [0, 2 pi) counter-clockwise in `frame`) as float32, ids as given (-1: none). A bearing so
+/// close below 2 pi that float32 rounds it up to 2 pi is written as 0, the same direction,
+/// so that the message keeps its [0, 2 pi). Throws std::invalid_argument when the three
+/// lengths differ.
+nav_stack_msgs::ReflectorScan toReflectorScan(const std::vector<double>& range_m,
+                                              const std::vector<double>& bearing_rad,
+                                              const std::vector<int>& id, const ros::Time& stamp,
+                                              double scan_time_s, const std::string& frame);
+/// The stamp of a NAV350 landmark answer received at `received`: when the head passed
+/// bearing 0 of the revolution it reports, `latency_s` (device and line) plus one
+/// revolution earlier; `received` itself when that would be before time 0 (sim time just
+/// started).
+ros::Time revolutionStart(const ros::Time& received, double latency_s, double revolution_s);
 /// One transducer's reading, REP 117: +inf no echo, -inf closer than the minimum.
 sensor_msgs::Range toRange(double range_m, const ros::Time& stamp, const std::string& frame,
                            double fov_rad, double min_m, double max_m);
