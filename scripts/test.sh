@@ -12,7 +12,7 @@
 #   lint   clang-format --dry-run --Werror, clang-tidy on our sources   scripts/lint.sh
 #   asan   AddressSanitizer + UBSan build (build-asan/), whole suite    scripts/sanitize.sh address
 #   tsan   ThreadSanitizer build (build-tsan/), the gtests              scripts/sanitize.sh thread
-#   fuzz   libFuzzer on the NAV200 and LMS2xx parsers, 60 s each         scripts/fuzz.sh
+#   fuzz   libFuzzer: the serial parsers, the LCM decoders, NAV350 -> ROS, 60 s each    scripts/fuzz.sh
 # Stops at the first failing stage.
 set -euo pipefail
 

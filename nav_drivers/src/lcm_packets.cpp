@@ -40,6 +40,13 @@ std::variant<T, PacketError> checkedDecode(const void* data, size_t size, size_t
 
 bool finite(double v) { return std::isfinite(v); }
 
+/// LCM writes a boolean as one byte, 0 or 1; the generated decoder takes any other byte as
+/// true. A packet with another byte there is broken, not a command to enable the motors.
+bool isBoolean(const void* data, size_t offset) {
+  return static_cast<const uint8_t*>(data)[offset] <= 1;
+}
+constexpr size_t kBooleanOffset = 8 + 8 + 4;  ///< after fingerprint, utime, an int32
+
 }  // namespace
 
 int64_t toUtime(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e6)); }
@@ -166,6 +173,7 @@ SimWheels fromLcm(const nav_lcm::sim_wheels_t& m) {
 std::variant<MotorCommand, PacketError> decodeMotorCommand(const void* data, size_t size) {
   auto r = checkedDecode<nav_lcm::motor_command_t>(data, size, 8 + 8 + 4 + 1 + 4 + 4);
   if (auto* e = std::get_if<PacketError>(&r)) return *e;
+  if (!isBoolean(data, kBooleanOffset)) return PacketError::kMalformed;  // enable
   const auto& m = std::get<nav_lcm::motor_command_t>(r);
   if (!finite(m.duty_left) || !finite(m.duty_right)) return PacketError::kNonFinite;
   if (std::abs(m.duty_left) > 1.0f || std::abs(m.duty_right) > 1.0f) {
@@ -203,6 +211,7 @@ std::variant<SonarSweep, PacketError> decodeSonar(const void* data, size_t size)
 std::variant<McuStatus, PacketError> decodeStatus(const void* data, size_t size) {
   auto r = checkedDecode<nav_lcm::mcu_status_t>(data, size, 8 + 8 + 4 + 1 + 4 + 4 + 4 + 4);
   if (auto* e = std::get_if<PacketError>(&r)) return *e;
+  if (!isBoolean(data, kBooleanOffset)) return PacketError::kMalformed;  // watchdog_tripped
   const auto& m = std::get<nav_lcm::mcu_status_t>(r);
   if (!finite(m.supply_voltage)) return PacketError::kNonFinite;
   if (m.supply_voltage < 0.0f) return PacketError::kOutOfRange;

@@ -113,6 +113,24 @@ TEST(LcmPackets, NonFiniteAndOutOfRangeValuesAreRefused) {
   EXPECT_EQ(std::get<PacketError>(decodeSimWheels(p.data(), p.size())), PacketError::kNonFinite);
 }
 
+// Found by the fuzzer (lcm_packets_fuzzer): a boolean byte other than 0 / 1 was read as
+// true, so a broken packet could enable the motors or report a tripped watchdog.
+TEST(LcmPackets, ABooleanByteOtherThanZeroOrOneIsRefused) {
+  MotorCommand c;
+  c.enable = false;
+  auto p = encode(toLcm(c));
+  ASSERT_EQ(p[20], 0);  // enable: after fingerprint (8), utime (8), seq (4)
+  p[20] = 0x46;
+  EXPECT_EQ(std::get<PacketError>(decodeMotorCommand(p.data(), p.size())), PacketError::kMalformed);
+  p[20] = 1;
+  EXPECT_TRUE(std::get<MotorCommand>(decodeMotorCommand(p.data(), p.size())).enable);
+  McuStatus st;
+  p = encode(toLcm(st));
+  ASSERT_EQ(p[20], 0);  // watchdog_tripped: after fingerprint, utime, last_seq
+  p[20] = 0xFF;
+  EXPECT_EQ(std::get<PacketError>(decodeStatus(p.data(), p.size())), PacketError::kMalformed);
+}
+
 TEST(LcmPackets, TranslatorsRoundTripFieldByField) {
   MotorCommand c{12.5, 7, true, -0.25, 0.75};
   const auto c2 = fromLcm(toLcm(c));
