@@ -45,6 +45,7 @@ typedef struct {
   int sonar_count;
   float sonar[MAX_SONAR];
   long rx_commands, rx_dropped_by_loss, rx_bad_packets, rx_sim_sonar;
+  long tx_packets, tx_dropped_by_loss; /* encoders, status, sonar: before the loss */
   const char* cmd_channel;
   double start_pc_s;                   /* the PC clock at the emulator's start */
   double mcu_clock_start_s, mcu_drift; /* the microcontroller clock: start (s), drift (+: slow) */
@@ -73,6 +74,16 @@ static double board_clock(const emulator_t* e, double start, double drift, doubl
 /* rand_r: deterministic for a seed, and the emulator is single-threaded. */
 static int lose(emulator_t* e) {
   return e->loss > 0.0 && (double)rand_r(&e->seed) / ((double)RAND_MAX + 1.0) < e->loss;
+}
+
+/* An uplink packet (encoders, status, sonar): counted, then lost or sent. */
+static int send_or_lose(emulator_t* e) {
+  ++e->tx_packets;
+  if (lose(e)) {
+    ++e->tx_dropped_by_loss;
+    return 0;
+  }
+  return 1;
 }
 
 static void on_command(const lcm_recv_buf_t* rbuf, const char* channel,
@@ -122,7 +133,7 @@ static void publish_encoders(emulator_t* e, double t, int32_t seq) {
   msg.seq = seq;
   msg.left_ticks = mcu_ticks(&e->mcu, 0);
   msg.right_ticks = mcu_ticks(&e->mcu, 1);
-  if (!lose(e)) nav_lcm_wheel_encoders_t_publish(e->lcm, "NAV_ENCODERS", &msg);
+  if (send_or_lose(e)) nav_lcm_wheel_encoders_t_publish(e->lcm, "NAV_ENCODERS", &msg);
 }
 
 static void publish_status(emulator_t* e, double t) {
@@ -134,7 +145,7 @@ static void publish_status(emulator_t* e, double t) {
   msg.supply_voltage = (float)e->mcu.params.supply_voltage_v;
   msg.commands_applied = e->mcu.commands_applied;
   msg.commands_rejected = e->mcu.commands_rejected;
-  if (!lose(e)) nav_lcm_mcu_status_t_publish(e->lcm, "NAV_MCU_STATUS", &msg);
+  if (send_or_lose(e)) nav_lcm_mcu_status_t_publish(e->lcm, "NAV_MCU_STATUS", &msg);
 }
 
 static void publish_sonar(emulator_t* e, double t, int32_t seq) {
@@ -143,7 +154,7 @@ static void publish_sonar(emulator_t* e, double t, int32_t seq) {
   msg.seq = seq;
   msg.count = (int16_t)e->sonar_count;
   msg.range_m = e->sonar;
-  if (!lose(e)) nav_lcm_sonar_ranges_t_publish(e->lcm, "NAV_SONAR", &msg);
+  if (send_or_lose(e)) nav_lcm_sonar_ranges_t_publish(e->lcm, "NAV_SONAR", &msg);
 }
 
 static void publish_sim_wheels(emulator_t* e, double t) {
@@ -368,9 +379,11 @@ int main(int argc, char** argv) {
   }
   printf(
       "mcu_emulator: stopped; %ld commands (%ld lost on purpose), %ld applied, %ld "
-      "rejected, %ld bad packets, %ld sim sonar sweeps\n",
-      e.rx_commands, e.rx_dropped_by_loss, (long)e.mcu.commands_applied,
-      (long)e.mcu.commands_rejected, e.rx_bad_packets, e.rx_sim_sonar);
+      "rejected, %ld bad packets, %ld sim sonar sweeps; %ld packets sent (%ld lost on "
+      "purpose)\n",
+      e.rx_commands + e.rx_dropped_by_loss, e.rx_dropped_by_loss, (long)e.mcu.commands_applied,
+      (long)e.mcu.commands_rejected, e.rx_bad_packets, e.rx_sim_sonar, e.tx_packets,
+      e.tx_dropped_by_loss);
   /* the generated subscribe allocates its wrapper: give it back (LeakSanitizer) */
   nav_lcm_motor_command_t_unsubscribe(e.lcm, cmd_sub);
   if (sonar_sub) lcm_unsubscribe(e.lcm, sonar_sub);

@@ -23,7 +23,7 @@
   <node if="$(arg lcm_log)" pkg="nav_drivers" type="lcm_logger" name="lcm_logger"
         args="$(arg lcm_url) $(arg out_dir)/link.lcmlog"/>
   <node if="$(arg record_bag)" pkg="rosbag" type="record" name="recorder"
-        args="-b 1024 -O $(arg out_dir)/run.bag /joint_states /odom /nav200/reflectors /nav200/pose /pose /ground_truth /plan /wheel_cmd"/>
+        args="-b 1024 -O $(arg out_dir)/run.bag /joint_states /odom /nav200/reflectors /nav200/pose /pose /ground_truth /plan /wheel_cmd /diagnostics"/>
   <node pkg="nav_sim" type="scenario_monitor" name="scenario_monitor" required="true" output="screen">
     <param name="world_file" value="$(arg world)"/>
     <param name="out_dir" value="$(arg out_dir)"/>

@@ -12,6 +12,7 @@ Writes OUT/result.json with the measurements; test_hil.py asserts on them."""
 import json
 import math
 import os
+import re
 import signal
 import socket
 import struct
@@ -197,6 +198,45 @@ def bag_odometry(path):
     return poses
 
 
+def seq_span(events, channel):
+    """Packets of `channel` in the log, and the span of their seq numbers (last - first + 1):
+    the fraction missing inside the span is the loss on the wire, whenever the logger
+    started and stopped. Both types carry seq right after fingerprint and utime."""
+    seqs = sorted({struct.unpack('>i', data[16:20])[0] for _, c, data in events
+                   if c == channel and len(data) >= 20})
+    return {'seen': len(seqs), 'span': seqs[-1] - seqs[0] + 1 if seqs else 0}
+
+
+def bridge_diagnostics(bag_path):
+    """The bridge's last diagnostic values in the recorded run (its own counters: packets
+    accepted, the sequence gaps it saw, the latencies it measured), as numbers."""
+    import rosbag  # Debian's python3-rosbag
+    values = None
+    with rosbag.Bag(bag_path) as bag:
+        for _, msg, _ in bag.read_messages(topics=['/diagnostics']):
+            for status in msg.status:
+                if 'LCM bridge' in status.name:
+                    values = {kv.key: float(kv.value) for kv in status.values
+                              if re.match(r'^-?[0-9.e+-]+$', kv.value)}
+    return values
+
+
+def emulator_counts(path):
+    """The counts mcu_emulator prints when it stops: commands received and how many of
+    them it dropped on purpose (--loss), uplink packets (encoders, status, sonar) and how
+    many of those it did not send; None when the line is missing."""
+    pattern = re.compile(r'mcu_emulator: stopped; (\d+) commands \((\d+) lost on purpose\).*'
+                         r'; (\d+) packets sent \((\d+) lost on purpose\)')
+    with open(path, errors='replace') as f:
+        for line in f:
+            m = pattern.search(line)
+            if m:
+                received, dropped, sent, lost = (int(g) for g in m.groups())
+                return {'commands': received, 'commands_lost': dropped,
+                        'uplink': sent, 'uplink_lost': lost}
+    return None
+
+
 def route(out):
     live_dir = os.path.join(out, 'live')
     os.makedirs(live_dir, exist_ok=True)
@@ -212,10 +252,13 @@ def route(out):
         result['metrics'] = json.load(f)
     with open(os.path.join(live_dir, 'roslaunch.log'), errors='replace') as f:
         result['latency'] = [line.strip() for line in f if 'BRIDGE_LATENCY' in line]
+    result['emulator'] = emulator_counts(os.path.join(live_dir, 'roslaunch.log'))
+    result['bridge'] = bridge_diagnostics(os.path.join(live_dir, 'run.bag'))
     # Replay: the logged link into a listen-only bridge, four times real time; rosbag
     # record is subscribed before the bridge loads (the load waits 8 s).
     log = os.path.join(live_dir, 'link.lcmlog')
     events = read_lcm_log(log)
+    result['wire'] = {ch: seq_span(events, ch) for ch in ('NAV_MOTOR_CMD', 'NAV_ENCODERS')}
     result['logged_packets'] = {ch: sum(1 for _, c, _ in events if c == ch)
                                 for ch in sorted({c for _, c, _ in events})}
     port = free_port()

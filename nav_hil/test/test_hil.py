@@ -41,11 +41,44 @@ class HardwareInTheLoop(unittest.TestCase):
         m = r['metrics']
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
+        self.check_loss(r)
+        # The latencies the bridge measures (diagnostics, and its summary line at unload):
+        # recorded, not bounded here (wall-clock figures; nav_drivers' README quotes them).
+        b = r['bridge']
+        for path in ('LCM -> ROS', 'wheel_cmd -> LCM'):
+            p50, p99 = b[path + ' latency p50 (us)'], b[path + ' latency p99 (us)']
+            self.assertGreater(p50, 0.0, b)
+            self.assertLessEqual(p50, p99, b)
+        self.assertEqual(len(r['latency']), 1, r['latency'])
         # The replayed log gives the live /odom, pose for pose.
         self.assertIsNotNone(r['offset'], r)
         self.assertGreater(r['compared'], 0.9 * r['live_odom'], r)
         self.assertLess(r['max_difference_m'], 1e-9, r)
 
+    def check_loss(self, r):
+        """The 30 % loss happened, both ways. The emulator's own counts are within 4 sigma
+        of the binomial spread for their number of packets; so is what lcm-logger saw on
+        the wire: encoder seq numbers missing (the emulator's drops on its way out), while
+        command seq numbers are all there (the bridge sends every one; the emulator drops
+        on receipt) but for what the logger itself misses on a busy machine (measured 0 and
+        4 of 824), and every command on the wire is counted by the emulator."""
+        def expect_binomial(lost, n, what):
+            self.assertGreater(n, 300, what)
+            self.assertLessEqual(abs(lost / n - 0.3), 4 * (0.3 * 0.7 / n) ** 0.5, what)
+
+        e = r['emulator']
+        self.assertIsNotNone(e, 'no counts from mcu_emulator in roslaunch.log')
+        expect_binomial(e['commands_lost'], e['commands'], ('commands', e))
+        expect_binomial(e['uplink_lost'], e['uplink'], ('uplink', e))
+        encoders, commands = r['wire']['NAV_ENCODERS'], r['wire']['NAV_MOTOR_CMD']
+        expect_binomial(encoders['span'] - encoders['seen'], encoders['span'], ('encoders', encoders))
+        # The bridge's own count of the encoder packets it never got (sequence gaps).
+        b = r['bridge']
+        self.assertIsNotNone(b, 'no bridge diagnostics in run.bag')
+        expect_binomial(b['BRIDGE_SEQ_GAP_ENCODERS'], encoders['span'], ('bridge', b))
+        self.assertGreater(commands['span'], 300, commands)
+        self.assertLessEqual(commands['span'] - commands['seen'], 0.02 * commands['span'], commands)
+        self.assertLessEqual(commands['seen'], e['commands'], (commands, e))
 
 if __name__ == '__main__':
     unittest.main()

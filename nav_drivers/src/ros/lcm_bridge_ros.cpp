@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <utility>
 
@@ -115,12 +116,20 @@ LcmBridgeRos::~LcmBridgeRos() {
   control_timer_.stop();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    ROS_INFO(
-        "%s_LATENCY: LCM receive -> ROS publish p50 %.0f us, p99 %.0f us (%ld packets); "
-        "/wheel_cmd -> LCM motor command p50 %.0f us, p99 %.0f us (%ld commands)",
-        kTag, lcm_to_ros_.percentile(0.5) * 1e6, lcm_to_ros_.percentile(0.99) * 1e6,
-        lcm_to_ros_.total(), command_to_lcm_.percentile(0.5) * 1e6,
-        command_to_lcm_.percentile(0.99) * 1e6, command_to_lcm_.total());
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "%s_LATENCY: LCM receive -> ROS publish p50 %.0f us, p99 %.0f us (%ld packets); "
+                  "/wheel_cmd -> LCM motor command p50 %.0f us, p99 %.0f us (%ld commands)",
+                  kTag, lcm_to_ros_.percentile(0.5) * 1e6, lcm_to_ros_.percentile(0.99) * 1e6,
+                  lcm_to_ros_.total(), command_to_lcm_.percentile(0.5) * 1e6,
+                  command_to_lcm_.percentile(0.99) * 1e6, command_to_lcm_.total());
+    // A manager shutting down (SIGINT) destroys its nodelets after ros::shutdown(), when
+    // rosconsole prints nothing any more: the summary goes to stderr then.
+    if (ros::isShuttingDown() || !ros::ok()) {
+      std::fprintf(stderr, "%s\n", line);
+    } else {
+      ROS_INFO("%s", line);
+    }
   }
   running_ = false;
   if (lcm_thread_.joinable()) lcm_thread_.join();
