@@ -1,5 +1,5 @@
 // rosrun nav_sim evaluate_localization --world W.yaml [--seeds N] [--duration S] [--speed V]
-// [--slip SIGMA]
+// [--slip SIGMA] (default: the world's sensors.encoders, as the rest of the odometry)
 // rosrun nav_sim evaluate_localization --global --world W.yaml [--seeds N] [--rounds R]
 //
 // The localization evaluation of nav_kalman (ROS-free, as fast as it can): the simulator
@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,8 @@ using nav_world::kDegPerRad;
 using nav_world::kPi;
 using nav_world::wrapPi;
 
-Result runOnce(nav_world::World world, unsigned seed, double duration, double speed, double slip,
-               bool disturbances) {
+Result runOnce(nav_world::World world, unsigned seed, double duration, double speed,
+               std::optional<double> slip, bool disturbances) {
   if (!disturbances) world.disturbances.clear();
   world.obstacles.clear();  // open loop: nothing to avoid, nothing to hide reflectors
   // A circle around the room's centre, as large as the room allows.
@@ -52,9 +53,12 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
   const double radius = 0.5 * std::min(room.x_max_m - room.x_min_m, room.y_max_m - room.y_min_m) -
                         world.robot.radius_m - 0.15;
   world.start = {cx + radius, cy, kPi / 2};
-  nav_sim::SimOptions so;
+  nav_sim::SimOptions so = nav_sim::simOptionsFromWorld(world, nav_sim::SimOptions{});
   so.seed = seed;
-  so.slip_sigma = slip;
+  if (slip) so.slip_sigma = *slip;
+  // The scans carry the world's ids for the triangulation-alone baseline; the localizer gets
+  // them without, as from a device without a landmark layout (it associates itself).
+  so.nav200_report_ids = true;
   nav_sim::Simulator sim(world, so);
   const double b = world.robot.wheel_base_m;
   const double omega = speed / radius;
@@ -94,7 +98,8 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
       }
     }
     for (const auto& s : sim.takeScans()) {
-      loc.addScan({s.stamp_s, s.scan_time_s, s.range_m, s.bearing_rad, s.id});
+      loc.addScan({s.stamp_s, s.scan_time_s, s.range_m, s.bearing_rad,
+                   std::vector<int>(s.id.size(), -1)});
       // Triangulation alone, against the truth at the scan's end (now, within 10 ms).
       std::vector<nav_kalman::MatchedObservation> obs;
       for (size_t i = 0; i < s.range_m.size(); ++i) {
@@ -129,7 +134,7 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
 }
 
 int runGlobal(const nav_world::World& world, const std::string& path, int seeds, int rounds,
-              double slip) {
+              std::optional<double> slip) {
   std::printf(
       "world %s, %d seeds, unlabelled reflectors, no initial pose; per seed the start, "
       "then %d x (0.3 m / 10 deg jump, kidnap), 4 s each\n",
@@ -186,7 +191,8 @@ int main(int argc, char** argv) {
   std::string world_path;
   int seeds = 10, rounds = 3;
   bool global = false;
-  double duration = 300.0, speed = 0.45, slip = 0.05;
+  double duration = 300.0, speed = 0.45;
+  std::optional<double> slip;  // the world's (sensors.encoders) unless given
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--world" && i + 1 < argc)
@@ -219,9 +225,13 @@ int main(int argc, char** argv) {
     if (global) return runGlobal(world, world_path, seeds, rounds, slip);
     std::printf(
         "world %s, %d seeds, %.0f s each at %.2f m/s on a circle, NAV200 %.0f Hz, +-%.1f %% range, "
-        "+-%.2f deg bearing, wheel slip sigma %.3f per ms\n",
+        "+-%.2f deg bearing, wheel slip sigma %.3f per ms, left wheel radius %+.2f %%, %d "
+        "ticks per turn\n",
         world_path.c_str(), seeds, duration, speed, world.nav200->rate_hz,
-        world.nav200->range_noise_pct, world.nav200->bearing_noise_deg, slip);
+        world.nav200->range_noise_pct, world.nav200->bearing_noise_deg,
+        slip.value_or(nav_sim::simOptionsFromWorld(world, {}).slip_sigma),
+        100.0 * nav_sim::simOptionsFromWorld(world, {}).left_wheel_radius_error,
+        world.robot.encoder_ticks_per_rev);
     std::printf("%-6s %10s %10s %10s | %10s %10s | %10s %10s", "seed", "ekf rms mm", "ekf max mm",
                 "head rms", "tri rms mm", "tri max mm", "odo rms mm", "odo max mm");
     if (!world.disturbances.empty()) std::printf(" | recovery s");

@@ -21,9 +21,9 @@ using nav_world::kPi;
 using nav_world::wrapPi;
 
 void check(const GlobalEvalOptions& o) {
-  const bool ok = o.rounds >= 0 && o.episode_s > 0.0 && o.speed_mps >= 0.0 && o.slip_sigma >= 0.0 &&
-                  o.wall_margin_m >= 0.0 && o.jump_m >= 0.0 && o.correct_m > 0.0 &&
-                  o.correct_deg > 0.0 && o.wrong_m > 0.0;
+  const bool ok = o.rounds >= 0 && o.episode_s > 0.0 && o.speed_mps >= 0.0 &&
+                  o.slip_sigma.value_or(0.0) >= 0.0 && o.wall_margin_m >= 0.0 && o.jump_m >= 0.0 &&
+                  o.correct_m > 0.0 && o.correct_deg > 0.0 && o.wrong_m > 0.0;
   if (!ok) {
     throw std::invalid_argument(
         "global localization evaluation: rounds, lengths, speeds, margins and thresholds must "
@@ -86,9 +86,9 @@ GlobalEvalResult evaluateGlobalLocalization(const nav_world::World& world_in,
   const Pose2 start = randomPose(world, o, rng);
   world.start = {start.x, start.y, start.yaw};
 
-  SimOptions so;
+  SimOptions so = simOptionsFromWorld(world, SimOptions{});
   so.seed = o.seed;
-  so.slip_sigma = o.slip_sigma;
+  if (o.slip_sigma) so.slip_sigma = *o.slip_sigma;
   so.nav200_report_ids = false;  // what a device without a landmark layout reports
   Simulator sim(world, so);
   sim.enableLaser(false);

@@ -42,14 +42,19 @@ SimOptions simOptionsFromWorld(const nav_world::World& world, SimOptions o) {
     if (s != world.sensor_sections.end())
       nav_world::checkKeys(s->second, keys, {}, section, world.source);
   };
-  check("encoders", {"rate_hz", "slip_sigma"});
+  check("encoders", {"rate_hz", "slip_sigma", "left_wheel_radius_error"});
   get("encoders", "rate_hz", &o.encoder_rate_hz);
   get("encoders", "slip_sigma", &o.slip_sigma);
+  get("encoders", "left_wheel_radius_error", &o.left_wheel_radius_error);
   if (!(o.encoder_rate_hz > 0)) {
     throw nav_world::WorldError(world.source + ": sensors.encoders: rate_hz must be > 0");
   }
   if (!(o.slip_sigma >= 0)) {
     throw nav_world::WorldError(world.source + ": sensors.encoders: slip_sigma must be >= 0");
+  }
+  if (!(std::abs(o.left_wheel_radius_error) <= 0.1)) {
+    throw nav_world::WorldError(
+        world.source + ": sensors.encoders: left_wheel_radius_error must be in [-0.1, 0.1]");
   }
   return o;
 }
@@ -108,8 +113,9 @@ void Simulator::physics(double dt) {
   const double r = world_.robot.wheel_radius_m, b = world_.robot.wheel_base_m;
   left_angle_ += left_ * dt / r;
   right_angle_ += right_ * dt / r;
-  // (2) Ground motion (eq. 3-5), the wheels slipping by slip_sigma.
-  double dl = left_ * dt, dr = right_ * dt;
+  // (2) Ground motion (eq. 3-5): the left wheel's true radius off by
+  //     left_wheel_radius_error, both wheels slipping by slip_sigma.
+  double dl = left_ * dt * (1.0 + options_.left_wheel_radius_error), dr = right_ * dt;
   if (options_.slip_sigma > 0.0) {
     std::normal_distribution<double> slip(0.0, options_.slip_sigma);
     dl *= 1.0 + slip(rng_);

@@ -23,6 +23,8 @@ reflectors:
 sensors:
   nav200: {x: 0.0, y: 0.0, yaw: 0.0, rate_hz: 8, max_range: 28.0,
            range_noise_pct: 3.0, bearing_noise_deg: 0.1}
+  # Realistic odometry (nav_world/README.md): slip, the left wheel 0.5 % larger, whole ticks.
+  encoders: {slip_sigma: 0.05, left_wheel_radius_error: 0.005}
   # The paper's robot found these obstacles with its ultrasonic ring on the way, the
   # near one first: the scanner is limited to 2 m here so that detection finds them in
   # the paper's order (with 8 m it sees both from the start).

@@ -19,3 +19,5 @@ reflectors:
 sensors:
   nav200: {x: 0.0, y: 0.0, yaw: 0.0, rate_hz: 8, max_range: 28.0,
            range_noise_pct: 3.0, bearing_noise_deg: 0.1}
+  # Realistic odometry (nav_world/README.md): slip, the left wheel 0.5 % larger, whole ticks.
+  encoders: {slip_sigma: 0.05, left_wheel_radius_error: 0.005}

@@ -17,6 +17,7 @@
 
 #include <nav_world/world.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,10 +25,12 @@ namespace nav_sim {
 
 struct GlobalEvalOptions {
   unsigned seed = 1;
-  int rounds = 3;              ///< each round: one jump episode, then one kidnap episode
-  double episode_s = 4.0;      ///< length of every episode
-  double speed_mps = 0.15;     ///< along the arc
-  double slip_sigma = 0.05;    ///< the simulator's wheel slip
+  int rounds = 3;           ///< each round: one jump episode, then one kidnap episode
+  double episode_s = 4.0;   ///< length of every episode
+  double speed_mps = 0.15;  ///< along the arc
+  /// The simulator's wheel slip; nullopt: the world's (sensors.encoders), as the rest of
+  /// the odometry (the left wheel's radius error, whole ticks) is.
+  std::optional<double> slip_sigma;
   double wall_margin_m = 1.0;  ///< random poses at least this far inside the walls
   double jump_m = 0.3;
   double jump_deg = 10.0;

@@ -23,6 +23,9 @@ struct SimOptions {
   double physics_dt_s = 0.001;     ///< integration step
   double encoder_rate_hz = 100.0;  ///< /joint_states, /odom
   double slip_sigma = 0.0;         ///< relative sigma of ground vs wheel motion per step
+  /// The left wheel's true radius relative to the world's wheel_radius, minus 1 (0.005:
+  /// 0.5 % larger): the ground moves that much more than odometry assumes.
+  double left_wheel_radius_error = 0.0;
   unsigned seed = 1;
   // NAV200 (the world's sensors.nav200 gives rate, range, noise and mount)
   /// Landmark mode labels reflectors; false (default): id = -1, as a device without a
@@ -40,7 +43,8 @@ struct SimOptions {
   bool wheels_follow_command = false;
 };
 
-/// `base` with the simulator's own keys of sensors.encoders (rate_hz, slip_sigma) read
+/// `base` with the simulator's own keys of sensors.encoders (rate_hz, slip_sigma,
+/// left_wheel_radius_error) read
 /// from the world; throws nav_world::WorldError naming a bad key.
 SimOptions simOptionsFromWorld(const nav_world::World& world, SimOptions base);
 
