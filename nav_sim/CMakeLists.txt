@@ -79,6 +79,9 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_NAME}_localization_eval GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_global_localization_test PRIVATE
     NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds")
+  # The 10-seed x 300 s evaluation nav_kalman's README quotes, in full (about 10 s).
+  catkin_add_nosetests(test/test_evaluate_localization.py DEPENDENCIES evaluate_localization
+    TIMEOUT 600)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/artifacts/${PROJECT_NAME})
   # The paper's scenarios end to end through run_scenario (real master, all nodelets).
   catkin_add_nosetests(test/test_scenarios.py

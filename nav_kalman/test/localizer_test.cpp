@@ -1,6 +1,7 @@
 #include "nav_kalman/localizer.h"
 
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include <cmath>
 #include <functional>
@@ -15,12 +16,18 @@ namespace {
 
 using testing::SmallSim;
 
+// The figures nav_kalman/README.md quotes for this generator (5 seeds x 30 s).
+constexpr double kReadmeRmsM = 0.00069, kReadmeMaxM = 0.0022, kReadmeHeadingDeg = 0.073;
+
 LocalizerOptions optionsFor(const SmallSim& sim) {
   LocalizerOptions o;
   o.wheel_radius_m = sim.wheel_radius;
   o.wheel_base_m = sim.wheel_base;
   o.mount = sim.mount;
   o.reflectors = sim.reflectors;
+  // The generator's uniform noise, as fromWorld() reads it from a world file.
+  o.range_sigma_fraction = sim.range_noise_pct / 100.0 / std::sqrt(3.0);
+  o.bearing_sigma_rad = sim.bearing_noise_deg / std::sqrt(3.0) * M_PI / 180.0;
   return o;
 }
 
@@ -32,7 +39,8 @@ struct Errors {
 /// Runs `seconds` of scans; each scan is handed over `delay_scans` revolutions after it
 /// ended (0: as soon as the revolution ends). Errors count after `settle_s`.
 Errors run(SmallSim& sim, Localizer& loc, double seconds, double settle_s, int delay_scans = 0,
-           const std::function<void(SmallSim&)>& at_each_scan = {}) {
+           const std::function<void(SmallSim&)>& at_each_scan = {},
+           const std::function<void(const SmallSim::Tick&)>& at_each_tick = {}) {
   Errors e;
   double sum2 = 0.0, head2 = 0.0;
   if (sim.t == 0.0) {
@@ -46,6 +54,7 @@ Errors run(SmallSim& sim, Localizer& loc, double seconds, double settle_s, int d
     queue.push_back(sim.scan(&ticks));
     for (const auto& tick : ticks) {
       EXPECT_TRUE(loc.addWheels(tick.wheels));
+      if (at_each_tick) at_each_tick(tick);
       if (loc.initialized() && tick.wheels.t_s > settle_s) {
         const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
         const double h = wrapPi(loc.ekf().state()(kTheta) - tick.truth.z()) * 180.0 / M_PI;
@@ -67,19 +76,113 @@ Errors run(SmallSim& sim, Localizer& loc, double seconds, double settle_s, int d
   return e;
 }
 
-TEST(Localizer, InitialisesByTriangulationAndTracks) {
+/// A SmallSim whose scan noise and wheel slip come from `seed`.
+SmallSim seeded(unsigned seed) {
   SmallSim sim;
-  Localizer loc(optionsFor(sim));
-  const Errors e = run(sim, loc, 30.0, 2.0);
-  std::cout << "rms " << e.rms_m * 1000 << " mm, max " << e.max_m * 1000 << " mm, heading rms "
-            << e.heading_rms_deg << " deg" << std::endl;
-  ASSERT_TRUE(loc.initialized());
-  ASSERT_GT(e.samples, 2000);
-  EXPECT_LT(e.rms_m, 0.005);
-  EXPECT_LT(e.max_m, 0.015);
-  EXPECT_LT(e.heading_rms_deg, 0.3);
-  EXPECT_EQ(loc.stats().recoveries, 0);
-  EXPECT_GT(loc.stats().accepted, 0.95 * static_cast<double>(loc.stats().observations));
+  sim.rng.seed(seed);
+  sim.slip_rng.seed(1000 + seed);
+  return sim;
+}
+
+// nav_kalman/README.md quotes these figures (5 seeds x 30 s, realistic odometry): the test
+// holds them with a 25 % margin.
+TEST(Localizer, InitialisesByTriangulationAndTracks) {
+  double sum_rms = 0.0, worst_max = 0.0, sum_heading = 0.0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    SmallSim sim = seeded(seed);
+    Localizer loc(optionsFor(sim));
+    const Errors e = run(sim, loc, 30.0, 2.0);
+    std::cout << "seed " << seed << ": rms " << e.rms_m * 1000 << " mm, max " << e.max_m * 1000
+              << " mm, heading rms " << e.heading_rms_deg << " deg" << std::endl;
+    ASSERT_TRUE(loc.initialized());
+    ASSERT_GT(e.samples, 2000);
+    EXPECT_EQ(loc.stats().recoveries, 0);
+    EXPECT_GT(loc.stats().accepted, 0.95 * static_cast<double>(loc.stats().observations));
+    sum_rms += e.rms_m;
+    worst_max = std::max(worst_max, e.max_m);
+    sum_heading += e.heading_rms_deg;
+  }
+  std::cout << "mean rms " << sum_rms / 5 * 1000 << " mm, worst max " << worst_max * 1000
+            << " mm, mean heading rms " << sum_heading / 5 << " deg" << std::endl;
+  EXPECT_LE(sum_rms / 5, 1.25 * kReadmeRmsM);
+  EXPECT_LE(worst_max, 1.25 * kReadmeMaxM);
+  EXPECT_LE(sum_heading / 5, 1.25 * kReadmeHeadingDeg);
+}
+
+/// Chi-square quantile (Wilson-Hilferty; within 1 % of the exact value for k >= 30).
+double chiSquareQuantile(double k, double z) {
+  const double a = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
+}
+
+// The covariance the localizer publishes (reportedCovariance) is what rviz shows and what
+// the planner's margins and any user trust. Over kRuns runs with realistic odometry, the
+// NEES (e' P^-1 e) averaged over the runs at each instant lies within the two-sided 99 %
+// bounds of chi-square(n kRuns) / kRuns at nearly every instant, and its mean over the
+// instants is within 25 % of n: for the pose (n = 3), and for the position (n = 2) and the
+// heading (n = 1) on their own, so that an over-confident heading cannot hide behind a
+// cautious position (the defaults before this test: heading error variance 1.9 times the
+// published one, position 0.5 times; the 3-dof NEES alone was 2.86, inside).
+TEST(Localizer, PublishedCovarianceIsConsistent) {
+  constexpr int kRuns = 24;
+  constexpr double kFirst = 3.0, kEvery = 0.5, kLast = 30.0;
+  const int instants = static_cast<int>(std::lround((kLast - kFirst) / kEvery)) + 1;
+  struct Nees {
+    const char* what;
+    int dof;
+    std::vector<double> sum;
+    std::vector<int> n;
+  };
+  std::vector<Nees> nees{{"pose", 3, {}, {}}, {"position", 2, {}, {}}, {"heading", 1, {}, {}}};
+  for (auto& x : nees) {
+    x.sum.assign(static_cast<size_t>(instants), 0.0);
+    x.n.assign(static_cast<size_t>(instants), 0);
+  }
+  for (int k = 0; k < kRuns; ++k) {
+    SmallSim sim = seeded(100 + static_cast<unsigned>(k));
+    Localizer loc(optionsFor(sim));
+    run(sim, loc, kLast + 0.2, 0.0, 0, {}, [&](const SmallSim::Tick& tick) {
+      const long centis = std::lround(tick.wheels.t_s * 100.0);
+      if (!loc.initialized() || centis % std::lround(kEvery * 100.0) != 0 ||
+          tick.wheels.t_s < kFirst - 1e-9) {
+        return;
+      }
+      const auto i = static_cast<size_t>(std::lround((tick.wheels.t_s - kFirst) / kEvery));
+      if (i >= static_cast<size_t>(instants)) return;
+      const Eigen::Vector3d e(loc.ekf().state()(kX) - tick.truth.x(),
+                              loc.ekf().state()(kY) - tick.truth.y(),
+                              wrapPi(loc.ekf().state()(kTheta) - tick.truth.z()));
+      const Eigen::Matrix3d P = loc.reportedCovariance().topLeftCorner<3, 3>();
+      const Eigen::Vector2d ep = e.head<2>();
+      const double values[] = {e.dot(P.ldlt().solve(e)),
+                               ep.dot(P.topLeftCorner<2, 2>().ldlt().solve(ep)),
+                               e(2) * e(2) / P(2, 2)};
+      for (size_t j = 0; j < nees.size(); ++j) {
+        nees[j].sum[i] += values[j];
+        ++nees[j].n[i];
+      }
+    });
+  }
+  for (const auto& x : nees) {
+    SCOPED_TRACE(x.what);
+    const double dof = x.dof;
+    const double lo = chiSquareQuantile(dof * kRuns, -2.576) / kRuns;
+    const double hi = chiSquareQuantile(dof * kRuns, 2.576) / kRuns;
+    int inside = 0;
+    double total = 0.0;
+    for (int i = 0; i < instants; ++i) {
+      ASSERT_EQ(x.n[static_cast<size_t>(i)], kRuns) << "instant " << i;
+      const double mean = x.sum[static_cast<size_t>(i)] / kRuns;
+      inside += (mean >= lo && mean <= hi) ? 1 : 0;
+      total += mean;
+    }
+    std::cout << x.what << ": average NEES " << total / instants << " (" << x.dof
+              << " if consistent), 99 % bounds [" << lo << ", " << hi << "], " << inside << " of "
+              << instants << " instants inside" << std::endl;
+    EXPECT_GE(inside, 0.9 * instants);
+    EXPECT_GT(total / instants, dof * 0.75);
+    EXPECT_LT(total / instants, dof * 1.25);
+  }
 }
 
 TEST(Localizer, AssociatesUnlabelledReflectors) {

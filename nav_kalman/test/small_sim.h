@@ -1,7 +1,10 @@
 // A small generator for the localizer tests: a differential drive on a known trajectory,
-// exact wheel angles at 100 Hz, and NAV200 scans whose head turns counter-clockwise once
-// per scan, each reflector seen at the instant the head passes it, with uniform range
-// noise (+- pct) and bearing noise. Seeded, deterministic.
+// its encoders at 100 Hz as a real robot's are (realistic odometry, as in every shipped
+// world: the left wheel 0.5 % larger than the nominal radius the localizer assumes, each
+// wheel slipping by slip_sigma per 1 ms step, whole ticks of ticks_per_rev a turn, speeds
+// from the counts), and NAV200 scans whose head turns counter-clockwise once per scan, each
+// reflector seen at the instant the head passes it, with uniform range noise (+- pct) and
+// bearing noise. Seeded, deterministic.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,7 +22,11 @@ struct SmallSim {
   double wheel_radius = 0.075, wheel_base = 0.40;
   double v = 0.45, omega = 0.15;        // body velocity
   Eigen::Vector3d pose{1.0, 1.0, 0.3};  // true base_link in map
-  double left = 0.0, right = 0.0;       // wheel angles (rad)
+  double left = 0.0, right = 0.0;       // true wheel angles (rad)
+  // Odometry's errors (0, 0, 0: exact wheel angles).
+  double left_radius_error = 0.005;  ///< the left wheel's true radius is this much larger
+  double slip_sigma = 0.05;          ///< relative ground-vs-wheel noise per 1 ms step
+  int ticks_per_rev = 2048;          ///< 0: no quantisation
   double t = 0.0;
   Mount mount{0.05, 0.0, 0.0};
   std::map<int, Eigen::Vector2d> reflectors{{1, {0.0, 1.0}}, {2, {0.0, 3.0}}, {3, {0.0, 5.0}},
@@ -29,6 +36,7 @@ struct SmallSim {
   bool labelled = true;
   Eigen::Vector2d measurement_offset{0.0, 0.0};  ///< NAV200 data as if from here (Fig. 7 a)
   std::mt19937 rng{42};
+  std::mt19937 slip_rng{4242};  ///< its own stream: the scans stay those of rng
 
   /// Advances the true motion by dt (exact arc), the wheel angles with it.
   void step(double dt) {
@@ -42,14 +50,34 @@ struct SmallSim {
       pose.y() += ds * std::sin(pose.z());
     }
     pose.z() += dth;
-    left += (ds - 0.5 * wheel_base * dth) / wheel_radius;
-    right += (ds + 0.5 * wheel_base * dth) / wheel_radius;
+    // The ground moved (ds, dth); each wheel turned that far over its true radius, less
+    // what it slipped.
+    std::normal_distribution<double> slip(0.0, slip_sigma);
+    const double slip_l = slip_sigma > 0.0 ? slip(slip_rng) : 0.0;
+    const double slip_r = slip_sigma > 0.0 ? slip(slip_rng) : 0.0;
+    left +=
+        (ds - 0.5 * wheel_base * dth) / (wheel_radius * (1.0 + left_radius_error)) / (1.0 + slip_l);
+    right += (ds + 0.5 * wheel_base * dth) / wheel_radius / (1.0 + slip_r);
     t += dt;
   }
 
-  WheelSample wheels() const {
-    return {t, left, right, (v - 0.5 * wheel_base * omega) / wheel_radius,
-            (v + 0.5 * wheel_base * omega) / wheel_radius};
+  /// An angle as the encoder reports it: whole ticks.
+  double counted(double angle) const {
+    if (ticks_per_rev <= 0) return angle;
+    const double tick = 2.0 * M_PI / ticks_per_rev;
+    return std::floor(angle / tick) * tick;
+  }
+
+  /// The encoders now: counted angles, speeds from the counts since the last sample.
+  WheelSample wheels() {
+    const double l = counted(left), r = counted(right);
+    const double dt = t - last_sample_t_;
+    WheelSample w{t, l, r, dt > 0.0 ? (l - last_left_) / dt : 0.0,
+                  dt > 0.0 ? (r - last_right_) / dt : 0.0};
+    last_sample_t_ = t;
+    last_left_ = l;
+    last_right_ = r;
+    return w;
   }
 
   struct Tick {
@@ -92,6 +120,9 @@ struct SmallSim {
     }
     return s;
   }
+
+ private:
+  double last_sample_t_ = 0.0, last_left_ = 0.0, last_right_ = 0.0;
 };
 
 }  // namespace nav_kalman::testing

@@ -34,10 +34,15 @@ struct OdometryIncrement {
 };
 
 struct NoiseModel {
-  double wheel_m2_per_m = 1e-6;    ///< wheel distance variance per metre travelled
-  double wheel_m2 = 1e-10;         ///< and per step, for numerical health
-  double slip_xy_m2_per_s = 1e-6;  ///< random walk of the position (unmodelled slip)
-  double slip_theta_rad2_per_s = 1e-6;
+  double wheel_m2_per_m = 1e-6;  ///< wheel distance variance per metre travelled
+  double wheel_m2 = 1e-10;       ///< and per step, for numerical health
+  /// Random walk of the position and heading (unmodelled slip, a wheel radius off by a
+  /// fraction of a percent). Set by the NEES test (localizer_test.cpp) on realistic
+  /// odometry: the wheels' own noise covers the position; the heading needs 6e-6 rad^2/s
+  /// for a 0.5 % radius error at 0.45 m/s (at 1e-6 the heading was over-confident, its
+  /// error variance 1.9 times the published one).
+  double slip_xy_m2_per_s = 1e-8;
+  double slip_theta_rad2_per_s = 6e-6;
   double velocity_m2ps2 = 1e-4;  ///< variance of v from the wheel velocities
   double omega_rad2ps2 = 1e-3;
 };

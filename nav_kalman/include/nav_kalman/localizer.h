@@ -35,7 +35,7 @@ struct LocalizerOptions {
   std::map<int, Eigen::Vector2d> reflectors;       ///< id -> map position (m)
   double range_sigma_fraction = 0.03 / 1.7320508;  ///< sigma of range / range (+-3 % uniform)
   double range_sigma_min_m = 0.002;
-  double bearing_sigma_rad = 0.1 * 3.14159265358979 / 180.0;
+  double bearing_sigma_rad = 0.1 / 1.7320508 * 3.14159265358979 / 180.0;  ///< +-0.1 deg uniform
   NoiseModel noise;
   double gate_chi2 = 13.8;              ///< per observation (2 dof, 99.9 %)
   double association_gate_chi2 = 9.21;  ///< for unlabelled reflectors (2 dof, 99 %)
