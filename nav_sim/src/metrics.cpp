@@ -126,10 +126,23 @@ void detectionMetrics(const nav_world::World& world, const ScenarioRecord& r, Me
       om.radius_error_m = c.z() - o.radius_m;
     }
   }
-  if (!r.detections.empty()) {
-    for (const auto& c : r.detections.back().circles)
-      if (matchObstacle(world, c) < 0) ++m->false_detections;
+  // False tracks: no obstacle there, or a second circle on one obstacle in one message.
+  std::vector<Eigen::Vector2d> false_places;
+  for (size_t i = 0; i < r.detections.size(); ++i) {
+    std::vector<bool> taken(world.obstacles.size(), false);
+    for (const auto& c : r.detections[i].circles) {
+      const int k = matchObstacle(world, c);
+      const bool duplicate = k >= 0 && taken[static_cast<size_t>(k)];
+      if (k >= 0) taken[static_cast<size_t>(k)] = true;
+      if (k >= 0 && !duplicate) continue;
+      if (i + 1 == r.detections.size()) ++m->false_detections_at_end;
+      const bool known_place =
+          std::any_of(false_places.begin(), false_places.end(),
+                      [&](const Eigen::Vector2d& p) { return (p - c.head<2>()).norm() < 0.1; });
+      if (!known_place) false_places.push_back(c.head<2>());
+    }
   }
+  m->false_detections = static_cast<int>(false_places.size());
   int replanned = 0;
   for (auto& om : per) {
     if (world.obstacles[static_cast<size_t>(om.index)].known) continue;
@@ -228,8 +241,11 @@ double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 constexpr int kSearchBack = 50, kSearchAhead = 250;
 /// The robot steers by its estimate: while that settles (the first 2 s, as for the
 /// localization figures) and after a disturbance, the truth is off the plan by the
-/// estimate's error. The undisturbed cross-track leaves out the first 2 s and the 2 s from
-/// each disturbance's start (its duration not counted; the recovery target is 0.5 s).
+/// estimate's error; and it starts from rest, turning onto the plan. The undisturbed
+/// cross-track leaves out the first 2 s of motion (from the first plan with points: a
+/// robot that waited for obstacle detection starts later, measured 19.8 mm 0.8 s after a
+/// start at 3.9 s in the 24-obstacle room) and the 2 s from each disturbance's start (its
+/// duration not counted; the recovery target is 0.5 s).
 constexpr double kSettleS = 2.0;
 constexpr double kDisturbedS = 2.0;
 /// Where a new plan joins the executed path, its points this close are left out (m).
@@ -249,6 +265,13 @@ void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Met
   size_t junction_from = 0;   // the first point of the plan in force on the executed path
   double sum2 = 0.0;
   long n = 0;
+  double motion_t = r.plan_times_s.front();  // the first plan with points
+  for (size_t k = 0; k < r.plans.size(); ++k) {
+    if (!r.plans[k].empty()) {
+      motion_t = r.plan_times_s[k];
+      break;
+    }
+  }
   for (const auto& s : r.truth) {
     if (s.t_s < r.plan_times_s.front() || s.t_s > t_end) continue;
     while (plan + 1 < r.plans.size() && r.plan_times_s[plan + 1] <= s.t_s) {
@@ -291,11 +314,11 @@ void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Met
     at = best_at;
     sum2 += best * best;
     ++n;
-    const bool disturbed =
-        s.t_s < kSettleS || std::any_of(world.disturbances.begin(), world.disturbances.end(),
-                                        [&](const nav_world::Disturbance& d) {
-                                          return s.t_s >= d.t_s && s.t_s < d.t_s + kDisturbedS;
-                                        });
+    const bool disturbed = s.t_s < motion_t + kSettleS ||
+                           std::any_of(world.disturbances.begin(), world.disturbances.end(),
+                                       [&](const nav_world::Disturbance& d) {
+                                         return s.t_s >= d.t_s && s.t_s < d.t_s + kDisturbedS;
+                                       });
     if (!disturbed)
       m->cross_track_max_undisturbed_m = std::max(m->cross_track_max_undisturbed_m, best);
     if (best > m->cross_track_max_m) {
@@ -420,6 +443,7 @@ std::string toJson(const Metrics& m) {
     s << "  \"obstacles_sighted\": " << m.obstacles_sighted << ",\n";
     s << "  \"obstacles_detected\": " << m.obstacles_detected << ",\n";
     s << "  \"false_detections\": " << m.false_detections << ",\n";
+    s << "  \"false_detections_at_end\": " << m.false_detections_at_end << ",\n";
     s << "  \"detection_center_error_mean_m\": " << number(m.center_error_mean_m) << ",\n";
     s << "  \"detection_center_error_max_m\": " << number(m.center_error_max_m) << ",\n";
     s << "  \"detection_radius_error_mean_m\": " << number(m.radius_error_mean_m) << ",\n";

@@ -122,6 +122,23 @@ TEST(Metrics, CrossTrackAfterADisturbanceIsAlsoGivenWithout) {
   EXPECT_NEAR(m.cross_track_max_undisturbed_m, 0.004, 1e-9);
 }
 
+TEST(Metrics, TheStartWindowBeginsWithTheFirstPlanThatHasPoints) {
+  // The plan withheld (empty) until 3.9 s, while obstacle detection had not reported: the
+  // robot waits, then starts 3 cm off for a second; 4 mm off afterwards.
+  const auto world = fig9();
+  ScenarioRecord r;
+  r.plans = {{}, line({0, 0}, {4, 0})};
+  r.plan_times_s = {0.1, 3.9};
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = 0.01 * i;
+    const double off = t >= 3.9 && t < 4.9 ? 0.03 : 0.004;
+    r.truth.push_back({t, t < 3.9 ? 0.0 : 0.2 * (t - 3.9), off, 0.0});
+  }
+  const Metrics m = computeMetrics(world, r);
+  EXPECT_NEAR(m.cross_track_max_m, 0.03, 1e-9);
+  EXPECT_NEAR(m.cross_track_max_undisturbed_m, 0.004, 1e-9);
+}
+
 TEST(Metrics, NoTimeLimitWhenNotReached) {
   const auto world = fig9();
   ScenarioRecord r;
@@ -174,8 +191,26 @@ TEST(Metrics, DetectionFromAHandMadeRecord) {
   EXPECT_EQ(m.obstacles_sighted, 1);
   EXPECT_EQ(m.obstacles_detected, 1);
   EXPECT_EQ(m.false_detections, 1);
+  EXPECT_EQ(m.false_detections_at_end, 1);
   EXPECT_NEAR(m.sight_to_replan_max_s, 0.12, 1e-9);
   EXPECT_NE(toJson(m).find("\"obstacles_detected\": 1"), std::string::npos);
+}
+
+TEST(Metrics, FalseDetectionsCountOverTheWholeRunOncePerPlace) {
+  const auto world = fig9();
+  const Eigen::Vector2d c = world.obstacles[1].center_m;
+  ScenarioRecord r;
+  for (int i = 0; i <= 300; ++i) r.truth.push_back({0.01 * i, 2.55, 0.95, 1.5707963});
+  const Eigen::Vector3d good(c.x(), c.y(), 0.2);
+  r.detections.push_back({0.5, {good, Eigen::Vector3d(4.0, 4.0, 0.2)}});   // a transient one
+  r.detections.push_back({0.6, {good, Eigen::Vector3d(4.02, 4.0, 0.2)}});  // the same, moved
+  r.detections.push_back({0.7, {good, Eigen::Vector3d(c.x() + 0.05, c.y(), 0.2)}});  // twice
+  r.detections.push_back({0.8, {good}});  // all fine at the end
+  const Metrics m = computeMetrics(world, r);
+  EXPECT_EQ(m.false_detections, 2);  // (4, 4) and the duplicate on obstacle 1
+  EXPECT_EQ(m.false_detections_at_end, 0);
+  EXPECT_EQ(m.obstacles_detected, 1);
+  EXPECT_NE(toJson(m).find("\"false_detections\": 2"), std::string::npos);
 }
 
 TEST(Metrics, CountsSlowdownsAfterAReplan) {

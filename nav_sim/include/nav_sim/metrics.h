@@ -86,8 +86,9 @@ struct Metrics {
   // Tracking: the true position against the plan being executed at that instant.
   double cross_track_max_m = 0.0, cross_track_rms_m = 0.0;
   double cross_track_max_t_s = 0.0;  ///< where the worst one was
-  /// The worst outside the first 2 s and the 2 s after each disturbance: the windows in
-  /// which the estimate the robot steers by settles (as for loc_rms_m, loc_max_m).
+  /// The worst outside the first 2 s of motion (from the first plan with points) and the
+  /// 2 s after each disturbance: the windows in which the robot starts from rest and the
+  /// estimate it steers by settles (as for loc_rms_m, loc_max_m).
   double cross_track_max_undisturbed_m = 0.0;
   Eigen::Vector2d cross_track_max_at = Eigen::Vector2d::Zero();
   /// The minimum time of the executed plan under the world's wheel limits
@@ -97,7 +98,12 @@ struct Metrics {
   // Obstacle detection
   std::vector<ObstacleMetrics> obstacles;
   int obstacles_sighted = 0, obstacles_detected = 0;
-  int false_detections = 0;  ///< last published circles that match no obstacle of the world
+  /// False tracks over the whole run: published circles that match no obstacle of the
+  /// world, and second circles on one obstacle in the same message (duplicates), counted
+  /// once per place (circles within 0.1 m of an earlier false one are the same track),
+  /// however briefly they were published.
+  int false_detections = 0;
+  int false_detections_at_end = 0;  ///< of those, in the last message
   double center_error_mean_m = 0.0, center_error_max_m = 0.0;
   double radius_error_mean_m = 0.0, radius_error_max_m = 0.0;  ///< absolute
   double sight_to_detect_max_s = 0.0;
