@@ -196,6 +196,15 @@ void SimulatorRos::run() {
   ros::WallDuration(0.2).sleep();  // let the connections settle
   const ros::WallTime wall_start = ros::WallTime::now();
   double next_sync = sync_period_s_;
+  // Obstacle detection places its first reading only once its tf (the localizer's map ->
+  // odom, robot_state_publisher's mounts) has connected: on a busy machine that took up to
+  // 1 s of wall time, 5 s of a clock running free while the planner withheld the plan (the
+  // scenario then ended "no plan"). In lock-step, the clock waits for detection's first
+  // report at each sync period from kFirstReportAfterS on, for kFirstReportHoldWallS of wall
+  // time at most (a stack without detection then runs as before).
+  constexpr double kFirstReportAfterS = 0.5, kFirstReportHoldWallS = 10.0;
+  const bool hold_for_detection =
+      sync_period_s_ > 0.0 && detector_lag_s_ > 0.0 && !obstacle_oracle_;
   double next_clock = 0.0;
   while (running_ && ros::ok()) {
     {
@@ -247,7 +256,17 @@ void SimulatorRos::run() {
     // detection is blind, a real robot's detector runs at real time). Not for a detector
     // that has not reported yet, or that is silent for kDetectorSilentS (it is blind; the
     // planner handles that).
-    if (sync_period_s_ > 0.0 && engaged && sim_->time() + 1e-9 >= next_sync) {
+    bool first_report_due = false;
+    if (hold_for_detection && sim_->time() >= kFirstReportAfterS &&
+        (ros::WallTime::now() - wall_start).toSec() < kFirstReportHoldWallS) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      first_report_due = last_obstacles_stamp_ <= 0.0;
+    }
+    if (first_report_due && sim_->time() + 1e-9 >= next_sync) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      command_arrived_.wait_for(lock, std::chrono::duration<double>(sync_timeout_wall_s_),
+                                [&] { return !running_ || last_obstacles_stamp_ > 0.0; });
+    } else if (sync_period_s_ > 0.0 && engaged && sim_->time() + 1e-9 >= next_sync) {
       constexpr double kDetectorSilentS = 2.0;
       std::unique_lock<std::mutex> lock(mutex_);
       command_arrived_.wait_for(lock, std::chrono::duration<double>(sync_timeout_wall_s_), [&] {
