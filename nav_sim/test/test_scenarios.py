@@ -19,15 +19,27 @@ def run_scenario(world, out, *extra):
         return json.load(f)
 
 
+SEEDS = (1, 2, 3)
+
+
 class ScenarioTest(unittest.TestCase):
     def check(self, m, out, tracking=True):
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
-        self.assertLessEqual(m['loc_max_m'], 0.02, m)
+        self.check_localization(m)
         if tracking:
             self.check_tracking(m)
         for name in ('occupancy.png', 'path.png', 'localization_error.png'):
             self.assertGreater(os.path.getsize(os.path.join(out, name)), 1000, name)
+
+    def check_localization(self, m):
+        # SPEC's targets, through the nodelets with realistic odometry: RMS <= 3 mm, max <= 1
+        # cm, heading RMS <= 0.2 deg (after the first 2 s). Measured on seeds 1-3: Fig. 9
+        # 0.7-1.4 mm, max 1.8-3.0 mm, 0.069-0.077 deg; the room 2.0-2.5 mm, max 3.6-5.1 mm,
+        # 0.068-0.078 deg.
+        self.assertLessEqual(m['loc_rms_m'], 0.003, m)
+        self.assertLessEqual(m['loc_max_m'], 0.01, m)
+        self.assertLessEqual(m['heading_rms_deg'], 0.2, m)
 
     def check_tracking(self, m):
         # The default controller (track): never more than 2 cm from the plan in force
@@ -40,10 +52,12 @@ class ScenarioTest(unittest.TestCase):
         self.assertLessEqual(m['time_ratio_to_limit'], 1.10, m)
 
     def test_fig8_route_without_obstacles(self):
-        out = tempfile.mkdtemp(prefix='fig8_')
-        m = run_scenario('fig8.yaml', out)
-        self.check(m, out)
-        self.assertLessEqual(m['cross_track_max_m'], 0.02, m)  # no disturbance here
+        for seed in SEEDS:
+            with self.subTest(seed=seed):
+                out = tempfile.mkdtemp(prefix='fig8_s%d_' % seed)
+                m = run_scenario('fig8.yaml', out, '--seed', str(seed))
+                self.check(m, out)
+                self.assertLessEqual(m['cross_track_max_m'], 0.02, m)  # no disturbance here
 
     def test_fig8_paper_controller(self):
         # The paper's controller alone (mode paper) still reaches the goal; it rounds
@@ -58,19 +72,21 @@ class ScenarioTest(unittest.TestCase):
     def check_detection(self, m, count, max_error_m):
         self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)  # never touches a collision circle
         self.assertEqual(m['obstacles_detected'], count, m)
-        self.assertEqual(m['false_detections'], 0, m)
+        self.assertEqual(m['false_detections'], 0, m)  # over the whole run, duplicates too
         self.assertLessEqual(m['detection_center_error_mean_m'], 0.01, m)
         self.assertLessEqual(m['detection_center_error_max_m'], max_error_m, m)
         self.assertLessEqual(m['detection_radius_error_max_m'], max_error_m, m)
 
     def test_fig9_two_obstacles_found_on_the_way(self):
-        out = tempfile.mkdtemp(prefix='fig9_')
-        m = run_scenario('fig9.yaml', out)
-        self.check(m, out)
-        self.check_detection(m, 2, 0.02)
-        self.assertGreaterEqual(m['replans'], 2, m)  # the near obstacle, then the second
-        near, far = m['detections'][1], m['detections'][0]  # obstacle 1 is the near one
-        self.assertLess(near['detected_s'], far['detected_s'], m)
+        for seed in SEEDS:
+            with self.subTest(seed=seed):
+                out = tempfile.mkdtemp(prefix='fig9_s%d_' % seed)
+                m = run_scenario('fig9.yaml', out, '--seed', str(seed))
+                self.check(m, out)
+                self.check_detection(m, 2, 0.02)
+                self.assertGreaterEqual(m['replans'], 2, m)  # the near obstacle, then the second
+                near, far = m['detections'][1], m['detections'][0]  # obstacle 1 is the near one
+                self.assertLess(near['detected_s'], far['detected_s'], m)
 
     def test_fig9_paper_method_whole_stack(self):
         # The paper's planner (--method paper) in the whole stack: the obstacles found on the
@@ -125,15 +141,18 @@ class ScenarioTest(unittest.TestCase):
                 # That is the localizer's claim to test on its own, not this run's.
 
     def test_room_of_24_obstacles_found_on_the_way(self):
-        out = tempfile.mkdtemp(prefix='room_')
-        m = run_scenario('large_room.yaml', out)
-        self.check(m, out)
         # Every obstacle is found: the route passes near most of them, the scanner sees
         # the rest across the room. Those seen only from 4 m or more (a few beams, one
         # side) are the worst fits: measured over 10 seeds up to 2.2 cm (centre and
-        # radius); the mean stays at 3 to 4 mm.
-        self.check_detection(m, 24, 0.035)
-        self.assertGreaterEqual(m['replans'], 1, m)
+        # radius), on seeds 1-3 with realistic odometry up to 2.9 cm; the mean stays at 3
+        # to 4 mm.
+        for seed in SEEDS:
+            with self.subTest(seed=seed):
+                out = tempfile.mkdtemp(prefix='room_s%d_' % seed)
+                m = run_scenario('large_room.yaml', out, '--seed', str(seed))
+                self.check(m, out)
+                self.check_detection(m, 24, 0.035)
+                self.assertGreaterEqual(m['replans'], 1, m)
 
     def check_replay(self, out):
         """The recorded run through localize_bag: twice the same poses, bit for bit, and
