@@ -28,4 +28,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     NAV_WORLD_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
+  catkin_add_gtest(${PROJECT_NAME}_common_test test/common_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_common_test GTest::gtest_main)
 endif()
