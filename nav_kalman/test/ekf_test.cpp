@@ -191,6 +191,27 @@ TEST(Ekf, CorrectionPullsTowardsTheTruthAndTheGateRejects) {
   EXPECT_TRUE(ekf.state().allFinite());
 }
 
+TEST(Ekf, BearingInnovationIsWrappedAcrossZero) {
+  // The reflector straight ahead, the estimate turned 0.2 deg to the right of the truth:
+  // the model predicts +0.2 deg; the NAV200 reports bearings in [0, 2 pi) and measures
+  // 359.95 deg (-0.05 deg). The innovation is -0.25 deg, not +359.75 deg: the correction
+  // is small, applied, and turns the estimate back towards the truth (heading 0).
+  const Mount mount;
+  const Eigen::Vector2d m(3.0, 0.0);
+  Ekf ekf;
+  const double heading = -0.2 * M_PI / 180.0;
+  ekf.reset(stateOf(0.0, 0.0, heading), Matrix5::Identity() * 1e-4);
+  Eigen::Vector2d z;
+  ekf.predictReflector(m, mount, 0.0, 0.0, &z, nullptr);
+  ASSERT_NEAR(z(1), 0.2 * M_PI / 180.0, 1e-12);
+  const Correction c =
+      ekf.correctReflector(m, 3.0, 2.0 * M_PI - 0.05 * M_PI / 180.0, 0.01, 0.001, mount, 13.8);
+  ASSERT_TRUE(c.applied) << "mahalanobis2 " << c.mahalanobis2;
+  EXPECT_NEAR(c.innovation(1), -0.25 * M_PI / 180.0, 1e-9);
+  EXPECT_GT(ekf.state()(kTheta), heading);
+  EXPECT_LT(ekf.state()(kTheta), 0.05 * M_PI / 180.0);
+}
+
 TEST(Ekf, SensorPoseCorrectionAndPredictAhead) {
   Ekf ekf;
   Matrix5 P = Matrix5::Identity() * 0.01;

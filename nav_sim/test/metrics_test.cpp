@@ -66,6 +66,22 @@ std::vector<Eigen::Vector2d> line(const Eigen::Vector2d& a, const Eigen::Vector2
   return out;
 }
 
+TEST(Metrics, LocalizationFiguresLeaveOutTheFirstTwoSeconds) {
+  // 10 cm off while the estimate settles (before 2 s), 2 mm off and 1 deg off after.
+  const auto world = fig9();
+  ScenarioRecord r;
+  for (int i = 0; i <= 500; ++i) {
+    const double t = 0.01 * i;
+    r.truth.push_back({t, 1.0 + 0.1 * t, 1.0, 0.0});
+    const double off = t < 2.0 ? 0.1 : 0.002, yaw = t < 2.0 ? 0.5 : 1.0 * nav_world::kRadPerDeg;
+    r.estimate.push_back({t, 1.0 + 0.1 * t + off, 1.0, yaw});
+  }
+  const Metrics m = computeMetrics(world, r);
+  EXPECT_NEAR(m.loc_max_m, 0.002, 1e-9);
+  EXPECT_NEAR(m.loc_rms_m, 0.002, 1e-9);
+  EXPECT_NEAR(m.heading_rms_deg, 1.0, 1e-9);
+}
+
 TEST(Metrics, TrackingAgainstThePlanInForce) {
   const auto world = fig9();
   ScenarioRecord r;
