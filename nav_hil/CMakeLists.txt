@@ -82,13 +82,15 @@ if(CATKIN_ENABLE_TESTING)
     ${catkin_LIBRARIES} GTest::gtest_main)
   # The emulators against the golden telegrams of nav_drivers' tests (a test header of
   # that package: found through its source prefix, which a workspace build always has).
-  if(NOT nav_drivers_SOURCE_PREFIX)
-    message(FATAL_ERROR "nav_hil's tests need nav_drivers' sources (test/golden_telegrams.h): "
-      "build nav_drivers in the same workspace")
+  find_path(NAV_GOLDEN_TELEGRAMS_DIR golden_telegrams.h
+    PATHS "${nav_drivers_SOURCE_PREFIX}/test" NO_DEFAULT_PATH)
+  if(NOT NAV_GOLDEN_TELEGRAMS_DIR)
+    message(FATAL_ERROR "${PROJECT_NAME}'s tests need nav_drivers' sources "
+      "(test/golden_telegrams.h): build nav_drivers in the same workspace")
   endif()
   catkin_add_gtest(${PROJECT_NAME}_device_telegrams_test test/device_telegrams_test.cpp)
   target_include_directories(${PROJECT_NAME}_device_telegrams_test PRIVATE emulator
-    ${nav_drivers_SOURCE_PREFIX}/test)
+    ${NAV_GOLDEN_TELEGRAMS_DIR})
   target_link_libraries(${PROJECT_NAME}_device_telegrams_test ${PROJECT_NAME}_sick_emulator_parts
     ${catkin_LIBRARIES} GTest::gtest_main)
   # The serial drivers against the emulators over pseudo-terminals, with faults.

@@ -98,8 +98,8 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
       }
     }
     for (const auto& s : sim.takeScans()) {
-      loc.addScan({s.stamp_s, s.scan_time_s, s.range_m, s.bearing_rad,
-                   std::vector<int>(s.id.size(), -1)});
+      loc.addScan(
+          {s.stamp_s, s.scan_time_s, s.range_m, s.bearing_rad, std::vector<int>(s.id.size(), -1)});
       // Triangulation alone, against the truth at the scan's end (now, within 10 ms).
       std::vector<nav_kalman::MatchedObservation> obs;
       for (size_t i = 0; i < s.range_m.size(); ++i) {

@@ -139,7 +139,7 @@ void detectionMetrics(const nav_world::World& world, const ScenarioRecord& r, Me
       const bool known_place =
           std::any_of(false_places.begin(), false_places.end(),
                       [&](const Eigen::Vector2d& p) { return (p - c.head<2>()).norm() < 0.1; });
-      if (!known_place) false_places.push_back(c.head<2>());
+      if (!known_place) false_places.emplace_back(c.head<2>());
     }
   }
   m->false_detections = static_cast<int>(false_places.size());
