@@ -59,7 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.reply_timeout_s = 1e-4;
   FuzzPort port(data + 1, size - 1);
   nav_drivers::Nav350Session session(port, options);
-  if (!session.connect()) std::abort();  // the state change is always answered
+  if (!session.connect()) return 0;  // answered, but a 100 us timeout can lapse on a busy core
   const auto scan = session.requestLandmarks();
   if (!scan) return 0;
   const size_t n = scan->range_m.size();

@@ -72,10 +72,14 @@ class HardwareInTheLoop(unittest.TestCase):
         expect_binomial(e['uplink_lost'], e['uplink'], ('uplink', e))
         encoders, commands = r['wire']['NAV_ENCODERS'], r['wire']['NAV_MOTOR_CMD']
         expect_binomial(encoders['span'] - encoders['seen'], encoders['span'], ('encoders', encoders))
-        # The bridge's own count of the encoder packets it never got (sequence gaps).
+        # The bridge's own count of the encoder packets it never got (sequence gaps) is the
+        # wire's, seen from inside its own window: it loads after the logger starts and its
+        # last diagnostics are up to a period old (measured 0.94 and 1.01 of the wire's).
         b = r['bridge']
         self.assertIsNotNone(b, 'no bridge diagnostics in run.bag')
-        expect_binomial(b['BRIDGE_SEQ_GAP_ENCODERS'], encoders['span'], ('bridge', b))
+        missing = encoders['span'] - encoders['seen']
+        self.assertGreaterEqual(b['BRIDGE_SEQ_GAP_ENCODERS'], 0.8 * missing, (b, encoders))
+        self.assertLessEqual(b['BRIDGE_SEQ_GAP_ENCODERS'], 1.05 * missing + 5, (b, encoders))
         self.assertGreater(commands['span'], 300, commands)
         self.assertLessEqual(commands['span'] - commands['seen'], 0.02 * commands['span'], commands)
         self.assertLessEqual(commands['seen'], e['commands'], (commands, e))

@@ -192,10 +192,10 @@ TEST(Ekf, CorrectionPullsTowardsTheTruthAndTheGateRejects) {
 }
 
 TEST(Ekf, BearingInnovationIsWrappedAcrossZero) {
-  // The reflector straight ahead, the estimate turned 0.2 deg to the right of the truth:
-  // the model predicts +0.2 deg; the NAV200 reports bearings in [0, 2 pi) and measures
-  // 359.95 deg (-0.05 deg). The innovation is -0.25 deg, not +359.75 deg: the correction
-  // is small, applied, and turns the estimate back towards the truth (heading 0).
+  // The reflector straight ahead, the estimate at -0.2 deg: the model predicts +0.2 deg;
+  // the NAV200 reports bearings in [0, 2 pi) and measures 359.95 deg (-0.05 deg: the truth
+  // at +0.05 deg). The innovation is -0.25 deg, not +359.75 deg: the correction is small,
+  // applied, and turns the estimate towards the truth.
   const Mount mount;
   const Eigen::Vector2d m(3.0, 0.0);
   Ekf ekf;

@@ -264,8 +264,10 @@ void SimulatorRos::run() {
     }
     if (first_report_due && sim_->time() + 1e-9 >= next_sync) {
       std::unique_lock<std::mutex> lock(mutex_);
-      command_arrived_.wait_for(lock, std::chrono::duration<double>(sync_timeout_wall_s_),
-                                [&] { return !running_ || last_obstacles_stamp_ > 0.0; });
+      command_arrived_.wait_for(lock, std::chrono::duration<double>(sync_timeout_wall_s_), [&] {
+        return !running_ ||
+               (last_obstacles_stamp_ > 0.0 && (!engaged || last_cmd_stamp_ >= next_sync - 1e-6));
+      });
     } else if (sync_period_s_ > 0.0 && engaged && sim_->time() + 1e-9 >= next_sync) {
       constexpr double kDetectorSilentS = 2.0;
       std::unique_lock<std::mutex> lock(mutex_);
