@@ -27,6 +27,9 @@ case "${mode}" in
     # The Fig. 7 disturbance runs (nav_sim/test/test_scenarios.py): 2 seeds here, 5 in
     # the plain build (one takes about 1.5 min under ASan).
     export NAV_FIG7_SEEDS="${NAV_FIG7_SEEDS:-2}"
+    # Fig. 8, Fig. 9 and the room: seed 1 here, 1-3 in the plain build (the statistics are
+    # the plain build's to check; this stage looks for memory errors on the same code paths).
+    export NAV_SCENARIO_SEEDS="${NAV_SCENARIO_SEEDS:-1}"
     ;;
   thread)
     sanitize="thread"

@@ -19,7 +19,8 @@ def run_scenario(world, out, *extra):
         return json.load(f)
 
 
-SEEDS = (1, 2, 3)
+# Seeds 1-3 (NAV_SCENARIO_SEEDS: how many; scripts/sanitize.sh runs 1 under ASan).
+SEEDS = tuple(range(1, int(os.environ.get('NAV_SCENARIO_SEEDS', '3')) + 1))
 
 
 class ScenarioTest(unittest.TestCase):
