@@ -223,14 +223,14 @@ int main(int argc, char** argv) {
         kRoom | kRobot | kStart | kGoal | kObstacles | kReflectors | kSensors | kDisturbances,
         kStart | kGoal | kDisturbances | kObstacles);
     if (global) return runGlobal(world, world_path, seeds, rounds, slip);
+    const nav_sim::SimOptions odometry = nav_sim::simOptionsFromWorld(world, {});
     std::printf(
         "world %s, %d seeds, %.0f s each at %.2f m/s on a circle, NAV200 %.0f Hz, +-%.1f %% range, "
         "+-%.2f deg bearing, wheel slip sigma %.3f per ms, left wheel radius %+.2f %%, %d "
         "ticks per turn\n",
         world_path.c_str(), seeds, duration, speed, world.nav200->rate_hz,
         world.nav200->range_noise_pct, world.nav200->bearing_noise_deg,
-        slip.value_or(nav_sim::simOptionsFromWorld(world, {}).slip_sigma),
-        100.0 * nav_sim::simOptionsFromWorld(world, {}).left_wheel_radius_error,
+        slip.value_or(odometry.slip_sigma), 100.0 * odometry.left_wheel_radius_error,
         world.robot.encoder_ticks_per_rev);
     std::printf("%-6s %10s %10s %10s | %10s %10s | %10s %10s", "seed", "ekf rms mm", "ekf max mm",
                 "head rms", "tri rms mm", "tri max mm", "odo rms mm", "odo max mm");
