@@ -72,14 +72,17 @@ class HardwareInTheLoop(unittest.TestCase):
         expect_binomial(e['uplink_lost'], e['uplink'], ('uplink', e))
         encoders, commands = r['wire']['NAV_ENCODERS'], r['wire']['NAV_MOTOR_CMD']
         expect_binomial(encoders['span'] - encoders['seen'], encoders['span'], ('encoders', encoders))
-        # The bridge's own count of the encoder packets it never got (sequence gaps) is the
-        # wire's, seen from inside its own window: it loads after the logger starts and its
-        # last diagnostics are up to a period old (measured 0.94 and 1.01 of the wire's).
+        # The bridge's own count of the encoder packets it never got (sequence gaps), in
+        # its own window (it loads after the logger starts, so a busy machine shortens
+        # that window by seconds, and its last diagnostics are up to a period old): the
+        # same binomial loss among the packets it accepted and the gaps between them, and
+        # no more gaps than the wire shows missing over the whole run (+5: packets the
+        # logger had and the bridge lost on a busy machine).
         b = r['bridge']
         self.assertIsNotNone(b, 'no bridge diagnostics in run.bag')
-        missing = encoders['span'] - encoders['seen']
-        self.assertGreaterEqual(b['BRIDGE_SEQ_GAP_ENCODERS'], 0.8 * missing, (b, encoders))
-        self.assertLessEqual(b['BRIDGE_SEQ_GAP_ENCODERS'], 1.05 * missing + 5, (b, encoders))
+        gaps, accepted = b['BRIDGE_SEQ_GAP_ENCODERS'], b['encoder packets accepted']
+        expect_binomial(gaps, gaps + accepted, ('bridge encoders', b))
+        self.assertLessEqual(gaps, encoders['span'] - encoders['seen'] + 5, (b, encoders))
         self.assertGreater(commands['span'], 300, commands)
         self.assertLessEqual(commands['span'] - commands['seen'], 0.02 * commands['span'], commands)
         self.assertLessEqual(commands['seen'], e['commands'], (commands, e))

@@ -268,6 +268,8 @@ void LcmBridgeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   const double now = wallNow();
   status.summary(DiagnosticStatus::OK, "microcontroller link up");
   status.add("packets accepted", bridge_->packetsAccepted());
+  // With BRIDGE_SEQ_GAP_ENCODERS: the link's encoder loss as the bridge sees it.
+  status.add("encoder packets accepted", bridge_->odometryUpdates());
   status.add("LCM -> ROS latency p50 (us)", lcm_to_ros_.percentile(0.5) * 1e6);
   status.add("LCM -> ROS latency p99 (us)", lcm_to_ros_.percentile(0.99) * 1e6);
   status.add("wheel_cmd -> LCM latency p50 (us)", command_to_lcm_.percentile(0.5) * 1e6);
