@@ -84,6 +84,14 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion)
 if(NAV_WERROR)
   add_compile_options(-Werror)
 endif()
+# RelWithDebInfo with line tables only (-g1, after the build type's -g, so it wins): crash
+# backtraces and sanitizer reports keep file:line, for about a quarter less compile time
+# than -g (measured on nav_kalman's localizer_ros.cpp: 9.7 -> 7.5 s). NAV_FULL_DEBUG_INFO=ON
+# keeps -g (locals and types in gdb); a Debug build always has it.
+option(NAV_FULL_DEBUG_INFO "RelWithDebInfo with full debug information (-g) instead of -g1" OFF)
+if(NOT NAV_FULL_DEBUG_INFO)
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+endif()
 if(NAV_SANITIZE)
   # -g1 (after the build type's -g, so it wins): line tables, all that a sanitizer's
   # stack trace needs, for about a quarter less compile time than -g (measured on three
