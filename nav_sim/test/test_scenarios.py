@@ -23,11 +23,24 @@ def run_scenario(world, out, *extra):
 SEEDS = tuple(range(1, int(os.environ.get('NAV_SCENARIO_SEEDS', '3')) + 1))
 
 
+# The localization level each run must hold, mm (RMS, max after the first 2 s), besides
+# SPEC's 3 mm / 1 cm: the worst of six runs of seeds 1-3 (two whole test runs, 2026-12-21,
+# one beside a CI run) plus 25 % (the room's RMS: SPEC's 3 mm, below 1.25 x 2.47). Run to
+# run the figures move by up to 2x on the same seed (thread timing decides which scan an
+# odometry step meets: Fig. 9 seed 2 gave 0.66 and 1.44 mm RMS); the root README quotes
+# these bounds beside its one-run table.
+LEVEL_MM = {'fig8': (1.75, 3.2), 'fig9': (1.8, 3.9), 'room': (3.0, 6.3)}
+
+
 class ScenarioTest(unittest.TestCase):
-    def check(self, m, out, tracking=True):
+    def check(self, m, out, tracking=True, level=None):
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
         self.check_localization(m)
+        if level:
+            rms_mm, max_mm = LEVEL_MM[level]
+            self.assertLessEqual(m['loc_rms_m'], 1e-3 * rms_mm, (level, m))
+            self.assertLessEqual(m['loc_max_m'], 1e-3 * max_mm, (level, m))
         if tracking:
             self.check_tracking(m)
         for name in ('occupancy.png', 'path.png', 'localization_error.png'):
@@ -49,15 +62,17 @@ class ScenarioTest(unittest.TestCase):
         # executed plan. Measured at 4abb0ba on seeds 1-5: Fig. 8 2.9-6.2 mm, x1.032-1.049; Fig. 9
         # 1.6-2.3 mm (10.7-15.3 mm with the first 2 s), x1.019-1.023; the room 1.7-2.6 mm
         # (10.4-19.6 mm with the first 2 s), x1.013-1.016; Fig. 7 (seed 1) 6.0 mm, x1.037.
+        # SPEC's 2 cm; the time at the README's level: "within 2 to 5 %" of the limit, +2
+        # points (the target was 1.10).
         self.assertLessEqual(m['cross_track_max_undisturbed_m'], 0.02, m)
-        self.assertLessEqual(m['time_ratio_to_limit'], 1.10, m)
+        self.assertLessEqual(m['time_ratio_to_limit'], 1.07, m)
 
     def test_fig8_route_without_obstacles(self):
         for seed in SEEDS:
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='fig8_s%d_' % seed)
                 m = run_scenario('fig8.yaml', out, '--seed', str(seed))
-                self.check(m, out)
+                self.check(m, out, level='fig8')
                 self.assertLessEqual(m['cross_track_max_m'], 0.02, m)  # no disturbance here
 
     def test_fig8_paper_controller(self):
@@ -83,7 +98,7 @@ class ScenarioTest(unittest.TestCase):
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='fig9_s%d_' % seed)
                 m = run_scenario('fig9.yaml', out, '--seed', str(seed))
-                self.check(m, out)
+                self.check(m, out, level='fig9')
                 self.check_detection(m, 2, 0.02)
                 self.assertGreaterEqual(m['replans'], 2, m)  # the near obstacle, then the second
                 near, far = m['detections'][1], m['detections'][0]  # obstacle 1 is the near one
@@ -136,10 +151,12 @@ class ScenarioTest(unittest.TestCase):
                 self.assertLessEqual(m['final_position_error_m'], 0.02, m)
                 self.assertEqual(len(m['recovery_s']), 2, m)
                 self.check_tracking(m)
-                # The recovery times are not asserted here: on 16 runs 0 s (offset) and
-                # 0.38 or 0.50 s (jump), but one clean-clone run on a loaded machine
-                # followed the 0.5 s NAV200 offset (error 0.31 m, back after 1.74 s).
-                # That is the localizer's claim to test on its own, not this run's.
+                # Back within the paper's 2 s after each: on 16 runs 0 s (offset) and 0.38
+                # or 0.50 s (jump), but one clean-clone run on a loaded machine followed
+                # the 0.5 s NAV200 offset (error 0.31 m, back after 1.74 s); the 0.5 s the
+                # README quotes is the localizer's own evaluation (test_evaluate_localization.py).
+                for t in m['recovery_s']:
+                    self.assertLessEqual(t, 2.0, m)
 
     def test_room_of_24_obstacles_found_on_the_way(self):
         # Every obstacle is found: the route passes near most of them, the scanner sees
@@ -151,7 +168,7 @@ class ScenarioTest(unittest.TestCase):
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='room_s%d_' % seed)
                 m = run_scenario('large_room.yaml', out, '--seed', str(seed))
-                self.check(m, out)
+                self.check(m, out, level='room')
                 self.check_detection(m, 24, 0.035)
                 self.assertGreaterEqual(m['replans'], 1, m)
 
