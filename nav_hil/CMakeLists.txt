@@ -74,6 +74,7 @@ install(TARGETS mcu_emulator ${PROJECT_NAME}_nodelet sick_emulator
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS test/serial_driver_check.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/footprint DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_mcu_model_test test/mcu_model_test.cpp)
@@ -103,6 +104,9 @@ if(CATKIN_ENABLE_TESTING)
   # robot.launch, unchanged, on the emulated devices in both NAV200 modes (a private
   # network namespace and a master of its own each).
   catkin_add_nosetests(test/test_robot_launch.py TIMEOUT 600
+    DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator sick_emulator)
+  # The footprint tool on a 5 s window of robot_emulated.launch (a network namespace of its own).
+  catkin_add_nosetests(test/test_footprint.py TIMEOUT 300
     DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator sick_emulator)
   # Cross-process tests over real LCM UDP, each in a private network namespace.
   catkin_add_nosetests(test/test_hil.py TIMEOUT 900

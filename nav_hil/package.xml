@@ -26,13 +26,16 @@
   <depend>sensor_msgs</depend>
 
   <exec_depend>nav_bringup</exec_depend>
+  <!-- scripts/footprint -->
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rospy</exec_depend>
 
   <test_depend>diagnostic_msgs</test_depend>
-  <test_depend>geometry_msgs</test_depend>
   <test_depend>nav_msgs</test_depend>
   <test_depend>rosbag</test_depend>
   <test_depend>rosnode</test_depend>
-  <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>tf2_msgs</test_depend>
