@@ -45,6 +45,7 @@ typedef struct {
   int sonar_count;
   float sonar[MAX_SONAR];
   long rx_commands, rx_dropped_by_loss, rx_bad_packets, rx_sim_sonar;
+  long rx_last_seq; /* of the last command received (kept or lost on purpose), -1: none */
   long tx_packets, tx_dropped_by_loss; /* encoders, status, sonar: before the loss */
   const char* cmd_channel;
   double start_pc_s;                   /* the PC clock at the emulator's start */
@@ -91,6 +92,7 @@ static void on_command(const lcm_recv_buf_t* rbuf, const char* channel,
   emulator_t* e = (emulator_t*)user;
   (void)rbuf;
   (void)channel;
+  e->rx_last_seq = msg->seq;
   if (lose(e)) {
     ++e->rx_dropped_by_loss;
     return;
@@ -230,6 +232,7 @@ int main(int argc, char** argv) {
   int opt, i;
   memset(&e, 0, sizeof(e));
   e.seed = 1;
+  e.rx_last_seq = -1;
   e.sonar_count = 12;
   e.mcu_drift = 100e-6;
   e.sonar_drift = -50e-6;
@@ -380,10 +383,10 @@ int main(int argc, char** argv) {
   printf(
       "mcu_emulator: stopped; %ld commands (%ld lost on purpose), %ld applied, %ld "
       "rejected, %ld bad packets, %ld sim sonar sweeps; %ld packets sent (%ld lost on "
-      "purpose)\n",
+      "purpose); last command seq %ld\n",
       e.rx_commands + e.rx_dropped_by_loss, e.rx_dropped_by_loss, (long)e.mcu.commands_applied,
       (long)e.mcu.commands_rejected, e.rx_bad_packets, e.rx_sim_sonar, e.tx_packets,
-      e.tx_dropped_by_loss);
+      e.tx_dropped_by_loss, e.rx_last_seq);
   /* the generated subscribe allocates its wrapper: give it back (LeakSanitizer) */
   nav_lcm_motor_command_t_unsubscribe(e.lcm, cmd_sub);
   if (sonar_sub) lcm_unsubscribe(e.lcm, sonar_sub);

@@ -198,13 +198,17 @@ def bag_odometry(path):
     return poses
 
 
-def seq_span(events, channel):
+def seq_span(events, channel, upto=None):
     """Packets of `channel` in the log, and the span of their seq numbers (last - first + 1):
     the fraction missing inside the span is the loss on the wire, whenever the logger
-    started and stopped. Both types carry seq right after fingerprint and utime."""
+    started and stopped. Both types carry seq right after fingerprint and utime. With
+    `upto`, also how many of them have a seq up to that one (seen_upto)."""
     seqs = sorted({struct.unpack('>i', data[16:20])[0] for _, c, data in events
                    if c == channel and len(data) >= 20})
-    return {'seen': len(seqs), 'span': seqs[-1] - seqs[0] + 1 if seqs else 0}
+    out = {'seen': len(seqs), 'span': seqs[-1] - seqs[0] + 1 if seqs else 0}
+    if upto is not None:
+        out['seen_upto'] = sum(1 for q in seqs if q <= upto)
+    return out
 
 
 def bridge_diagnostics(bag_path):
@@ -226,14 +230,14 @@ def emulator_counts(path):
     them it dropped on purpose (--loss), uplink packets (encoders, status, sonar) and how
     many of those it did not send; None when the line is missing."""
     pattern = re.compile(r'mcu_emulator: stopped; (\d+) commands \((\d+) lost on purpose\).*'
-                         r'; (\d+) packets sent \((\d+) lost on purpose\)')
+                         r'; (\d+) packets sent \((\d+) lost on purpose\); last command seq (-?\d+)')
     with open(path, errors='replace') as f:
         for line in f:
             m = pattern.search(line)
             if m:
-                received, dropped, sent, lost = (int(g) for g in m.groups())
+                received, dropped, sent, lost, last = (int(g) for g in m.groups())
                 return {'commands': received, 'commands_lost': dropped,
-                        'uplink': sent, 'uplink_lost': lost}
+                        'uplink': sent, 'uplink_lost': lost, 'last_command_seq': last}
     return None
 
 
@@ -258,7 +262,9 @@ def route(out):
     # record is subscribed before the bridge loads (the load waits 8 s).
     log = os.path.join(live_dir, 'link.lcmlog')
     events = read_lcm_log(log)
-    result['wire'] = {ch: seq_span(events, ch) for ch in ('NAV_MOTOR_CMD', 'NAV_ENCODERS')}
+    last = result['emulator']['last_command_seq'] if result['emulator'] else None
+    result['wire'] = {'NAV_MOTOR_CMD': seq_span(events, 'NAV_MOTOR_CMD', upto=last),
+                      'NAV_ENCODERS': seq_span(events, 'NAV_ENCODERS')}
     result['logged_packets'] = {ch: sum(1 for _, c, _ in events if c == ch)
                                 for ch in sorted({c for _, c, _ in events})}
     port = free_port()

@@ -61,7 +61,8 @@ class HardwareInTheLoop(unittest.TestCase):
         the wire: encoder seq numbers missing (the emulator's drops on its way out), while
         command seq numbers are all there (the bridge sends every one; the emulator drops
         on receipt) but for what the logger itself misses on a busy machine (measured 0 and
-        4 of 824), and every command on the wire is counted by the emulator."""
+        4 of 824), and every command on the wire up to the last one the emulator received
+        is counted by it."""
         def expect_binomial(lost, n, what):
             self.assertGreater(n, 300, what)
             self.assertLessEqual(abs(lost / n - 0.3), 4 * (0.3 * 0.7 / n) ** 0.5, what)
@@ -85,7 +86,11 @@ class HardwareInTheLoop(unittest.TestCase):
         self.assertLessEqual(gaps, encoders['span'] - encoders['seen'] + 5, (b, encoders))
         self.assertGreater(commands['span'], 300, commands)
         self.assertLessEqual(commands['span'] - commands['seen'], 0.02 * commands['span'], commands)
-        self.assertLessEqual(commands['seen'], e['commands'], (commands, e))
+        # Up to the last command the emulator received: the bridge's last commands, sent
+        # while roslaunch stops the emulator first, are on the wire but never arrive
+        # (measured once: 884 on the wire, 883 received).
+        self.assertGreaterEqual(e['last_command_seq'], 300, e)
+        self.assertLessEqual(commands['seen_upto'], e['commands'], (commands, e))
 
 if __name__ == '__main__':
     unittest.main()
