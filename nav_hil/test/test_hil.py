@@ -77,13 +77,13 @@ class HardwareInTheLoop(unittest.TestCase):
         # its own window (it loads after the logger starts, so a busy machine shortens
         # that window by seconds, and its last diagnostics are up to a period old): the
         # same binomial loss among the packets it accepted and the gaps between them, and
-        # no more gaps than the wire shows missing over the whole run (+5: packets the
-        # logger had and the bridge lost on a busy machine).
+        # no more gaps than the wire shows missing over the whole run but for packets the
+        # logger had and the bridge lost on a busy machine (5 % + 5; measured up to 1.01).
         b = r['bridge']
         self.assertIsNotNone(b, 'no bridge diagnostics in run.bag')
         gaps, accepted = b['BRIDGE_SEQ_GAP_ENCODERS'], b['encoder packets accepted']
         expect_binomial(gaps, gaps + accepted, ('bridge encoders', b))
-        self.assertLessEqual(gaps, encoders['span'] - encoders['seen'] + 5, (b, encoders))
+        self.assertLessEqual(gaps, 1.05 * (encoders['span'] - encoders['seen']) + 5, (b, encoders))
         self.assertGreater(commands['span'], 300, commands)
         self.assertLessEqual(commands['span'] - commands['seen'], 0.02 * commands['span'], commands)
         # Up to the last command the emulator received: the bridge's last commands, sent
