@@ -23,6 +23,7 @@ install(TARGETS ${PROJECT_NAME}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/check_network DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # No master: the loader on a dictionary, and parameter files.
@@ -34,4 +35,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest_gtest(${PROJECT_NAME}_params_test test/params.test test/params_test.cpp)
   target_link_libraries(${PROJECT_NAME}_params_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  # check_network between two network namespaces of its own (a robot with a master, a
+  # workstation; documentation addresses, no default route).
+  catkin_add_nosetests(test/test_check_network.py TIMEOUT 300)
 endif()

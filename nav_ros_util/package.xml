@@ -19,5 +19,9 @@
   <depend>xmlrpcpp</depend>
   <depend>yaml-cpp</depend>
 
+  <!-- scripts/check_network -->
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
 </package>
