@@ -92,6 +92,12 @@ class ScenarioTest(unittest.TestCase):
         self.assertLessEqual(m['detection_center_error_mean_m'], 0.01, m)
         self.assertLessEqual(m['detection_center_error_max_m'], max_error_m, m)
         self.assertLessEqual(m['detection_radius_error_max_m'], max_error_m, m)
+        # What the plan relies on: each true obstacle inside its estimate grown by the
+        # planner's clearance margin (nav_tangent/config/planner.yaml, 3 cm), i.e. centre
+        # error minus radius excess <= 3 cm (measured up to 1.8 cm on 34 runs).
+        for d in m['detections']:
+            if d['detected']:
+                self.assertLessEqual(d['center_error_m'] - d['radius_error_m'], 0.03, d)
 
     def test_fig9_two_obstacles_found_on_the_way(self):
         for seed in SEEDS:
@@ -161,15 +167,18 @@ class ScenarioTest(unittest.TestCase):
     def test_room_of_24_obstacles_found_on_the_way(self):
         # Every obstacle is found: the route passes near most of them, the scanner sees
         # the rest across the room. Those seen only from 4 m or more (a few beams, one
-        # side) are the worst fits: measured over 10 seeds up to 2.2 cm (centre and
-        # radius), on seeds 1-3 with realistic odometry up to 2.9 cm; the mean stays at 3
-        # to 4 mm.
+        # side) are the worst fits: a short arc cannot tell a bigger circle further away
+        # from the true one, so centre and radius err together (obstacle 10: 3.55 cm off
+        # with the radius 3.1 cm too big in an ASan CI run, 4.2 cm in a fresh-clone run;
+        # up to 2.9 cm on seeds 1-3 before). The bound was 3.5 cm, set from those
+        # earlier runs; it is 5 cm now, and the check that matters for the plan is the
+        # clearance one in check_detection. The mean stays at 3 to 6 mm.
         for seed in SEEDS:
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='room_s%d_' % seed)
                 m = run_scenario('large_room.yaml', out, '--seed', str(seed))
                 self.check(m, out, level='room')
-                self.check_detection(m, 24, 0.035)
+                self.check_detection(m, 24, 0.05)
                 self.assertGreaterEqual(m['replans'], 1, m)
 
     def check_replay(self, out):
