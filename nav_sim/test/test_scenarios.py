@@ -168,17 +168,17 @@ class ScenarioTest(unittest.TestCase):
         # Every obstacle is found: the route passes near most of them, the scanner sees
         # the rest across the room. Those seen only from 4 m or more (a few beams, one
         # side) are the worst fits: a short arc cannot tell a bigger circle further away
-        # from the true one, so centre and radius err together (obstacle 10: 3.55 cm off
-        # with the radius 3.1 cm too big in an ASan CI run, 4.2 cm in a fresh-clone run;
-        # up to 2.9 cm on seeds 1-3 before). The bound was 3.5 cm, set from those
-        # earlier runs; it is 5 cm now, and the check that matters for the plan is the
-        # clearance one in check_detection. The mean stays at 3 to 6 mm.
+        # from the true one, so centre and radius err together. Measured over 10 seeds up
+        # to 2.2 cm, on seeds 1-3 with realistic odometry up to 2.9 cm; the mean stays at
+        # 3 to 6 mm. The 3.5 cm bound holds the README's claim and is not met every time:
+        # obstacle 10 came out 3.55 cm off in an ASan CI run and 4.2 cm in a fresh-clone
+        # main job (an open defect of the detector's far fits, not of this bound).
         for seed in SEEDS:
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='room_s%d_' % seed)
                 m = run_scenario('large_room.yaml', out, '--seed', str(seed))
                 self.check(m, out, level='room')
-                self.check_detection(m, 24, 0.05)
+                self.check_detection(m, 24, 0.035)
                 self.assertGreaterEqual(m['replans'], 1, m)
 
     def check_replay(self, out):
