@@ -25,6 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 WORLD = os.path.join(HERE, '..', '..', 'nav_world', 'worlds', 'fig8.yaml')
 WHEEL_RADIUS = 0.075
 TICKS_PER_REV = 2048
+STOP_WINDOW_S = 0.05  # speed window of the watchdog test: one tick in it is 4.6 mm/s
 
 
 def network_up():
@@ -103,11 +104,20 @@ def status_samples(events, offset=0.0):
     return out
 
 
-def rim_speeds(samples):
-    """(t, left m/s, right m/s) between consecutive encoder samples."""
+def rim_speeds(samples, window_s):
+    """(t, left m/s, right m/s): each encoder sample against the latest one at least
+    window_s before it. One tick (0.23 mm) in a 10 ms packet period reads as 23 mm/s, so a
+    threshold of a few mm/s needs a window that resolves it (0.05 s: 4.6 mm/s a tick)."""
     k = 2 * math.pi * WHEEL_RADIUS / TICKS_PER_REV
-    return [(b[0], (b[1] - a[1]) * k / (b[0] - a[0]), (b[2] - a[2]) * k / (b[0] - a[0]))
-            for a, b in zip(samples, samples[1:]) if b[0] > a[0]]
+    out = []
+    j = 0
+    for b in samples:
+        while j + 1 < len(samples) and b[0] - samples[j + 1][0] >= window_s:
+            j += 1
+        a = samples[j]
+        if b[0] - a[0] >= window_s and b[0] > a[0]:
+            out.append((b[0], (b[1] - a[1]) * k / (b[0] - a[0]), (b[2] - a[2]) * k / (b[0] - a[0])))
+    return out
 
 
 def own_manager(launch_pid):
@@ -168,7 +178,11 @@ def watchdog(out):
             stop(p)
     events = read_lcm_log(log)
     offset = mcu_clock_offset(events)  # the kill is in PC time
-    speeds = rim_speeds(encoder_samples(events, offset))
+    samples = encoder_samples(events, offset)
+    # The brake is exponential (tau 0.02 s), so the last tick can come at any time after
+    # it: "stopped" is the speed over 50 ms, which resolves 5 mm/s, not over one packet
+    # period, which reads any late tick as 23 mm/s.
+    speeds = rim_speeds(samples, STOP_WINDOW_S)
     before = [max(l, r) for t, l, r in speeds if t_kill - 1.0 <= t < t_kill]
     after = [(t, max(abs(l), abs(r))) for t, l, r in speeds if t >= t_kill]
     # First instant after which both wheels stay below 5 mm/s.
@@ -182,7 +196,7 @@ def watchdog(out):
         'speed_before_kill_mps': min(before) if before else None,
         'stopped_after_s': None if t_stop is None else t_stop - t_kill,
         'watchdog_tripped_after_s': trips[0] - t_kill if trips else None,
-        'encoder_packets': len(speeds) + 1,
+        'encoder_packets': len(samples),
     }
     return result
 

@@ -30,7 +30,11 @@ class HardwareInTheLoop(unittest.TestCase):
         # Watchdog 0.3 s; status every 0.1 s.
         self.assertIsNotNone(r['watchdog_tripped_after_s'], r)
         self.assertLessEqual(r['watchdog_tripped_after_s'], 0.3 + 0.1 + 0.05, r)
-        # Braked to < 5 mm/s: the 0.3 s period plus five brake time constants (0.02 s).
+        # Braked to < 5 mm/s over 50 ms: the 0.3 s period, then the trip's 5.5 mm of
+        # coasting (0.276 m/s x tau 0.02 s) under one tick in the window, 0.05 + 3.1 tau
+        # = 0.11 s (0.134 s at worst: simulated, packets 10 +- 0.5 ms apart), and 0.016 s
+        # for the machine. (Over one 10 ms packet period a late last tick reads 23 mm/s,
+        # and the brake's exponential tail put it 0.17 s after the trip in one CI run.)
         self.assertIsNotNone(r['stopped_after_s'], r)
         self.assertLessEqual(r['stopped_after_s'], 0.3 + 0.1 + 0.05, r)
 
