@@ -168,11 +168,11 @@ class ScenarioTest(unittest.TestCase):
         # Every obstacle is found: the route passes near most of them, the scanner sees
         # the rest across the room. Those seen only from 4 m or more (a few beams, one
         # side) are the worst fits: a short arc cannot tell a bigger circle further away
-        # from the true one, so centre and radius err together. Measured over 10 seeds up
-        # to 2.2 cm, on seeds 1-3 with realistic odometry up to 2.9 cm; the mean stays at
-        # 3 to 6 mm. The 3.5 cm bound holds the README's claim and is not met every time:
-        # obstacle 10 came out 3.55 cm off in an ASan CI run and 4.2 cm in a fresh-clone
-        # main job (an open defect of the detector's far fits, not of this bound).
+        # from the true one, so centre and radius err together. Before the detector
+        # averaged the hits between its kept views (merge_distance_m), obstacle index 10
+        # came out 3.55 cm off in an ASan CI run and 4.2 cm in a fresh-clone main job;
+        # since, seeds 1-20 gave 7.3 to 18.1 mm at worst (9.8 to 29.4 mm without), the mean
+        # 3.4 to 5.3 mm. The 3.5 cm bound is the README's claim, now met with 2x margin.
         for seed in SEEDS:
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='room_s%d_' % seed)

@@ -50,6 +50,10 @@ tentative_timeout_s: 1.0
 max_constraints: 400
 # A sighting's data is kept once the sensor moved this far since the last kept view (m).
 min_view_spacing_m: 0.05
+# A laser hit from a view not kept is averaged into the track's nearest laser
+# constraint within this distance instead (at most 16 hits into one), so that every
+# scan's noise averages out (m, 0 .. 1; 0: such hits are dropped).
+merge_distance_m: 0.02
 # A sonar-only track is confirmed once its echoes came from transducers this far
 # apart (m).
 min_sonar_baseline_m: 0.10

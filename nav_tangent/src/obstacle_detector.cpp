@@ -23,6 +23,12 @@ constexpr double kMissMinRangeMarginM = 0.05;
 /// ... and no further than this fraction (dimensionless) of the usable laser range
 /// (min(range_max_m, laser_max_range_m)).
 constexpr double kMissMaxRangeFraction = 0.9;
+/// At most this many hits averaged into one laser constraint (sigma / 4): the hits of one
+/// view share the robot's pose error (a few mm), which no averaging removes.
+constexpr int kMaxMergedHits = 16;
+/// A track whose hits were merged is refitted after this many such sightings (a robot
+/// standing still adds no new views but still sharpens its circles).
+constexpr int kRefitAfterMerges = 10;
 
 using nav_world::wrapPi;
 
@@ -64,6 +70,7 @@ void validate(const DetectorOptions& o) {
   require(o.tentative_timeout_s > 0.0, "tentative_timeout_s must be > 0");
   require(o.max_constraints >= 3, "max_constraints must be >= 3");
   require(o.min_view_spacing_m >= 0.0, "min_view_spacing_m must be >= 0");
+  require(o.merge_distance_m >= 0.0, "merge_distance_m must be >= 0");
   require(o.min_sonar_baseline_m >= 0.0, "min_sonar_baseline_m must be >= 0");
   require(o.republish_change_m >= 0.0, "republish_change_m must be >= 0");
 }
@@ -82,8 +89,8 @@ std::optional<Circle> fitCircle(const std::vector<RangeConstraint>& data, const 
   const auto cost = [&](const Eigen::Vector3d& p) {
     double c = std::pow((p.z() - o.prior_radius_m) / o.prior_radius_sigma_m, 2);
     for (const auto& k : data) {
-      const double e =
-          ((Eigen::Vector2d(p.x(), p.y()) - k.point).norm() - k.range_m - p.z()) / k.sigma_m;
+      const double e = ((Eigen::Vector2d(p.x(), p.y()) - k.point).norm() - k.range_m - p.z()) /
+                       k.sigma_m * std::sqrt(static_cast<double>(k.hits));
       c += e * e;
     }
     return c;
@@ -100,7 +107,7 @@ std::optional<Circle> fitCircle(const std::vector<RangeConstraint>& data, const 
       const Eigen::Vector2d d = Eigen::Vector2d(x.x(), x.y()) - k.point;
       const double dist = d.norm();
       if (dist < 1e-9) continue;  // no direction at the point itself
-      const double w = 1.0 / k.sigma_m;
+      const double w = std::sqrt(static_cast<double>(k.hits)) / k.sigma_m;
       const Eigen::Vector3d j(w * d.x() / dist, w * d.y() / dist, -w);
       const double e = w * (dist - k.range_m - x.z());
       h += j * j.transpose();
@@ -225,10 +232,38 @@ void ObstacleDetector::addSighting(Track& track, const std::vector<RangeConstrai
     for (const auto& c : data) track.constraints.push_back(c);
     while (track.constraints.size() > options_.max_constraints) track.constraints.pop_front();
     refit(track);
+    track.merged_sightings = 0;
+  } else if (laser && mergeHits(track, data) && ++track.merged_sightings >= kRefitAfterMerges) {
+    refit(track);
+    track.merged_sightings = 0;
   }
   const bool baseline_ok =
       track.from_laser || track.sonar_baseline_m >= options_.min_sonar_baseline_m;
   if (track.hits >= options_.confirm_hits && baseline_ok) track.confirmed = true;
+}
+
+bool ObstacleDetector::mergeHits(Track& track, const std::vector<RangeConstraint>& data) const {
+  if (!(options_.merge_distance_m > 0.0)) return false;
+  bool merged = false;
+  for (const auto& hit : data) {
+    RangeConstraint* nearest = nullptr;
+    double best = options_.merge_distance_m * options_.merge_distance_m;
+    for (auto& c : track.constraints) {
+      // laser constraints only (a sonar one has a range); the same sigma, not yet full
+      if (c.range_m != 0.0 || c.sigma_m != hit.sigma_m || c.hits >= kMaxMergedHits) continue;
+      const double d = (c.point - hit.point).squaredNorm();
+      if (d < best) {
+        best = d;
+        nearest = &c;
+      }
+    }
+    if (nearest == nullptr) continue;
+    const double n = nearest->hits;
+    nearest->point = (n * nearest->point + hit.point) / (n + 1.0);
+    ++nearest->hits;
+    merged = true;
+  }
+  return merged;
 }
 
 Track* ObstacleDetector::associateCluster(const std::vector<Eigen::Vector2d>& points) {

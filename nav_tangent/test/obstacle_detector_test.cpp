@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -146,6 +148,48 @@ TEST(ObstacleDetector, ViewsAlongTheRoutePinTheCircleDown) {
     EXPECT_NEAR(match->circle.radius, truth.radius, 0.01);
   }
   EXPECT_NE(found[0]->id, found[1]->id);
+}
+
+// Mean centre error (m) over `seeds` drives past a small obstacle seen only from 4.5 to
+// 6 m on one side (as the large room's obstacle 11 is), 75 scans a second at 0.5 m/s,
+// 1 cm laser noise; the constraints the track keeps go to *constraints.
+double farOneSidedError(double merge_distance_m, int seeds, size_t* constraints) {
+  TestWorld w;
+  w.x_max = 12.0;
+  w.y_max = 8.0;
+  const Circle truth{{6.0, 5.0}, 0.14};
+  w.obstacles = {truth};
+  DetectorOptions o = roomOptions(w);
+  o.merge_distance_m = merge_distance_m;
+  double sum = 0.0;
+  *constraints = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    ObstacleDetector d(o);
+    for (int k = 0; k < 225; ++k) {  // 1.5 m along y = 0.7, looking along +x then turning
+      const double x = 2.5 + 0.5 * k / 75.0;
+      d.addScan(w.scan({x, 0.7, 0.9}, k / 75.0, 0.01, static_cast<unsigned>(1000 * seed + k)));
+    }
+    const auto found = d.obstacles();
+    EXPECT_EQ(found.size(), 1u) << "seed " << seed;
+    if (found.size() != 1) return kInf;
+    sum += (found[0]->circle.center - truth.center).norm();
+    *constraints = std::max(*constraints, found[0]->constraints.size());
+  }
+  return sum / seeds;
+}
+
+TEST(ObstacleDetector, HitsBetweenKeptViewsAverageIntoThem) {
+  // A far, one-sided view leaves a bigger circle further away almost as good as the true
+  // one; the scans between kept views (every min_view_spacing_m) carry most of the data.
+  // Averaged in (merge_distance_m), they cut the error by more than a quarter without
+  // keeping more constraints.
+  size_t kept_dropped = 0, kept_merged = 0;
+  const double dropped = farOneSidedError(0.0, 40, &kept_dropped);
+  const double merged = farOneSidedError(0.02, 40, &kept_merged);
+  std::printf("mean centre error %.1f mm (hits between views dropped) -> %.1f mm (merged)\n",
+              1e3 * dropped, 1e3 * merged);
+  EXPECT_LT(merged, 0.75 * dropped);  // measured 23.7 -> 15.2 mm
+  EXPECT_LE(kept_merged, kept_dropped);
 }
 
 TEST(ObstacleDetector, ForgetsAnObstacleThatIsGoneButNotOneHidden) {

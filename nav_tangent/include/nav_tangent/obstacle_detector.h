@@ -62,6 +62,11 @@ struct DetectorOptions {
   /// A sighting's data is kept only when the sensor moved this far since the last kept
   /// view (or the track has little data yet): views from elsewhere pin the circle down.
   double min_view_spacing_m = 0.05;
+  /// A laser hit from a view not kept is averaged into the track's nearest laser
+  /// constraint within this distance instead (0: dropped), so that the noise of every
+  /// scan averages out while the constraints stay few (a far, one-sided view of a small
+  /// obstacle otherwise leaves its radius and range ill-determined).
+  double merge_distance_m = 0.02;
   /// A track seen by sonar only is confirmed once its echoes came from transducer
   /// positions this far apart (one position leaves the bearing open across the cone).
   double min_sonar_baseline_m = 0.10;
@@ -95,11 +100,14 @@ struct SonarInput {
   double range_m = 0.0;
 };
 
-/// One piece of evidence for a track: |c - point| = range + rho, with a sigma.
+/// One piece of evidence for a track: |c - point| = range + rho, with a sigma. A laser
+/// constraint can stand for `hits` hits averaged into it (ObstacleDetector: merged views),
+/// its sigma then sigma_m / sqrt(hits).
 struct RangeConstraint {
   Eigen::Vector2d point;
   double range_m;
   double sigma_m;
+  int hits = 1;
 };
 
 struct Track {
@@ -112,6 +120,7 @@ struct Track {
   double last_seen_s = 0.0;
   std::deque<RangeConstraint> constraints;
   Eigen::Vector2d last_view = Eigen::Vector2d::Zero();  ///< sensor at the last kept view
+  int merged_sightings = 0;                             ///< sightings merged since the last refit
   int sonar_views = 0;
   Eigen::Vector2d first_sonar_view = Eigen::Vector2d::Zero();
   double sonar_baseline_m = 0.0;
@@ -152,6 +161,10 @@ class ObstacleDetector {
   double wallRangeInCone(const Eigen::Vector2d& from, double axis, double half_fov) const;
   void addSighting(Track& track, const std::vector<RangeConstraint>& data, double stamp, bool laser,
                    const Eigen::Vector2d& view);
+  /// Averages each laser hit of `data` into the track's nearest laser constraint within
+  /// merge_distance_m (one that stands for fewer than its cap of hits); the others are
+  /// dropped. True when any was merged.
+  bool mergeHits(Track& track, const std::vector<RangeConstraint>& data) const;
   /// addScan (1): the scan's hits (ranges in [range_min_m, max_range_m]) inside the room and
   /// off the known obstacles (the others counted as wall hits), in the map frame, split
   /// where neighbours are more than cluster_gap_m apart; clusters of fewer than
@@ -186,9 +199,10 @@ class ObstacleDetector {
 };
 
 /// Weighted geometric circle fit on range constraints: minimises
-/// sum ((|c - s_k| - r_k - rho) / sigma_k)^2 + ((rho - prior) / prior_sigma)^2 from the
-/// initial circle `guess`, with rho kept in [min_radius, max_radius]. nullopt when the
-/// data cannot fix a centre (fewer than two constraints) or the iteration diverges.
+/// sum ((|c - s_k| - r_k - rho) / sigma_k)^2 (sigma_k = sigma_m / sqrt(hits)) + ((rho - prior) /
+/// prior_sigma)^2 from the initial circle `guess`, with rho kept in [min_radius, max_radius].
+/// nullopt when the data cannot fix a centre (fewer than two constraints) or the iteration
+/// diverges.
 std::optional<Circle> fitCircle(const std::vector<RangeConstraint>& data, const Circle& guess,
                                 const DetectorOptions& options);
 

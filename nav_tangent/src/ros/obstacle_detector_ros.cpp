@@ -46,6 +46,7 @@ DetectorRosOptions ObstacleDetectorRos::loadOptions(const ros::NodeHandle& priva
   d.max_constraints = static_cast<size_t>(
       p.integer("max_constraints", static_cast<int>(d.max_constraints), 3, 100000));
   d.min_view_spacing_m = p.number("min_view_spacing_m", d.min_view_spacing_m, 0.0, 10.0);
+  d.merge_distance_m = p.number("merge_distance_m", d.merge_distance_m, 0.0, 1.0);
   d.min_sonar_baseline_m = p.number("min_sonar_baseline_m", d.min_sonar_baseline_m, 0.0, 10.0);
   d.republish_change_m = p.number("republish_change_m", d.republish_change_m, 0.0, 1.0);
   p.rejectUnknown();
