@@ -340,6 +340,28 @@ void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Met
   if (m->time_limit_s > 0.0) m->time_ratio_to_limit = m->time_to_goal_s / m->time_limit_s;
 }
 
+void wheelCommandMetrics(const ScenarioRecord& r, Metrics* m) {
+  const auto& c = r.wheel_commands;
+  m->wheel_commands = static_cast<int>(c.size());
+  size_t earlier = c.size();  // the last command stamped before c[i] (none yet)
+  for (size_t i = 0; i < c.size(); ++i) {
+    m->wheel_speed_max_mps =
+        std::max({m->wheel_speed_max_mps, std::abs(c[i].left_mps), std::abs(c[i].right_mps)});
+    // A command with the stamp of the one before replaces it: both against the last
+    // command before that stamp (a jump at one instant is not hidden).
+    if (i > 0 && c[i].t_s > c[i - 1].t_s) earlier = i - 1;
+    if (earlier == c.size() || !(c[i].t_s > c[earlier].t_s)) continue;
+    const auto& p = c[earlier];
+    const double a =
+        std::max(std::abs(c[i].left_mps - p.left_mps), std::abs(c[i].right_mps - p.right_mps)) /
+        (c[i].t_s - p.t_s);
+    if (a > m->wheel_accel_max_mps2) {
+      m->wheel_accel_max_mps2 = a;
+      m->wheel_accel_max_t_s = c[i].t_s;
+    }
+  }
+}
+
 Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
   Metrics m;
   m.reached = r.reached;
@@ -393,6 +415,7 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
   detectionMetrics(world, r, &m);
   slowdownMetrics(world, r, &m);
   trackingMetrics(world, r, &m);
+  wheelCommandMetrics(r, &m);
   m.real_time_factor = r.wall_s > 0.0 ? r.sim_s / r.wall_s : 0.0;
   if (r.planned_length_m > 0.0 && m.reached) {
     m.time_ratio = m.time_to_goal_s / (r.planned_length_m / world.robot.max_wheel_speed_mps);
@@ -430,6 +453,10 @@ std::string toJson(const Metrics& m) {
   s << "  \"cross_track_rms_m\": " << number(m.cross_track_rms_m) << ",\n";
   s << "  \"cross_track_max_undisturbed_m\": " << number(m.cross_track_max_undisturbed_m) << ",\n";
   s << "  \"cross_track_max_t_s\": " << number(m.cross_track_max_t_s) << ",\n";
+  s << "  \"wheel_commands\": " << m.wheel_commands << ",\n";
+  s << "  \"wheel_speed_max_mps\": " << number(m.wheel_speed_max_mps) << ",\n";
+  s << "  \"wheel_accel_max_mps2\": " << number(m.wheel_accel_max_mps2) << ",\n";
+  s << "  \"wheel_accel_max_t_s\": " << number(m.wheel_accel_max_t_s) << ",\n";
   s << "  \"final_position_error_m\": " << number(m.final_position_error_m) << ",\n";
   s << "  \"min_clearance_m\": " << number(m.min_clearance_m) << ",\n";
   s << "  \"loc_rms_m\": " << number(m.loc_rms_m) << ",\n";

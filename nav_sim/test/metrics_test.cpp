@@ -167,6 +167,33 @@ TEST(Metrics, NoTimeLimitWhenNotReached) {
   EXPECT_NE(toJson(m).find("\"time_limit_s\": null"), std::string::npos);
 }
 
+TEST(Metrics, WheelCommandsAgainstTheLimits) {
+  ScenarioRecord r;
+  r.wheel_commands = {{0.00, 0.0, 0.0},
+                      {0.02, 0.02, -0.01},   // left 1 m/s^2
+                      {0.04, 0.05, 0.04},    // right 2.5 m/s^2
+                      {0.04, 0.06, 0.04},    // the same stamp: against 0.02's, left 2 m/s^2
+                      {0.10, -0.45, 0.25}};  // left 0.51 / 0.06 = 8.5 m/s^2, the fastest
+  Metrics m;
+  wheelCommandMetrics(r, &m);
+  EXPECT_EQ(m.wheel_commands, 5);
+  EXPECT_NEAR(m.wheel_speed_max_mps, 0.45, 1e-12);
+  EXPECT_NEAR(m.wheel_accel_max_mps2, 8.5, 1e-9);
+  EXPECT_DOUBLE_EQ(m.wheel_accel_max_t_s, 0.10);
+  r.wheel_commands.pop_back();
+  m = Metrics();
+  wheelCommandMetrics(r, &m);
+  EXPECT_NEAR(m.wheel_accel_max_mps2, 2.5, 1e-9);
+  EXPECT_DOUBLE_EQ(m.wheel_accel_max_t_s, 0.04);
+  EXPECT_NEAR(m.wheel_speed_max_mps, 0.06, 1e-12);
+  // A jump at one stamp: 0.02's command replaced by one 0.3 m/s away.
+  r.wheel_commands = {{0.00, 0.0, 0.0}, {0.02, 0.0, 0.0}, {0.02, 0.3, 0.0}};
+  m = Metrics();
+  wheelCommandMetrics(r, &m);
+  EXPECT_NEAR(m.wheel_accel_max_mps2, 15.0, 1e-9);
+  EXPECT_NE(toJson(m).find("\"wheel_accel_max_mps2\": 15"), std::string::npos) << toJson(m);
+}
+
 TEST(Metrics, DetectionFromAHandMadeRecord) {
   // The robot stands at the start facing +y; obstacle 1 (2.80, 2.25) is 1.3 m ahead.
   const auto world = fig9();

@@ -33,7 +33,7 @@ LEVEL_MM = {'fig8': (1.75, 3.2), 'fig9': (1.8, 3.9), 'room': (3.0, 6.3)}
 
 
 class ScenarioTest(unittest.TestCase):
-    def check(self, m, out, tracking=True, level=None):
+    def check(self, m, out, tracking=True, level=None, world=None):
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
         self.check_localization(m)
@@ -43,6 +43,8 @@ class ScenarioTest(unittest.TestCase):
             self.assertLessEqual(m['loc_max_m'], 1e-3 * max_mm, (level, m))
         if tracking:
             self.check_tracking(m)
+        if world:
+            self.check_wheel_commands(m, world)
         for name in ('occupancy.png', 'path.png', 'localization_error.png'):
             self.assertGreater(os.path.getsize(os.path.join(out, name)), 1000, name)
 
@@ -67,12 +69,24 @@ class ScenarioTest(unittest.TestCase):
         self.assertLessEqual(m['cross_track_max_undisturbed_m'], 0.02, m)
         self.assertLessEqual(m['time_ratio_to_limit'], 1.07, m)
 
+    def check_wheel_commands(self, m, world):
+        """No wheel command beyond the world's limits: speed max_wheel_speed, and
+        acceleration max_wheel_accel between consecutive commands (their stamps; the
+        controller limits each step by the same, in both modes). Measured on seed 1 of
+        every scenario here: 0.5 m/s and 1.0 m/s^2 exactly, at the limits, never over."""
+        import yaml
+        with open(os.path.join(WORLDS, world)) as f:
+            robot = yaml.safe_load(f)['robot']
+        self.assertGreater(m['wheel_commands'], 100, m)
+        self.assertLessEqual(m['wheel_speed_max_mps'], robot['max_wheel_speed'] + 1e-9, m)
+        self.assertLessEqual(m['wheel_accel_max_mps2'], robot['max_wheel_accel'] * (1 + 1e-6), m)
+
     def test_fig8_route_without_obstacles(self):
         for seed in SEEDS:
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='fig8_s%d_' % seed)
                 m = run_scenario('fig8.yaml', out, '--seed', str(seed))
-                self.check(m, out, level='fig8')
+                self.check(m, out, level='fig8', world='fig8.yaml')
                 self.assertLessEqual(m['cross_track_max_m'], 0.02, m)  # no disturbance here
 
     def test_fig8_paper_controller(self):
@@ -84,6 +98,7 @@ class ScenarioTest(unittest.TestCase):
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
         self.assertGreater(m['cross_track_max_m'], 0.1, m)  # the loop is there: the mode switched
+        self.check_wheel_commands(m, 'fig8.yaml')  # its corrections go through the same limits
 
     def check_detection(self, m, count, max_error_m):
         self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)  # never touches a collision circle
@@ -104,7 +119,7 @@ class ScenarioTest(unittest.TestCase):
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='fig9_s%d_' % seed)
                 m = run_scenario('fig9.yaml', out, '--seed', str(seed))
-                self.check(m, out, level='fig9')
+                self.check(m, out, level='fig9', world='fig9.yaml')
                 self.check_detection(m, 2, 0.02)
                 self.assertGreaterEqual(m['replans'], 2, m)  # the near obstacle, then the second
                 near, far = m['detections'][1], m['detections'][0]  # obstacle 1 is the near one
@@ -119,7 +134,7 @@ class ScenarioTest(unittest.TestCase):
         # heading (issue 18) gave 0.8 mm on one run and 113 mm on the next.
         out = tempfile.mkdtemp(prefix='fig9_paper_')
         m = run_scenario('fig9.yaml', out, '--method', 'paper')
-        self.check(m, out, tracking=False)
+        self.check(m, out, tracking=False, world='fig9.yaml')
         self.check_detection(m, 2, 0.02)
         r = subprocess.run(['rosrun', 'nav_tangent', 'plan', '--world', os.path.join(WORLDS, 'fig9.yaml')],
                            capture_output=True, text=True, timeout=60)
@@ -139,7 +154,7 @@ class ScenarioTest(unittest.TestCase):
         # sight and a replan can start at a kink to the robot's heading (the replanner
         # plans from the position only), which the robot rounds at speed: 19 to 51 mm on
         # 3 seeds (issue 18's note; the planner's to fix).
-        self.check(m, out, tracking=False)
+        self.check(m, out, tracking=False, world='fig9.yaml')
         self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)
         self.check_replay(out)
 
@@ -157,6 +172,7 @@ class ScenarioTest(unittest.TestCase):
                 self.assertLessEqual(m['final_position_error_m'], 0.02, m)
                 self.assertEqual(len(m['recovery_s']), 2, m)
                 self.check_tracking(m)
+                self.check_wheel_commands(m, 'fig7.yaml')  # the jump too: no step command
                 # Back within the paper's 2 s after each: on 16 runs 0 s (offset) and 0.38
                 # or 0.50 s (jump), but one clean-clone run on a loaded machine followed
                 # the 0.5 s NAV200 offset (error 0.31 m, back after 1.74 s); the 0.5 s the
@@ -177,7 +193,7 @@ class ScenarioTest(unittest.TestCase):
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='room_s%d_' % seed)
                 m = run_scenario('large_room.yaml', out, '--seed', str(seed))
-                self.check(m, out, level='room')
+                self.check(m, out, level='room', world='large_room.yaml')
                 self.check_detection(m, 24, 0.035)
                 self.assertGreaterEqual(m['replans'], 1, m)
 

@@ -35,6 +35,12 @@ struct SonarSample {
   double range_m;
 };
 
+/// One /wheel_cmd message: the controller's command, m/s at each rim, at its stamp.
+struct WheelCommand {
+  double t_s;
+  double left_mps, right_mps;
+};
+
 struct ScenarioRecord {
   std::vector<Sample> truth;     ///< /ground_truth
   std::vector<Sample> estimate;  ///< /pose, at the same stamps as truth where possible
@@ -50,6 +56,7 @@ struct ScenarioRecord {
   std::vector<DetectionSnapshot> detections;  ///< every /obstacles message, in order
   std::vector<ScanSample> scans;              ///< every /scan message, in order
   std::vector<SonarSample> sonar;             ///< every /sonar message, in order
+  std::vector<WheelCommand> wheel_commands;   ///< every /wheel_cmd message, in order
   double laser_mount_x_m = 0.0;               ///< laser_link ahead of base_link (world)
   /// Mounts of the sonar ring on base_link (x, y, yaw), by index; cone full angle.
   std::vector<Eigen::Vector3d> sonar_mounts;
@@ -95,6 +102,12 @@ struct Metrics {
   /// (nav_tangent::minimumTime: stop and turn where the heading jumps), and
   /// time_to_goal / time_limit. NaN when not reached.
   double time_limit_s = 0.0, time_ratio_to_limit = 0.0;
+  /// The wheel commands against the world's limits (max_wheel_speed, max_wheel_accel):
+  /// the largest |speed| of either wheel, and the largest |change| of either wheel's
+  /// command over the time between two consecutive command stamps.
+  int wheel_commands = 0;
+  double wheel_speed_max_mps = 0.0, wheel_accel_max_mps2 = 0.0;
+  double wheel_accel_max_t_s = 0.0;  ///< the stamp of the command that changed fastest
   // Obstacle detection
   std::vector<ObstacleMetrics> obstacles;
   int obstacles_sighted = 0, obstacles_detected = 0;
@@ -130,6 +143,9 @@ std::string jsonQuoted(const std::string& text);
 /// plan up to where the robot was when the next one came, then the next; where they join
 /// is neither a corner nor a bend (the robot could not know the new plan before).
 void trackingMetrics(const nav_world::World& world, const ScenarioRecord& record, Metrics* m);
+
+/// The wheel_* figures of `m` from record.wheel_commands.
+void wheelCommandMetrics(const ScenarioRecord& record, Metrics* m);
 
 /// Position error (m) of each estimate against the truth interpolated at its stamp.
 std::vector<std::pair<double, double>> localizationErrors(const ScenarioRecord& record);

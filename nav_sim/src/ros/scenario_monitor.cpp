@@ -1,15 +1,17 @@
-// scenario_monitor: records a simulated run (/ground_truth, /pose, /plan; /obstacles and
-// /scan when the world has obstacles not known in advance) until nav_sim::ScenarioJudge
-// says it is over (reached, no plan, stopped short, time limit), then writes metrics.json
-// (with end_reason) and the PNG images into out_dir and shuts down (run_scenario launches
-// it as the required node). While it runs, out_dir/progress.json says how far it got
-// (rewritten every progress_period_wall_s of wall time; run_scenario prints it).
+// scenario_monitor: records a simulated run (/ground_truth, /pose, /plan, /wheel_cmd;
+// /obstacles and /scan when the world has obstacles not known in advance) until
+// nav_sim::ScenarioJudge says it is over (reached, no plan, stopped short, time limit),
+// then writes metrics.json (with end_reason) and the PNG images into out_dir and shuts
+// down (run_scenario launches it as the required node). While it runs,
+// out_dir/progress.json says how far it got (rewritten every progress_period_wall_s of
+// wall time; run_scenario prints it).
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
 #include <nav_ros_util/ros/params.h>
 #include <nav_ros_util/ros/yaw.h>
 #include <nav_stack_msgs/CircleObstacleArray.h>
+#include <nav_stack_msgs/WheelSpeeds.h>
 #include <nav_world/common.h>
 #include <nav_world/world.h>
 #include <ros/ros.h>
@@ -61,6 +63,7 @@ class Monitor {
                                          [this](const ros::WallTimerEvent&) { writeProgress(); });
     subs_.push_back(nh.subscribe("pose", 1000, &Monitor::onPose, this));
     subs_.push_back(nh.subscribe("plan", 10, &Monitor::onPlan, this));
+    subs_.push_back(nh.subscribe("wheel_cmd", 1000, &Monitor::onWheelCmd, this));
     bool unknown = false;
     for (const auto& o : world_.obstacles) unknown = unknown || !o.known;
     if (unknown) {
@@ -114,6 +117,12 @@ class Monitor {
     const std::string path = out_dir_ + "/progress.json";
     std::ofstream(path + ".tmp") << text;
     std::rename((path + ".tmp").c_str(), path.c_str());
+  }
+
+  void onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (done_) return;
+    record_.wheel_commands.push_back({msg.header.stamp.toSec(), msg.left, msg.right});
   }
 
   void onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
