@@ -115,7 +115,7 @@ def rim_speeds(samples, window_s):
         while j + 1 < len(samples) and b[0] - samples[j + 1][0] >= window_s:
             j += 1
         a = samples[j]
-        if b[0] - a[0] >= window_s and b[0] > a[0]:
+        if b[0] - a[0] >= window_s:
             out.append((b[0], (b[1] - a[1]) * k / (b[0] - a[0]), (b[2] - a[2]) * k / (b[0] - a[0])))
     return out
 

@@ -33,7 +33,7 @@ LEVEL_MM = {'fig8': (1.75, 3.2), 'fig9': (1.8, 3.9), 'room': (3.0, 6.3)}
 
 
 class ScenarioTest(unittest.TestCase):
-    def check(self, m, out, tracking=True, level=None, world=None):
+    def check(self, m, out, world, tracking=True, level=None):
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
         self.check_localization(m)
@@ -43,8 +43,7 @@ class ScenarioTest(unittest.TestCase):
             self.assertLessEqual(m['loc_max_m'], 1e-3 * max_mm, (level, m))
         if tracking:
             self.check_tracking(m)
-        if world:
-            self.check_wheel_commands(m, world)
+        self.check_wheel_commands(m, world)
         for name in ('occupancy.png', 'path.png', 'localization_error.png'):
             self.assertGreater(os.path.getsize(os.path.join(out, name)), 1000, name)
 
@@ -86,7 +85,7 @@ class ScenarioTest(unittest.TestCase):
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='fig8_s%d_' % seed)
                 m = run_scenario('fig8.yaml', out, '--seed', str(seed))
-                self.check(m, out, level='fig8', world='fig8.yaml')
+                self.check(m, out, 'fig8.yaml', level='fig8')
                 self.assertLessEqual(m['cross_track_max_m'], 0.02, m)  # no disturbance here
 
     def test_fig8_paper_controller(self):
@@ -119,7 +118,7 @@ class ScenarioTest(unittest.TestCase):
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='fig9_s%d_' % seed)
                 m = run_scenario('fig9.yaml', out, '--seed', str(seed))
-                self.check(m, out, level='fig9', world='fig9.yaml')
+                self.check(m, out, 'fig9.yaml', level='fig9')
                 self.check_detection(m, 2, 0.02)
                 self.assertGreaterEqual(m['replans'], 2, m)  # the near obstacle, then the second
                 near, far = m['detections'][1], m['detections'][0]  # obstacle 1 is the near one
@@ -134,7 +133,7 @@ class ScenarioTest(unittest.TestCase):
         # heading (issue 18) gave 0.8 mm on one run and 113 mm on the next.
         out = tempfile.mkdtemp(prefix='fig9_paper_')
         m = run_scenario('fig9.yaml', out, '--method', 'paper')
-        self.check(m, out, tracking=False, world='fig9.yaml')
+        self.check(m, out, 'fig9.yaml', tracking=False)
         self.check_detection(m, 2, 0.02)
         r = subprocess.run(['rosrun', 'nav_tangent', 'plan', '--world', os.path.join(WORLDS, 'fig9.yaml')],
                            capture_output=True, text=True, timeout=60)
@@ -154,7 +153,7 @@ class ScenarioTest(unittest.TestCase):
         # sight and a replan can start at a kink to the robot's heading (the replanner
         # plans from the position only), which the robot rounds at speed: 19 to 51 mm on
         # 3 seeds (issue 18's note; the planner's to fix).
-        self.check(m, out, tracking=False, world='fig9.yaml')
+        self.check(m, out, 'fig9.yaml', tracking=False)
         self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)
         self.check_replay(out)
 
@@ -193,7 +192,7 @@ class ScenarioTest(unittest.TestCase):
             with self.subTest(seed=seed):
                 out = tempfile.mkdtemp(prefix='room_s%d_' % seed)
                 m = run_scenario('large_room.yaml', out, '--seed', str(seed))
-                self.check(m, out, level='room', world='large_room.yaml')
+                self.check(m, out, 'large_room.yaml', level='room')
                 self.check_detection(m, 24, 0.035)
                 self.assertGreaterEqual(m['replans'], 1, m)
 
