@@ -139,5 +139,14 @@ TEST(Conversions, ReflectorScanKeepsItsBearingRangeAndChecksItsLengths) {
   EXPECT_EQ(revolutionStart(ros::Time(1.0), 0.05, 0.125), ros::Time(0.825));
 }
 
+TEST(Conversions, AStampBeforeTimeZeroKeepsTheTimeInsteadOfThrowing) {
+  // The drivers and the bridge stamp "received minus a delay"; a simulated clock at 0.29 s
+  // and an LMS291 scan 0.3 s old once threw out of ros::Time and took the manager down.
+  EXPECT_EQ(before(ros::Time(0.29), 0.3), ros::Time(0.29));
+  EXPECT_EQ(before(ros::Time(0.0), 0.1), ros::Time(0.0));
+  EXPECT_EQ(before(ros::Time(2.0), 0.5), ros::Time(1.5));
+  EXPECT_EQ(before(ros::Time(2.0), 0.0), ros::Time(2.0));
+}
+
 }  // namespace
 }  // namespace nav_drivers

@@ -84,9 +84,12 @@ nav_stack_msgs::ReflectorScan toReflectorScan(const std::vector<double>& range_m
   return msg;
 }
 
+ros::Time before(const ros::Time& t, double back_s) {
+  return t.toSec() > back_s ? t - ros::Duration(back_s) : t;
+}
+
 ros::Time revolutionStart(const ros::Time& received, double latency_s, double revolution_s) {
-  const double back = latency_s + revolution_s;
-  return received.toSec() > back ? received - ros::Duration(back) : received;
+  return before(received, latency_s + revolution_s);
 }
 
 sensor_msgs::Range toRange(double range_m, const ros::Time& stamp, const std::string& frame,

@@ -197,7 +197,7 @@ ros::Time LcmBridgeRos::sampled(const ros::Time& received, double delay_s) const
   const double back = std::clamp(
       delay_s, 0.0,
       bridge_->options().max_packet_age_s > 0.0 ? bridge_->options().max_packet_age_s : 1.0);
-  return received.toSec() > back ? received - ros::Duration(back) : received;
+  return before(received, back);
 }
 
 void LcmBridgeRos::publishOdometry(const ros::Time& stamp) {

@@ -1,5 +1,6 @@
 #include "lms291_driver_ros.h"
 
+#include <nav_drivers/ros/conversions.h>
 #include <nav_ros_util/ros/params.h>
 #include <nav_world/common.h>
 #include <sensor_msgs/LaserScan.h>
@@ -92,7 +93,7 @@ void Lms291DriverRos::publish(const lms2xx::Scan& scan, double received_wall,
   // on the line after the scan ended; the stamp is half a scan before that end.
   const double line_s = static_cast<double>(telegram_bytes) * 10.0 / baud_;
   const double age_s = wall() - received_wall + line_s + 0.5 * scan_time_s_;
-  msg.header.stamp = ros::Time::now() - ros::Duration(age_s);
+  msg.header.stamp = before(ros::Time::now(), age_s);
   msg.header.frame_id = frame_id_;
   const size_t n = scan.range_m.size();
   msg.angle_min = static_cast<float>(-kPi / 2);

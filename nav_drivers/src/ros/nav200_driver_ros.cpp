@@ -130,7 +130,7 @@ void Nav200DriverRos::cyclePosition() {
   const ros::Time received = ros::Time::now();
   if (fix) {
     pose_pub_.publish(toPoseWithCovariance(fix->x_m, fix->y_m, fix->heading_rad, fix->sigma_m,
-                                           fix->sigma_rad, received - ros::Duration(latency_s_),
+                                           fix->sigma_rad, before(received, latency_s_),
                                            frame_id_));
     std::lock_guard<std::mutex> lock(mutex_);
     ++published_;

@@ -40,6 +40,10 @@ nav_stack_msgs::ReflectorScan toReflectorScan(const std::vector<double>& range_m
                                               const std::vector<double>& bearing_rad,
                                               const std::vector<int>& id, const ros::Time& stamp,
                                               double scan_time_s, const std::string& frame);
+/// `t` minus `back_s` (>= 0), or `t` itself when that would be before time 0 (a simulated
+/// clock that has just started: ros::Time cannot hold a negative time, and throws).
+ros::Time before(const ros::Time& t, double back_s);
+
 /// The stamp of a NAV350 landmark answer received at `received`: when the head passed
 /// bearing 0 of the revolution it reports, `latency_s` (device and line) plus one
 /// revolution earlier; `received` itself when that would be before time 0 (sim time just
