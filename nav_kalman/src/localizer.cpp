@@ -170,6 +170,18 @@ void Localizer::addSensorPose(const SensorPose& p) {
   if (!wheels_.empty() && e.t <= time_) replayFrom(e.t);
 }
 
+Localizer::Event Localizer::resetOnSensorPose(const Event& e) const {
+  // base_link = nav200_link - mount; the NAV200's covariance for the pose.
+  const auto& m = options_.mount;
+  const double theta = wrapPi(e.pose(2) - m.yaw_rad);
+  const double c = std::cos(theta), s = std::sin(theta);
+  Event reset = e;
+  reset.kind = Event::Kind::kReset;
+  reset.seen = true;
+  reset.pose << e.pose(0) - (c * m.x_m - s * m.y_m), e.pose(1) - (s * m.x_m + c * m.y_m), theta;
+  return reset;
+}
+
 void Localizer::insertEvent(const Event& e) {
   const auto pos = std::upper_bound(events_.begin(), events_.end(), e.t,
                                     [](double t, const Event& x) { return t < x.t; });
@@ -282,26 +294,38 @@ void Localizer::applyEvent(Event& e) {
     }
     case Event::Kind::kSensorPose: {
       if (!initialized_) {
-        // Initialise from the NAV200's own pose: base_link = nav200_link - mount.
-        const auto& m = options_.mount;
-        const double theta = wrapPi(e.pose(2) - m.yaw_rad);
-        const double c = std::cos(theta), s = std::sin(theta);
-        Event reset = e;
-        reset.kind = Event::Kind::kReset;
-        reset.pose << e.pose(0) - (c * m.x_m - s * m.y_m), e.pose(1) - (s * m.x_m + c * m.y_m),
-            theta;
-        applyEvent(reset);
+        e = resetOnSensorPose(e);
+        applyEvent(e);
         break;
       }
       const Correction c =
           ekf_.correctSensorPose(e.pose, e.covariance, options_.mount, options_.pose_gate_chi2);
-      if (!e.seen) {
-        e.seen = true;
-        if (c.applied) {
-          ++stats_.poses_accepted;
-        } else {
-          problem(&stats_.poses_rejected, "KALMAN_GATE: NAV200 pose outside the gate");
-        }
+      if (e.seen) break;
+      e.seen = true;
+      if (c.applied) {
+        ++stats_.poses_accepted;
+        rejected_poses_ = rejected_poses_translation_ = 0;
+        break;
+      }
+      problem(&stats_.poses_rejected, "KALMAN_GATE: NAV200 pose outside the gate");
+      // Lost (a jump, a slip, a push): the NAV200 is the reference in this mode, so after
+      // recovery_scans poses in a row outside the gate the filter restarts on the last one;
+      // a disagreement in position only (the heading within recovery_heading_rad: more
+      // likely a glitch of the data) waits for recovery_scans_translation. The event
+      // becomes the reset, so that a replay of the history resets here again.
+      ++rejected_poses_;
+      const bool heading_kept = std::abs(wrapPi(c.innovation(2))) < options_.recovery_heading_rad;
+      rejected_poses_translation_ = heading_kept ? rejected_poses_translation_ + 1 : 0;
+      const int needed = rejected_poses_translation_ >= rejected_poses_
+                             ? options_.recovery_scans_translation
+                             : options_.recovery_scans;
+      if (rejected_poses_ >= needed) {
+        rejected_poses_ = rejected_poses_translation_ = 0;
+        e = resetOnSensorPose(e);
+        applyEvent(e);
+        problem(&stats_.pose_recoveries,
+                "KALMAN_POSE_RECOVERY: the filter restarted on the NAV200's pose after " +
+                    std::to_string(needed) + " poses outside the gate");
       }
       break;
     }

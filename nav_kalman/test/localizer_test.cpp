@@ -448,6 +448,79 @@ TEST(Localizer, APersistentShiftWithoutTurningIsRecoveredAfterLonger) {
   EXPECT_GE(loc.stats().recoveries, 1);
 }
 
+/// Positioning mode: `seconds` of the NAV200's own poses (nav200_link in map at the end of
+/// each head revolution, sigma 5 mm / 0.002 rad, with the sim's measurement offset) and
+/// odometry, no reflectors; `disturb` before each revolution. Returns the last wheel-sample
+/// time after `from` with the error >= 2 cm (-1: none).
+double lastBadOnNavigatorPoses(SmallSim& sim, Localizer& loc, double seconds, double from,
+                               const std::function<void(SmallSim&)>& disturb) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  if (sim.t == 0.0) {
+    EXPECT_TRUE(loc.addWheels(sim.wheels()));
+  }
+  double last_bad = -1.0;
+  const double end = sim.t + seconds;
+  std::vector<SmallSim::Tick> ticks;
+  while (sim.t < end) {
+    disturb(sim);
+    ticks.clear();
+    sim.scan(&ticks);
+    for (const auto& tick : ticks) {
+      loc.addWheels(tick.wheels);
+      const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
+      if (loc.initialized() && tick.wheels.t_s >= from && d >= 0.02) last_bad = tick.wheels.t_s;
+    }
+    const double c = std::cos(sim.pose.z()), sn = std::sin(sim.pose.z());
+    SensorPose p;
+    p.t_s = sim.t;
+    p.pose << sim.pose.x() + c * sim.mount.x_m - sn * sim.mount.y_m + sim.measurement_offset.x() +
+                  0.005 * n(rng),
+        sim.pose.y() + sn * sim.mount.x_m + c * sim.mount.y_m + sim.measurement_offset.y() +
+            0.005 * n(rng),
+        wrapPi(sim.pose.z() + sim.mount.yaw_rad + 0.002 * n(rng));
+    p.covariance = Eigen::Vector3d(0.005 * 0.005, 0.005 * 0.005, 0.002 * 0.002).asDiagonal();
+    loc.addSensorPose(p);
+  }
+  return last_bad;
+}
+
+TEST(Localizer, PositioningModeRecoversFromAPoseJumpOnTheNavigatorsPose) {
+  // Positioning mode has no reflectors to triangulate: after a 0.3 m / 10 deg jump of the
+  // true pose (slip, a push) every NAV200 pose falls outside the gate; the filter restarts
+  // on the NAV200's pose after recovery_scans (3) of them. Before, it rejected them for
+  // good and dead-reckoned on (found closed loop on robot.launch: 0.2 m off for the rest
+  // of the run).
+  SmallSim sim;
+  Localizer loc(optionsFor(sim));
+  EXPECT_LT(lastBadOnNavigatorPoses(sim, loc, 5.0, 1.0, [](SmallSim&) {}), 0.0);
+  const double jump_t = sim.t;
+  sim.pose += Eigen::Vector3d(0.3, 0.0, 10.0 * M_PI / 180.0);
+  const double last_bad = lastBadOnNavigatorPoses(sim, loc, 3.0, jump_t, [](SmallSim&) {});
+  ASSERT_GT(last_bad, 0.0);
+  std::cout << "back under 2 cm " << last_bad - jump_t << " s after the jump" << std::endl;
+  EXPECT_LE(last_bad - jump_t, 0.5);  // issue 17's recovery target in this mode
+  EXPECT_EQ(loc.stats().pose_recoveries, 1);
+  EXPECT_EQ(loc.stats().poses_rejected, 3);
+}
+
+TEST(Localizer, PositioningModeBridgesAShortOffsetOfTheNavigator) {
+  // Fig. 7 (a) in positioning mode: 0.5 s (four poses) as if from 0.3 m away, same
+  // heading: a disagreement in position only waits for recovery_scans_translation (5)
+  // poses, so odometry bridges the glitch and the filter never leaves 2 cm.
+  SmallSim sim;
+  Localizer loc(optionsFor(sim));
+  lastBadOnNavigatorPoses(sim, loc, 5.0, 1.0, [](SmallSim&) {});
+  const double t0 = sim.t;
+  const double last_bad = lastBadOnNavigatorPoses(sim, loc, 3.0, t0, [&](SmallSim& s) {
+    s.measurement_offset =
+        (s.t >= t0 && s.t < t0 + 0.5 - 1e-6) ? Eigen::Vector2d(0.3, 0.0) : Eigen::Vector2d::Zero();
+  });
+  EXPECT_LT(last_bad, 0.0) << "error over 2 cm at " << last_bad - t0 << " s";
+  EXPECT_EQ(loc.stats().pose_recoveries, 0);
+  EXPECT_EQ(loc.stats().poses_rejected, 4);
+}
+
 TEST(Localizer, LateScansAreAppliedAtTheirOwnInstants) {
   SmallSim sim;
   Localizer loc(optionsFor(sim));

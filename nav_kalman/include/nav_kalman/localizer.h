@@ -40,7 +40,9 @@ struct LocalizerOptions {
   double gate_chi2 = 13.8;              ///< per observation (2 dof, 99.9 %)
   double association_gate_chi2 = 9.21;  ///< for unlabelled reflectors (2 dof, 99 %)
   double pose_gate_chi2 = 16.3;         ///< NAV200 pose (3 dof, 99.9 %)
-  int recovery_scans = 3;               ///< consecutive failing scans before triangulating
+  /// Consecutive failing scans before triangulating; in positioning mode, consecutive
+  /// NAV200 poses outside the gate before the filter is reset to the last of them.
+  int recovery_scans = 3;
   /// ... when the triangulated heading agrees with the estimate within
   /// recovery_heading_rad (a position-only disagreement: likely a glitch of the data).
   int recovery_scans_translation = 5;
@@ -95,6 +97,7 @@ struct LocalizerStats {
   long out_of_order = 0;     ///< wheel samples going back in time
   long invalid = 0;          ///< NaN/Inf or malformed input
   long recoveries = 0;       ///< re-initialisations by triangulation
+  long pose_recoveries = 0;  ///< re-initialisations on the NAV200's pose (positioning mode)
   long global_matches = 0;   ///< constellation matches of unlabelled reflectors tried
   long ambiguous_poses = 0;  ///< ... that found several poses explaining the data equally
   /// The candidate poses of the last ambiguous match (base_link in map), until a pose is
@@ -158,6 +161,8 @@ class Localizer {
   };
 
   void insertEvent(const Event& e);
+  /// The reset to base_link at the NAV200 pose `e` (positioning mode).
+  Event resetOnSensorPose(const Event& e) const;
   void replayFrom(double t);
   void process(double until_t);
   void predictTo(double t);
@@ -197,6 +202,9 @@ class Localizer {
   double reinitialised_t_ = -1e18;  ///< instant of the last re-initialisation by recovery
   long ambiguous_since_scan_ = -1;  ///< first scan of an unresolved ambiguity (-1: none)
   double user_pose_t_ = -1e18;      ///< stamp of the last setPose
+  /// Positioning mode: NAV200 poses outside the gate in a row (as first applied), and how
+  /// many of them disagreed in position only.
+  int rejected_poses_ = 0, rejected_poses_translation_ = 0;
   LocalizerStats stats_;
 };
 

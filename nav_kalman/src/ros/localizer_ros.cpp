@@ -137,6 +137,7 @@ void LocalizerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("out_of_order", s.out_of_order);
   status.add("invalid", s.invalid + pipeline_->rejectedMessages());
   status.add("recoveries", s.recoveries);
+  status.add("nav200_pose_recoveries", s.pose_recoveries);
   status.add("global_matches", s.global_matches);
   status.add("ambiguous_poses", s.ambiguous_poses);
   for (size_t k = 0; k < s.ambiguous_candidates.size(); ++k) {
