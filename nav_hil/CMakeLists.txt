@@ -4,8 +4,8 @@ project(nav_hil C CXX)
 # Workstation side: the device emulators (the motor/sonar microcontroller on LCM, the SICK
 # NAV200 / NAV350 / LMS291 on pseudo-terminals), the hardware-in-the-loop link to nav_sim,
 # and the drivers' tests against them. Nothing on the robot side depends on this package.
-set(CATKIN_DEPS nav_drivers nav_ros_util nav_sim nav_stack_msgs nav_world nodelet pluginlib
-  roscpp sensor_msgs)
+set(CATKIN_DEPS nav_drivers nav_msgs nav_ros_util nav_sim nav_stack_msgs nav_world nodelet
+  pluginlib roscpp sensor_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 # LCM ships no CMake config (../shared/ROS_ON_DEBIAN.md, item 3).
 find_package(PkgConfig REQUIRED)
@@ -38,6 +38,18 @@ target_compile_options(${PROJECT_NAME}_lcm_c PRIVATE -w)
 #catkin_lint: ignore_once missing_directory external_interface_path
 target_include_directories(${PROJECT_NAME}_lcm_c SYSTEM PUBLIC ${LCM_C_DIR})
 
+# ---- nav_hil's own LCM type in C++ (the simulator's truth for closed-loop emulation) ------
+set(LCM_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcm_cpp)
+set(sim_truth_hpp ${LCM_CPP_DIR}/${PROJECT_NAME}_lcm/sim_truth_t.hpp)
+add_custom_command(
+  OUTPUT ${sim_truth_hpp}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${LCM_CPP_DIR}
+  COMMAND ${LCM_GEN_EXECUTABLE} -x --cpp-hpath ${LCM_CPP_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/lcm/sim_truth_t.lcm
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcm/sim_truth_t.lcm
+  COMMENT "lcm-gen: the simulator truth type for C++")
+add_custom_target(${PROJECT_NAME}_lcm_cpp_gen DEPENDS ${sim_truth_hpp})
+
 # The microcontroller's logic in C (firmware side), and the emulator program around it.
 add_library(${PROJECT_NAME}_mcu_model STATIC emulator/mcu_model.c)
 target_link_libraries(${PROJECT_NAME}_mcu_model ${PROJECT_NAME}_lcm_c m)
@@ -55,17 +67,25 @@ add_library(${PROJECT_NAME}_sick_emulator_parts STATIC
   emulator/nav200_device.cpp
   emulator/nav350_device.cpp
   emulator/pseudo_terminal.cpp
+  emulator/sim_motion.cpp
+  emulator/truth_feed.cpp
 )
-target_link_libraries(${PROJECT_NAME}_sick_emulator_parts ${catkin_LIBRARIES} util)
-add_dependencies(${PROJECT_NAME}_sick_emulator_parts ${catkin_EXPORTED_TARGETS})
+#catkin_lint: ignore_once missing_directory external_interface_path
+target_include_directories(${PROJECT_NAME}_sick_emulator_parts SYSTEM PUBLIC ${LCM_CPP_DIR})
+target_link_libraries(${PROJECT_NAME}_sick_emulator_parts ${catkin_LIBRARIES} ${LCM_LIBRARIES}
+  util)
+add_dependencies(${PROJECT_NAME}_sick_emulator_parts ${catkin_EXPORTED_TARGETS}
+  ${PROJECT_NAME}_lcm_cpp_gen)
 add_executable(sick_emulator emulator/sick_emulator.cpp)
 target_link_libraries(sick_emulator ${PROJECT_NAME}_sick_emulator_parts ${catkin_LIBRARIES})
 add_dependencies(sick_emulator ${catkin_EXPORTED_TARGETS})
 
 # The hardware-in-the-loop link (SimLinkNodelet).
 add_library(${PROJECT_NAME}_nodelet src/ros/sim_link_nodelet.cpp src/ros/sim_link_ros.cpp)
+#catkin_lint: ignore_once missing_directory
+target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${LCM_CPP_DIR})
 target_link_libraries(${PROJECT_NAME}_nodelet ${catkin_LIBRARIES} ${LCM_LIBRARIES})
-add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
+add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_lcm_cpp_gen)
 
 install(TARGETS mcu_emulator ${PROJECT_NAME}_nodelet sick_emulator
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -105,6 +125,13 @@ if(CATKIN_ENABLE_TESTING)
   # network namespace and a master of its own each).
   catkin_add_nosetests(test/test_robot_launch.py TIMEOUT 600
     DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator sick_emulator)
+  # robot.launch closed loop on the emulators: Fig. 9 in both NAV200 modes and Fig. 8, each a
+  # real-time run_scenario in a network namespace of its own, judged on its metrics. Real
+  # time on two cores: alone, as test_hil.py.
+  catkin_add_nosetests(test/test_robot_emulated.py TIMEOUT 900
+    DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator sick_emulator)
+  set_tests_properties(_ctest_${PROJECT_NAME}_nosetests_test.test_robot_emulated.py
+    PROPERTIES RUN_SERIAL TRUE)
   # The footprint tool on a 5 s window of robot_emulated.launch (a network namespace of its own).
   catkin_add_nosetests(test/test_footprint.py TIMEOUT 300
     DEPENDENCIES ${PROJECT_NAME}_nodelet mcu_emulator sick_emulator)

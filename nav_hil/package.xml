@@ -16,6 +16,7 @@
 
   <depend>lcm</depend>
   <depend>nav_drivers</depend>
+  <depend>nav_msgs</depend>
   <depend>nav_ros_util</depend>
   <depend>nav_sim</depend>
   <depend>nav_stack_msgs</depend>
@@ -33,7 +34,6 @@
   <exec_depend>rospy</exec_depend>
 
   <test_depend>diagnostic_msgs</test_depend>
-  <test_depend>nav_msgs</test_depend>
   <test_depend>rosbag</test_depend>
   <test_depend>rosnode</test_depend>
   <test_depend>rostest</test_depend>

@@ -9,7 +9,8 @@ namespace nav_hil::emulator {
 void usage() {
   std::fprintf(stderr,
                "usage: sick_emulator --device nav200|nav350|lms291 --link PATH\n"
-               "       (--world W.yaml | --recording FILE [--loop 1])\n"
+               "       (--world W.yaml [--truth-lcm URL [--truth-channel NAME]]\n"
+               "        | --recording FILE [--loop 1])\n"
                "       [--corrupt P] [--truncate P] [--bad-checksum P] [--noise P]\n"
                "       [--vanish-at S] [--vanish-for S] [--seed N] [--duration-s S]\n");
 }
@@ -31,6 +32,10 @@ std::optional<Options> parseOptions(int argc, const char* const* argv) {
         o.link = v;
       else if (a == "--world")
         o.world = v;
+      else if (a == "--truth-lcm")
+        o.truth_lcm = v;
+      else if (a == "--truth-channel")
+        o.truth_channel = v;
       else if (a == "--recording")
         o.recording = v;
       else if (a == "--loop")
@@ -64,6 +69,10 @@ std::optional<Options> parseOptions(int argc, const char* const* argv) {
   if ((o.device != "nav200" && o.device != "nav350" && o.device != "lms291") || o.link.empty() ||
       o.world.empty() == o.recording.empty()) {
     usage();
+    return std::nullopt;
+  }
+  if (!o.truth_lcm.empty() && o.world.empty()) {
+    std::fprintf(stderr, "sick_emulator: EMULATOR_ARG: --truth-lcm needs --world\n");
     return std::nullopt;
   }
   if (o.device == "nav350" && !o.recording.empty()) {

@@ -8,6 +8,9 @@ namespace nav_hil::emulator {
 
 struct Options {
   std::string device, link, world, recording;
+  /// Closed loop: the LCM URL on which nav_hil/SimLinkNodelet sends nav_sim's truth ("": the
+  /// robot drives a circle of its own), and the channel.
+  std::string truth_lcm, truth_channel = "NAV_SIM_TRUTH";
   bool loop = false;
   double corrupt = 0.0, truncate = 0.0, bad_checksum = 0.0, noise = 0.0;
   double vanish_at_s = -1.0, vanish_for_s = 1.0, duration_s = 0.0;

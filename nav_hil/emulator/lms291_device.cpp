@@ -6,20 +6,19 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <thread>
 
 namespace nav_hil::emulator {
 
-LmsSource simLms(nav_sim::Simulator& sim) {
-  return [&sim, sim_t = 0.0, latest = std::vector<double>{}](double t) mutable {
-    if (t > sim_t) {
-      sim.step(t - sim_t);
-      sim_t = t;
-      for (auto& s : sim.takeLaser()) latest.assign(s.ranges.begin(), s.ranges.end());
-      sim.takePoses();
-      sim.takeScans();
-      sim.takeSonar();
-    }
+LmsSource simLms(SimMotion& motion) {
+  return [&motion, latest = std::vector<double>{}](double t) mutable {
+    motion.advanceTo(t);
+    nav_sim::Simulator& sim = motion.sim();
+    for (auto& s : sim.takeLaser()) latest.assign(s.ranges.begin(), s.ranges.end());
+    sim.takePoses();
+    sim.takeScans();
+    sim.takeSonar();
     return latest.empty() ? nullptr : &latest;
   };
 }
@@ -38,7 +37,10 @@ int runLms(const Options& o, const LmsSource& source, const Running& running, Pt
   l::Parser parser;
   bool streaming = false;
   int baud = 9600;
-  double next_send_t = 0.0;
+  // The scan on the line: its bytes take 10 bits each at the baud rate, so the driver has
+  // the whole telegram that long after the scan (it stamps the scan by that line time).
+  std::optional<std::vector<uint8_t>> on_line;
+  double on_line_until_t = 0.0;
   long scans = 0;
   const double start = now();
   VanishSchedule vanish(o.vanish_at_s, o.vanish_for_s);
@@ -52,6 +54,7 @@ int runLms(const Options& o, const LmsSource& source, const Running& running, Pt
     if (event == VanishSchedule::Event::kGone) {
       streaming = false;  // a power-cycled sensor starts over: 9600 baud, no output
       baud = 9600;
+      on_line.reset();
     } else if (event == VanishSchedule::Event::kBack) {
       parser = l::Parser{};
     }
@@ -78,12 +81,16 @@ int runLms(const Options& o, const LmsSource& source, const Running& running, Pt
       if (mode == l::kMode9600) baud = 9600;
       if (mode == l::kMode500k) baud = 500000;
     }
-    if (streaming && latest && t >= next_send_t) {
-      const auto telegram = l::encode(l::scanReply(*latest));
-      pty.write(faults.apply(telegram, 2));
+    if (on_line && t >= on_line_until_t) {
+      pty.write(faults.apply(*on_line, 2));
       ++scans;
-      // 10 bits a byte on the line: the next scan when this one has gone out.
-      next_send_t = t + static_cast<double>(telegram.size()) * 10.0 / baud;
+      on_line.reset();
+    }
+    if (!streaming) on_line.reset();
+    // The next scan goes on the line as soon as the last one is through.
+    if (streaming && latest && !on_line) {
+      on_line = l::encode(l::scanReply(*latest));
+      on_line_until_t = t + static_cast<double>(on_line->size()) * 10.0 / baud;
     }
   }
   std::printf("sick_emulator: lms291 sent %ld scans\n", scans);

@@ -12,6 +12,7 @@
 #include "emulator_options.h"
 #include "fault_injector.h"
 #include "pseudo_terminal.h"
+#include "sim_motion.h"
 
 namespace nav_hil::emulator {
 
@@ -20,8 +21,8 @@ namespace nav_hil::emulator {
 using LmsSource = std::function<const std::vector<double>*(double)>;
 
 /// The simulator's latest LMS291 scan, the world moving on in real time. Keeps a reference
-/// to `sim`.
-LmsSource simLms(nav_sim::Simulator& sim);
+/// to `motion`.
+LmsSource simLms(SimMotion& motion);
 /// The record of `records` that `playback` says is due. Keeps references to both.
 LmsSource recordedLms(const std::vector<nav_drivers::recording::ScanRecord>& records,
                       const nav_drivers::recording::Playback& playback);

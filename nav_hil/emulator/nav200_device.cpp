@@ -33,29 +33,24 @@ std::vector<nav_drivers::nav200::Telegram> nav200Reply(
 
 }  // namespace
 
-Nav200Source simNav200(nav_sim::Simulator& sim) {
-  return
-      [&sim, sim_t = 0.0, last = std::optional<nav_drivers::nav200::Position>{}](double t) mutable {
-        namespace n = nav_drivers::nav200;
-        if (t > sim_t) {
-          sim.step(t - sim_t);
-          sim_t = t;
-          for (const auto& pose : sim.takePoses()) {
-            n::Position p;
-            p.x_m = pose.sensor.x;
-            p.y_m = pose.sensor.y;
-            p.heading_rad = pose.sensor.yaw;
-            p.reflectors = pose.quality;
-            p.quality =
-                pose.quality >= 3 ? std::min(100, 40 + 10 * pose.quality) : n::kQualityNoPosition;
-            last = p;
-          }
-          sim.takeScans();
-          sim.takeSonar();
-          sim.takeLaser();
-        }
-        return last;
-      };
+Nav200Source simNav200(SimMotion& motion) {
+  return [&motion](double t) {
+    namespace n = nav_drivers::nav200;
+    motion.advanceTo(t);
+    nav_sim::Simulator& sim = motion.sim();
+    sim.takePoses();  // the periodic poses: this device answers with the pose at the request
+    sim.takeScans();
+    sim.takeSonar();
+    sim.takeLaser();
+    const nav_sim::Nav200Pose pose = sim.nav200PoseNow();
+    n::Position p;
+    p.x_m = pose.sensor.x;
+    p.y_m = pose.sensor.y;
+    p.heading_rad = pose.sensor.yaw;
+    p.reflectors = pose.quality;
+    p.quality = pose.quality >= 3 ? std::min(100, 40 + 10 * pose.quality) : n::kQualityNoPosition;
+    return std::optional<n::Position>(p);
+  };
 }
 
 Nav200Source recordedNav200(const std::vector<nav_drivers::recording::Nav200Record>& records,
@@ -89,7 +84,6 @@ int runNav200(const Options& o, const Nav200Source& source, const Running& runni
       break;
     }
     if (vanish.update(t, pty) == VanishSchedule::Event::kBack) parser = n::Parser{};
-    const auto position = source(t);
     if (!pty.isOpen()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       continue;
@@ -97,6 +91,8 @@ int runNav200(const Options& o, const Nav200Source& source, const Running& runni
     const auto bytes = pty.read(10);
     for (const auto& req : parser.feed(bytes.data(), bytes.size())) {
       ++requests;
+      // The position at the instant the request came in (the device measures on request).
+      const auto position = source(now() - start);
       for (const auto& reply : nav200Reply(req, position)) {
         pty.write(faults.apply(n::encode(reply), 1));
       }

@@ -35,14 +35,14 @@ c::LandmarkData landmarkData(const nav_sim::Nav200Scan& scan) {
   return d;
 }
 
-int runNav350(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& faults) {
+int runNav350(const Options& o, SimMotion& motion, Pty& pty, FaultInjector& faults) {
+  nav_sim::Simulator& sim = motion.sim();
   c::Parser parser;
   int state = c::kStateStandby;
   std::optional<nav_sim::Nav200Scan> latest;
   bool waiting = false;  // a "wait for the next revolution" request is pending
   long requests = 0, answers = 0;
   const double start = now();
-  double sim_t = 0.0;
   VanishSchedule vanish(o.vanish_at_s, o.vanish_for_s);
   const auto answer = [&](const nav_sim::Nav200Scan& scan) {
     pty.write(faults.apply(c::encode(c::landmarkDataAnswer(landmarkData(scan))), 1));
@@ -57,9 +57,8 @@ int runNav350(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector
     } else if (event == VanishSchedule::Event::kBack) {
       parser = c::Parser{};
     }
-    if (t > sim_t) {
-      sim.step(t - sim_t);
-      sim_t = t;
+    {
+      motion.advanceTo(t);
       auto scans = sim.takeScans();
       sim.takePoses();
       sim.takeSonar();

@@ -8,6 +8,7 @@
 #include "emulator_options.h"
 #include "fault_injector.h"
 #include "pseudo_terminal.h"
+#include "sim_motion.h"
 
 namespace nav_hil::emulator {
 
@@ -22,6 +23,6 @@ nav_drivers::nav350::LandmarkData landmarkData(const nav_sim::Nav200Scan& scan);
 /// as global id; wait 1, or no revolution yet, holds the answer until the next revolution
 /// is complete), sFA 4 outside the landmark state, sFA 2 for anything else. A vanished
 /// port comes back as a power-cycled device (standby). Returns the exit code (0).
-int runNav350(const Options& o, nav_sim::Simulator& sim, Pty& pty, FaultInjector& faults);
+int runNav350(const Options& o, SimMotion& motion, Pty& pty, FaultInjector& faults);
 
 }  // namespace nav_hil::emulator

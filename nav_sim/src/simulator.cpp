@@ -88,6 +88,24 @@ void Simulator::addDisturbance(const nav_world::Disturbance& d) {
   list.insert(at, d);
 }
 
+void Simulator::place(const Pose2& pose) { truth_ = Pose2{pose.x, pose.y, wrapPi(pose.yaw)}; }
+
+Nav200Pose Simulator::nav200PoseNow() {
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Eigen::Vector2d ps = sensorPosition(truth_);
+  int visible = 0;
+  for (const auto& r : world_.reflectors) {
+    if ((r.position_m - ps).norm() <= nav200_.max_range_m && !occluded(ps, r.position_m)) ++visible;
+  }
+  const double offset = measurementOffset(t_);
+  return Nav200Pose{
+      t_,
+      {ps.x() + offset + options_.nav200_pose_sigma_m * n(rng_),
+       ps.y() + options_.nav200_pose_sigma_m * n(rng_),
+       wrapPi(truth_.yaw + nav200_.yaw_rad + options_.nav200_pose_sigma_rad * n(rng_))},
+      visible >= 3 ? visible : 0};
+}
+
 void Simulator::step(double dt_s) {
   const int n = std::max(1, static_cast<int>(std::lround(dt_s / options_.physics_dt_s)));
   const double dt = dt_s / n;
@@ -258,19 +276,7 @@ void Simulator::sensors(double t0, double t1) {
   }
   if (t1 + eps >= next_pose_t_) {
     // NAV200 positioning mode: its own pose and the number of reflectors it sees.
-    std::normal_distribution<double> n(0.0, 1.0);
-    const Eigen::Vector2d ps = sensorPosition(truth_);
-    int visible = 0;
-    for (const auto& r : world_.reflectors) {
-      if ((r.position_m - ps).norm() <= nav200_.max_range_m && !occluded(ps, r.position_m))
-        ++visible;
-    }
-    const double offset = measurementOffset(t1);
-    Nav200Pose p{t1,
-                 {ps.x() + offset + options_.nav200_pose_sigma_m * n(rng_),
-                  ps.y() + options_.nav200_pose_sigma_m * n(rng_),
-                  wrapPi(truth_.yaw + nav200_.yaw_rad + options_.nav200_pose_sigma_rad * n(rng_))},
-                 visible >= 3 ? visible : 0};
+    const Nav200Pose p = nav200PoseNow();
     poses_out_.push_back(p);
     next_pose_t_ += 1.0 / nav200_.rate_hz;
   }

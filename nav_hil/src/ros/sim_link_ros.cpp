@@ -3,9 +3,11 @@
 #include <nav_drivers/lcm_packets.h>
 #include <nav_drivers/lcm_raw.h>
 #include <nav_ros_util/ros/params.h>
+#include <nav_ros_util/ros/yaw.h>
 #include <nav_stack_msgs/WheelSpeeds.h>
 #include <nav_world/common.h>
 #include <nav_world/world.h>
+#include <nav_hil_lcm/sim_truth_t.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -33,6 +35,7 @@ SimLinkRos::SimLinkRos(const ros::NodeHandle& nh, const ros::NodeHandle& private
   const std::string url = p.text("lcm_url", "udpm://239.255.76.67:7667?ttl=0");
   wheels_channel_ = p.text("sim_wheels_channel", Channels{}.sim_wheels);
   sonar_channel_ = p.text("sim_sonar_channel", Channels{}.sim_sonar);
+  truth_channel_ = p.text("sim_truth_channel", "NAV_SIM_TRUTH");
   const std::string world_file = p.text("world_file", "");
   if (world_file.empty()) {
     throw nav_ros_util::ParamError("SIMLINK_PARAM: parameter world_file is required");
@@ -48,11 +51,12 @@ SimLinkRos::SimLinkRos(const ros::NodeHandle& nh, const ros::NodeHandle& private
   subscribeRaw<SimLinkRos, &SimLinkRos::onRawWheels>(*lcm_, wheels_channel_, this);
   wheel_pub_ = nh_.advertise<nav_stack_msgs::WheelSpeeds>("sim/wheel_truth", 100);
   sonar_sub_ = nh_.subscribe("sim/sonar", 100, &SimLinkRos::onSonar, this);
+  truth_sub_ = nh_.subscribe("ground_truth", 100, &SimLinkRos::onTruth, this);
   lcm_thread_ = std::thread([this] {
     while (running_) lcm_->handleTimeout(50);
   });
-  ROS_INFO("%s: %s <-> sim/wheel_truth, sim/sonar -> %s", kTag, wheels_channel_.c_str(),
-           sonar_channel_.c_str());
+  ROS_INFO("%s: %s <-> sim/wheel_truth, sim/sonar -> %s, ground_truth -> %s", kTag,
+           wheels_channel_.c_str(), sonar_channel_.c_str(), truth_channel_.c_str());
 }
 
 SimLinkRos::~SimLinkRos() {
@@ -72,6 +76,17 @@ void SimLinkRos::onRawWheels(const lcm_recv_buf_t* rbuf, const char* /*channel*/
   msg.left = w.left_mps;
   msg.right = w.right_mps;
   wheel_pub_.publish(msg);
+}
+
+void SimLinkRos::onTruth(const nav_msgs::Odometry& msg) {
+  nav_hil_lcm::sim_truth_t m;
+  m.utime = static_cast<int64_t>(std::llround(msg.header.stamp.toSec() * 1e6));
+  m.x_m = msg.pose.pose.position.x;
+  m.y_m = msg.pose.pose.position.y;
+  m.yaw_rad = nav_ros_util::yawOf(msg.pose.pose.orientation);
+  m.v_mps = msg.twist.twist.linear.x;
+  m.omega_radps = msg.twist.twist.angular.z;
+  lcm_->publish(truth_channel_, &m);
 }
 
 void SimLinkRos::onSonar(const sensor_msgs::Range& msg) {

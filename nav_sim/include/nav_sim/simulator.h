@@ -100,7 +100,16 @@ class Simulator {
   double time() const { return t_; }
   const Pose2& truth() const { return truth_; }
   double trueSpeed() const { return 0.5 * (left_ + right_); }
+  /// The turn rate of the wheels' rim speeds (rad/s; the ground's differs by the slip).
+  double trueTurnRate() const { return (right_ - left_) / world_.robot.wheel_base_m; }
   const nav_world::World& world() const { return world_; }
+  /// Moves the robot to `pose` (map) at once, unseen by the encoders: for a simulator that
+  /// follows another's robot (nav_hil's sick_emulator, closed loop on nav_sim's truth).
+  void place(const Pose2& pose);
+  /// The NAV200's positioning-mode pose now (nav200_link in map, with the pose noise and
+  /// the Fig. 7 offset; quality 0 below three reflectors in view), as the periodic output
+  /// takePoses() gives at the device's rate; for a device answering a request at once.
+  Nav200Pose nav200PoseNow();
   /// One more disturbance (t_s in sim time; one already due applies at the next step).
   void addDisturbance(const nav_world::Disturbance& d);
   const SimOptions& options() const { return options_; }

@@ -310,6 +310,7 @@ void SimulatorRos::publishOutputs() {
     truth.pose.pose.position.y = p.y;
     truth.pose.pose.orientation = nav_ros_util::yawToQuaternion(p.yaw);
     truth.twist.twist.linear.x = sim_->trueSpeed();
+    truth.twist.twist.angular.z = sim_->trueTurnRate();
     truth_pub_.publish(truth);
   }
   for (const auto& s : sim_->takeScans()) {

@@ -1,0 +1,81 @@
+"""The robot's own configuration as a whole, closed loop: nav_bringup/robot.launch unchanged
+(bridge, NAV200 and LMS291 drivers, localizer, detector, planner, controller) on the device
+emulators of robot_emulated.launch, which answer from where nav_sim's simulator has the
+robot (the microcontroller emulator over real LCM UDP, the SICK emulators on pseudo-
+terminals). Each run is `run_scenario --launch nav_hil/robot_emulated_scenario.launch` in
+real time, inside a private network namespace of its own (`unshare -n`, lo up, multicast
+routed on it; needs root, as CI runs), and is judged on its metrics.json against issue 17's
+targets: the goal within 2 cm, no contact, localization within 1 cm throughout (after the
+first 2 s, as every scenario). The obstacles are unknown and found through the drivers."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+NETNS_UP = 'ip link set lo up && ip route add 224.0.0.0/4 dev lo && exec "$@"'
+WORLDS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'nav_world', 'worlds')
+
+
+def world_path(name):
+    # The source tree's worlds (the test runs from the workspace); rospack's otherwise.
+    path = os.path.join(WORLDS, name + '.yaml')
+    if os.path.isfile(path):
+        return path
+    share = subprocess.run(['rospack', 'find', 'nav_world'], capture_output=True, text=True,
+                           check=True).stdout.strip()
+    return os.path.join(share, 'worlds', name + '.yaml')
+
+
+def run_emulated(world, *args):
+    out = tempfile.mkdtemp(prefix='robot_emulated_')
+    env = dict(os.environ, ROS_IP='127.0.0.1')
+    env.pop('ROS_MASTER_URI', None)  # run_scenario starts a master of its own
+    cmd = ['unshare', '-n', 'bash', '-c', NETNS_UP, 'netns', 'rosrun', 'nav_sim', 'run_scenario',
+           '--world', world_path(world), '--out', out,
+           '--launch', 'nav_hil/robot_emulated_scenario.launch', '--timeout', '60',
+           '--wall-timeout', '240'] + [a for x in args for a in ('--arg', x)]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300, env=env)
+    metrics_path = os.path.join(out, 'metrics.json')
+    metrics = json.load(open(metrics_path)) if os.path.exists(metrics_path) else None
+    log = ''
+    if os.path.exists(os.path.join(out, 'roslaunch.log')):
+        log = open(os.path.join(out, 'roslaunch.log'), errors='replace').read()
+    shutil.rmtree(out, ignore_errors=True)
+    return r.returncode, metrics, r.stdout + r.stderr, log
+
+
+class RobotLaunchClosedLoop(unittest.TestCase):
+    def check(self, world, *args):
+        rc, m, out, log = run_emulated(world, *args)
+        tail = '\n'.join(log.splitlines()[-40:])
+        self.assertIsNotNone(m, 'no metrics.json (exit %d):\n%s\n%s' % (rc, out[-3000:], tail))
+        summary = {k: m.get(k) for k in (
+            'reached', 'end_reason', 'time_to_goal_s', 'final_position_error_m',
+            'min_clearance_m', 'loc_rms_m', 'loc_max_m', 'heading_rms_deg', 'cross_track_max_m',
+            'obstacles_detected', 'false_detections', 'real_time_factor')}
+        print('%s %s: %s' % (world, ' '.join(args), json.dumps(summary)))
+        self.assertEqual(rc, 0, '%s\n%s' % (json.dumps(summary), tail))
+        self.assertTrue(m['reached'], summary)
+        self.assertLessEqual(m['final_position_error_m'], 0.02, summary)
+        if m['min_clearance_m'] is not None:  # None: a world without obstacles
+            self.assertGreater(m['min_clearance_m'], 0.0, summary)  # no contact
+        self.assertLessEqual(m['loc_max_m'], 0.01, summary)
+        return m
+
+    def test_fig9_positioning_mode(self):
+        m = self.check('fig9', 'nav200_protocol:=nav200')
+        self.assertEqual(m['obstacles_detected'], 2, m)
+
+    def test_fig9_landmark_mode_unlabelled(self):
+        m = self.check('fig9', 'nav200_protocol:=nav350_landmark')
+        self.assertEqual(m['obstacles_detected'], 2, m)
+
+    def test_fig8_positioning_mode(self):
+        self.check('fig8', 'nav200_protocol:=nav200')
+
+
+if __name__ == '__main__':
+    unittest.main()
