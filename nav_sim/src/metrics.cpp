@@ -404,6 +404,22 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
     m.loc_rms_m = std::sqrt(sum2 / n);
     m.heading_rms_deg = std::sqrt(head2 / n);
   }
+  // Overconfidence: from the first pose on (a stretch ends at the next pose that is right
+  // or says it may be wrong).
+  double stretch_start = -1.0;
+  for (const auto& e : r.estimate) {
+    Sample t;
+    if (!truthAt(r.truth, e.t_s, &t)) continue;
+    const bool wrong = std::hypot(e.x - t.x, e.y - t.y) > kOverconfidentErrorM;
+    const bool claims_right = 3.0 * e.sigma_xy_m < kOverconfidentErrorM;
+    if (wrong && claims_right) {
+      ++m.overconfident_poses;
+      if (stretch_start < 0.0) stretch_start = e.t_s;
+      m.overconfident_max_s = std::max(m.overconfident_max_s, e.t_s - stretch_start);
+    } else {
+      stretch_start = -1.0;
+    }
+  }
   const auto errors = localizationErrors(r);
   for (const auto& d : world.disturbances) {
     double last_bad = -1.0;
@@ -462,6 +478,8 @@ std::string toJson(const Metrics& m) {
   s << "  \"loc_rms_m\": " << number(m.loc_rms_m) << ",\n";
   s << "  \"loc_max_m\": " << number(m.loc_max_m) << ",\n";
   s << "  \"heading_rms_deg\": " << number(m.heading_rms_deg) << ",\n";
+  s << "  \"overconfident_poses\": " << m.overconfident_poses << ",\n";
+  s << "  \"overconfident_max_s\": " << number(m.overconfident_max_s) << ",\n";
   s << "  \"recovery_s\": [";
   for (size_t i = 0; i < m.recovery_s.size(); ++i) s << (i ? ", " : "") << number(m.recovery_s[i]);
   s << "],\n";

@@ -82,6 +82,33 @@ TEST(Metrics, LocalizationFiguresLeaveOutTheFirstTwoSeconds) {
   EXPECT_NEAR(m.heading_rms_deg, 1.0, 1e-9);
 }
 
+TEST(Metrics, AWrongPoseThatClaimsToBeRightIsCountedWithItsLongestStretch) {
+  // The estimate 0.5 m off from t = 3 s (a kidnap): certain (sigma 1 cm) until 3.15 s, then
+  // lost (sigma 0.5 m) until 4 s, then right again; from 6 s 0.2 m off and certain again
+  // for 0.05 s, and 0.2 m off but honest (sigma 0.04 m: 3 sigma over 10 cm) after that.
+  ScenarioRecord r;
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = 0.01 * i;
+    r.truth.push_back({t, 1.0, 1.0, 0.0});
+    double off = 0.0, sigma = 0.01;
+    if (t >= 3.0 - 1e-9 && t < 4.0 - 1e-9) {
+      off = 0.5;
+      sigma = t < 3.15 - 1e-9 ? 0.01 : 0.5;
+    }
+    if (t >= 6.0 - 1e-9) {
+      off = 0.2;
+      sigma = t < 6.05 - 1e-9 ? 0.01 : 0.04;
+    }
+    r.estimate.push_back({t, 1.0 + off, 1.0, 0.0, sigma});
+  }
+  r.sim_s = 10.0;
+  r.wall_s = 1.0;
+  const Metrics m = computeMetrics(fig9(), r);
+  EXPECT_EQ(m.overconfident_poses, 15 + 5);  // 3.00 .. 3.14 and 6.00 .. 6.04
+  EXPECT_NEAR(m.overconfident_max_s, 0.14, 1e-9);
+  EXPECT_NE(toJson(m).find("\"overconfident_max_s\": "), std::string::npos);
+}
+
 TEST(Metrics, TrackingAgainstThePlanInForce) {
   const auto world = fig9();
   ScenarioRecord r;

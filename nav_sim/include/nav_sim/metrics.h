@@ -13,6 +13,8 @@ namespace nav_sim {
 struct Sample {
   double t_s;
   double x, y, yaw;
+  /// /pose only: the position's largest standard deviation from its covariance (0: none).
+  double sigma_xy_m = 0.0;
 };
 
 /// One /obstacles message: the detected circles (raw, not inflated) at its stamp.
@@ -87,6 +89,12 @@ struct Metrics {
   double min_clearance_m = 0.0;  ///< to the inflated obstacles (r_B + r_R); < 0: contact
   double loc_rms_m = 0.0, loc_max_m = 0.0, heading_rms_deg = 0.0;  ///< after the first 2 s
   std::vector<double> recovery_s;                                  ///< one per disturbance
+  /// A wrong pose that claims to be right: /pose over kOverconfidentErrorM off while its
+  /// covariance's 3 sigma is under that (issue 19's failure), over the whole run. The
+  /// number of such poses and the longest stretch of them (s; a kidnap shows only once a
+  /// whole scan has seen it, 0.125 s at 8 Hz).
+  int overconfident_poses = 0;
+  double overconfident_max_s = 0.0;
   double real_time_factor = 0.0;
   int replans = 0;
   double time_ratio = 0.0;  ///< time_to_goal / (planned length / max wheel speed)
@@ -149,5 +157,8 @@ void wheelCommandMetrics(const ScenarioRecord& record, Metrics* m);
 
 /// Position error (m) of each estimate against the truth interpolated at its stamp.
 std::vector<std::pair<double, double>> localizationErrors(const ScenarioRecord& record);
+
+/// The error and the 3-sigma bound of Metrics::overconfident_poses (m).
+constexpr double kOverconfidentErrorM = 0.10;
 
 }  // namespace nav_sim

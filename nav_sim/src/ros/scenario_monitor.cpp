@@ -18,6 +18,7 @@
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/Range.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -129,8 +130,13 @@ class Monitor {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
     const auto& p = msg.pose.pose;
-    record_.estimate.push_back(
-        {msg.header.stamp.toSec(), p.position.x, p.position.y, nav_ros_util::yawOf(p.orientation)});
+    // The position's largest standard deviation: the 2x2 block's larger eigenvalue.
+    const auto& c = msg.pose.covariance;
+    const double mean = 0.5 * (c[0] + c[7]), half = 0.5 * (c[0] - c[7]);
+    const double largest = mean + std::sqrt(half * half + c[1] * c[1]);
+    record_.estimate.push_back({msg.header.stamp.toSec(), p.position.x, p.position.y,
+                                nav_ros_util::yawOf(p.orientation),
+                                std::sqrt(std::max(largest, 0.0))});
   }
 
   void onPlan(const nav_msgs::Path& msg) {
