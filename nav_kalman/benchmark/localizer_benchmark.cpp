@@ -18,11 +18,11 @@ void BM_PredictAndUpdateOneScan(benchmark::State& state) {
   nav_kalman::testing::SmallSim sim;
   const auto scan = sim.scan(nullptr);  // 8 reflectors
   nav_kalman::Ekf ekf;
-  nav_kalman::Vector5 x;
-  x << sim.pose.x(), sim.pose.y(), sim.pose.z(), 0.45, 0.15;
+  nav_kalman::StateVector x;
+  x << sim.pose.x(), sim.pose.y(), sim.pose.z(), 0.45, 0.15, 0.0, 0.0;
   const nav_kalman::NoiseModel noise;
   for (auto _ : state) {
-    ekf.reset(x, nav_kalman::Matrix5::Identity() * 1e-4);
+    ekf.reset(x, nav_kalman::StateMatrix::Identity() * 1e-4);
     // One prediction per observation (each is applied at its own instant), then the update.
     for (size_t i = 0; i < scan.range_m.size(); ++i) {
       ekf.predict({0.0007, 0.0007, 0.0016, 0.45, 0.15}, 0.40, noise);

@@ -37,11 +37,14 @@ lost_sigma_theta_rad: 0.35
 # Smallest range sigma (m); otherwise sigma = range * range_noise_pct / 100 / sqrt(3).
 range_sigma_min_m: 0.002
 # Odometry noise: wheel distance variance per metre (m^2/m), position and heading random
-# walk for unmodelled slip and wheel radius errors (m^2/s, rad^2/s); the published
-# covariance is consistent with them on realistic odometry (nav_kalman/README.md, NEES).
+# walk for unmodelled slip (m^2/s, rad^2/s); the published covariance is consistent with
+# them on realistic odometry (nav_kalman/README.md, NEES). The wheels' scale errors (the
+# filter learns them): variance at the first start (1 % sigma) and random walk (1/s).
 wheel_m2_per_m: 1.0e-6
 slip_xy_m2_per_s: 1.0e-8
-slip_theta_rad2_per_s: 6.0e-6
+slip_theta_rad2_per_s: 1.0e-6
+wheel_scale_initial_var: 1.0e-4
+wheel_scale_var_per_s: 1.0e-10
 map_frame: map
 odom_frame: odom
 left_joint: left_wheel_joint

@@ -7,10 +7,13 @@
 
 namespace nav_kalman {
 
-MotionModel motionModel(const Vector5& x, const OdometryIncrement& u, double wheel_base_m) {
-  // Paper eq. 3-5, exact for a constant curvature over the step to second order.
-  const double ds = 0.5 * (u.left_m + u.right_m);
-  const double dtheta = (u.right_m - u.left_m) / wheel_base_m;
+MotionModel motionModel(const StateVector& x, const OdometryIncrement& u, double wheel_base_m) {
+  // Paper eq. 3-5, exact for a constant curvature over the step to second order, on the
+  // wheels' true distances.
+  const double gl = 1.0 + x(kScaleL), gr = 1.0 + x(kScaleR);
+  const double dl = gl * u.left_m, dr = gr * u.right_m;
+  const double ds = 0.5 * (dl + dr);
+  const double dtheta = (dr - dl) / wheel_base_m;
   const double phi = x(kTheta) + 0.5 * dtheta;
   const double c = std::cos(phi), s = std::sin(phi);
   MotionModel out;
@@ -20,23 +23,26 @@ MotionModel motionModel(const Vector5& x, const OdometryIncrement& u, double whe
   out.x(kTheta) = wrapPi(x(kTheta) + dtheta);
   out.x(kV) = u.v_mps;
   out.x(kOmega) = u.omega_radps;
-  // F = df/ds. v and omega are replaced by the wheel velocities (input): their rows are 0.
+  // d(x, y, theta)/d(dL', dR') (phi moves with dtheta as well).
+  const double k = ds / (2.0 * wheel_base_m);
+  Eigen::Matrix<double, 3, 2> D;
+  D << 0.5 * c + k * s, 0.5 * c - k * s, 0.5 * s - k * c, 0.5 * s + k * c, -1.0 / wheel_base_m,
+      1.0 / wheel_base_m;
+  // F = df/ds. v and omega are replaced by the wheel velocities (input): their rows are 0;
+  // the scales enter through the true distances (dL'/dk_L = dL).
   out.F(kX, kTheta) = -ds * s;
   out.F(kY, kTheta) = ds * c;
   out.F(kV, kV) = 0.0;
   out.F(kOmega, kOmega) = 0.0;
-  // G = df/d(dL, dR) (phi moves with dtheta as well).
-  const double k = ds / (2.0 * wheel_base_m);
-  out.G(kX, 0) = 0.5 * c + k * s;
-  out.G(kX, 1) = 0.5 * c - k * s;
-  out.G(kY, 0) = 0.5 * s - k * c;
-  out.G(kY, 1) = 0.5 * s + k * c;
-  out.G(kTheta, 0) = -1.0 / wheel_base_m;
-  out.G(kTheta, 1) = 1.0 / wheel_base_m;
+  out.F.block<3, 1>(kX, kScaleL) = D.col(0) * u.left_m;
+  out.F.block<3, 1>(kX, kScaleR) = D.col(1) * u.right_m;
+  // G = df/d(dL, dR), the reported distances.
+  out.G.block<3, 1>(kX, 0) = D.col(0) * gl;
+  out.G.block<3, 1>(kX, 1) = D.col(1) * gr;
   return out;
 }
 
-ReflectorModel reflectorModel(const Vector5& x, const Eigen::Vector2d& m, const Mount& mount) {
+ReflectorModel reflectorModel(const StateVector& x, const Eigen::Vector2d& m, const Mount& mount) {
   // p_s = p + R(theta) t (the mount offset t), range = |m - p_s|,
   // bearing = atan2(m - p_s) - theta - mount yaw.
   ReflectorModel out;
@@ -59,7 +65,7 @@ ReflectorModel reflectorModel(const Vector5& x, const Eigen::Vector2d& m, const 
   return out;
 }
 
-SensorPoseModel sensorPoseModel(const Vector5& x, const Mount& mount) {
+SensorPoseModel sensorPoseModel(const StateVector& x, const Mount& mount) {
   const double c = std::cos(x(kTheta)), s = std::sin(x(kTheta));
   SensorPoseModel out;
   out.h << x(kX) + c * mount.x_m - s * mount.y_m, x(kY) + s * mount.x_m + c * mount.y_m,
@@ -72,7 +78,7 @@ SensorPoseModel sensorPoseModel(const Vector5& x, const Mount& mount) {
   return out;
 }
 
-void Ekf::reset(const Vector5& state, const Matrix5& covariance) {
+void Ekf::reset(const StateVector& state, const StateMatrix& covariance) {
   x_ = state;
   x_(kTheta) = wrapPi(x_(kTheta));
   P_ = 0.5 * (covariance + covariance.transpose());
@@ -85,13 +91,15 @@ void Ekf::predict(const OdometryIncrement& u, double wheel_base_m, const NoiseMo
   //     position and heading take a random walk for unmodelled slip.
   const Eigen::Vector2d wheel_var(noise.wheel_m2_per_m * std::abs(u.left_m) + noise.wheel_m2,
                                   noise.wheel_m2_per_m * std::abs(u.right_m) + noise.wheel_m2);
-  Matrix5 Q = model.G * wheel_var.asDiagonal() * model.G.transpose();
+  StateMatrix Q = model.G * wheel_var.asDiagonal() * model.G.transpose();
   const double dt = std::max(0.0, u.dt_s);
   Q(kX, kX) += noise.slip_xy_m2_per_s * dt;
   Q(kY, kY) += noise.slip_xy_m2_per_s * dt;
   Q(kTheta, kTheta) += noise.slip_theta_rad2_per_s * dt;
   Q(kV, kV) += noise.velocity_m2ps2;
   Q(kOmega, kOmega) += noise.omega_rad2ps2;
+  Q(kScaleL, kScaleL) += noise.wheel_scale_var_per_s * dt;
+  Q(kScaleR, kScaleR) += noise.wheel_scale_var_per_s * dt;
   // (3) P' = F P F' + Q.
   x_ = model.x;
   P_ = model.F * P_ * model.F.transpose() + Q;
@@ -112,7 +120,8 @@ void Ekf::predictReflector(const Eigen::Vector2d& reflector, const Mount& mount,
 }
 
 template <int M>
-Correction Ekf::apply(const Eigen::Matrix<double, M, 1>& nu, const Eigen::Matrix<double, M, 5>& H,
+Correction Ekf::apply(const Eigen::Matrix<double, M, 1>& nu,
+                      const Eigen::Matrix<double, M, kStateSize>& H,
                       const Eigen::Matrix<double, M, M>& R, double gate_chi2) {
   Correction out;
   // (5) Innovation covariance S = H P H' + R and the chi-square gate on nu' S^-1 nu.
@@ -122,11 +131,14 @@ Correction Ekf::apply(const Eigen::Matrix<double, M, 1>& nu, const Eigen::Matrix
   out.mahalanobis2 = nu.dot(ldlt.solve(nu));
   out.innovation.head(M) = nu;
   if (!(out.mahalanobis2 <= gate_chi2)) return out;
-  // (6) Gain K = P H' S^-1; s += K nu; Joseph form P = (I - K H) P (I - K H)' + K R K'.
-  const Eigen::Matrix<double, 5, M> K = ldlt.solve(H * P_).transpose();
-  const Vector5 x_new = x_ + K * nu;
-  const Matrix5 IKH = Matrix5::Identity() - K * H;
-  const Matrix5 P_new = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+  // (6) Gain K = P H' S^-1; s += K nu; Joseph form P = (I - K H) P (I - K H)' + K R K',
+  //     expanded (the same for any K) to P - K HP - (K HP)' + K S K', with HP = H P: no
+  //     n x n x n product (with the wheel scales n = 7: 5.35 -> 4.36 us a scan).
+  const Eigen::Matrix<double, M, kStateSize> HP = H * P_;
+  const Eigen::Matrix<double, kStateSize, M> K = ldlt.solve(HP).transpose();
+  const StateVector x_new = x_ + K * nu;
+  const StateMatrix KHP = K * HP;
+  const StateMatrix P_new = P_ - KHP - KHP.transpose() + K * S * K.transpose();
   if (!x_new.allFinite() || !P_new.allFinite()) return out;  // keep the last good state
   x_ = x_new;
   x_(kTheta) = wrapPi(x_(kTheta));
@@ -157,8 +169,8 @@ Correction Ekf::correctSensorPose(const Eigen::Vector3d& sensor_pose,
   return apply<3>(nu, model.H, covariance, gate_chi2);
 }
 
-Vector5 Ekf::predictAhead(double dt_s) const {
-  Vector5 out = x_;
+StateVector Ekf::predictAhead(double dt_s) const {
+  StateVector out = x_;
   const double dtheta = x_(kOmega) * dt_s;
   const double phi = x_(kTheta) + 0.5 * dtheta;
   out(kX) += x_(kV) * dt_s * std::cos(phi);

@@ -278,16 +278,24 @@ void Localizer::applyEvent(Event& e) {
   switch (e.kind) {
     case Event::Kind::kReset: {
       double l, r, vl, vr;
-      Vector5 x = Vector5::Zero();
+      StateVector x = StateVector::Zero();
       x.head<3>() = e.pose;
       if (wheelsAt(e.t, &l, &r, &vl, &vr)) {
         x(kV) = 0.5 * options_.wheel_radius_m * (vl + vr);
         x(kOmega) = options_.wheel_radius_m * (vr - vl) / options_.wheel_base_m;
       }
-      Matrix5 P = Matrix5::Zero();
+      StateMatrix P = StateMatrix::Zero();
       P.topLeftCorner<3, 3>() = e.covariance;
       P(kV, kV) = options_.noise.velocity_m2ps2;
       P(kOmega, kOmega) = options_.noise.omega_rad2ps2;
+      // The wheels are the same after a jump or a kidnap: what the filter learnt of their
+      // scales stays (from the first start: nominal, within a percent).
+      if (initialized_) {
+        x.tail<2>() = ekf_.state().tail<2>();
+        P.bottomRightCorner<2, 2>() = ekf_.covariance().bottomRightCorner<2, 2>();
+      } else {
+        P(kScaleL, kScaleL) = P(kScaleR, kScaleR) = options_.noise.wheel_scale_initial_var;
+      }
       ekf_.reset(x, P);
       initialized_ = true;
       break;

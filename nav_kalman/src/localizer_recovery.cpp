@@ -214,8 +214,8 @@ void Localizer::checkRecovery() {
   replayFrom(t_r);
 }
 
-Matrix5 Localizer::reportedCovariance() const {
-  Matrix5 P = ekf_.covariance();
+StateMatrix Localizer::reportedCovariance() const {
+  StateMatrix P = ekf_.covariance();
   if (lost_) {
     const double sxy = options_.lost_sigma_xy_m, st = options_.lost_sigma_theta_rad;
     P(kX, kX) += sxy * sxy;

@@ -28,9 +28,9 @@ TEST(Conversions, WheelSampleByJointName) {
 }
 
 TEST(Conversions, PoseWithCovarianceRoundTrip) {
-  Vector5 x;
-  x << 1.5, -2.0, 2.5, 0.3, 0.1;
-  Matrix5 P = Matrix5::Identity() * 0.01;
+  StateVector x;
+  x << 1.5, -2.0, 2.5, 0.3, 0.1, 0.002, -0.001;
+  StateMatrix P = StateMatrix::Identity() * 0.01;
   P(0, 2) = P(2, 0) = 0.002;
   const auto msg = toMsg(x, P, ros::Time(3.0), "map");
   EXPECT_EQ(msg.header.frame_id, "map");

@@ -10,15 +10,15 @@
 namespace nav_kalman {
 namespace {
 
-Vector5 stateOf(double x, double y, double theta) {
-  Vector5 s = Vector5::Zero();
-  s << x, y, theta, 0.0, 0.0;
+StateVector stateOf(double x, double y, double theta) {
+  StateVector s = StateVector::Zero();
+  s << x, y, theta, 0.0, 0.0, 0.0, 0.0;
   return s;
 }
 
 TEST(Ekf, PredictStraightAndTurning) {
   Ekf ekf;
-  ekf.reset(stateOf(1.0, 2.0, 0.0), Matrix5::Identity() * 1e-6);
+  ekf.reset(stateOf(1.0, 2.0, 0.0), StateMatrix::Identity() * 1e-6);
   NoiseModel noise;
   ekf.predict({0.1, 0.1, 0.2, 0.5, 0.0}, 0.4, noise);
   EXPECT_NEAR(ekf.state()(kX), 1.1, 1e-12);
@@ -41,11 +41,11 @@ constexpr double kStep = 1e-6;
 constexpr double kTolerance = 1e-6;
 
 template <int M, typename Model>
-Eigen::Matrix<double, M, 5> numericJacobian(const Vector5& x, const Model& model,
-                                            const std::vector<int>& angle_rows) {
-  Eigen::Matrix<double, M, 5> J;
-  for (int i = 0; i < 5; ++i) {
-    Vector5 plus = x, minus = x;
+Eigen::Matrix<double, M, kStateSize> numericJacobian(const StateVector& x, const Model& model,
+                                                     const std::vector<int>& angle_rows) {
+  Eigen::Matrix<double, M, kStateSize> J;
+  for (int i = 0; i < kStateSize; ++i) {
+    StateVector plus = x, minus = x;
     plus(i) += kStep;
     minus(i) -= kStep;
     Eigen::Matrix<double, M, 1> d = model(plus) - model(minus);
@@ -56,7 +56,7 @@ Eigen::Matrix<double, M, 5> numericJacobian(const Vector5& x, const Model& model
 }
 
 struct RandomCase {
-  Vector5 x;
+  StateVector x;
   Mount mount;
   Eigen::Vector2d reflector;
   OdometryIncrement u;
@@ -64,9 +64,9 @@ struct RandomCase {
 
 RandomCase randomCase(std::mt19937& rng) {
   std::uniform_real_distribution<double> pos(-5.0, 5.0), angle(-3.1, 3.1), speed(-0.5, 0.5),
-      offset(-0.3, 0.3), wheel(-0.02, 0.02);
+      offset(-0.3, 0.3), wheel(-0.02, 0.02), scale(-0.02, 0.02);
   RandomCase c;
-  c.x << pos(rng), pos(rng), angle(rng), speed(rng), speed(rng);
+  c.x << pos(rng), pos(rng), angle(rng), speed(rng), speed(rng), scale(rng), scale(rng);
   c.mount = {offset(rng), offset(rng), angle(rng)};
   do {
     c.reflector = Eigen::Vector2d(pos(rng), pos(rng));
@@ -81,20 +81,20 @@ TEST(Ekf, MotionJacobiansMatchCentralDifferences) {
   for (int n = 0; n < 200; ++n) {
     const RandomCase c = randomCase(rng);
     const MotionModel m = motionModel(c.x, c.u, b);
-    const auto f = [&](const Vector5& x) { return motionModel(x, c.u, b).x; };
-    const Matrix5 F = numericJacobian<5>(c.x, f, {kTheta});
+    const auto f = [&](const StateVector& x) { return motionModel(x, c.u, b).x; };
+    const StateMatrix F = numericJacobian<kStateSize>(c.x, f, {kTheta});
     // G: the derivative with respect to the wheel distances (dL, dR).
-    Eigen::Matrix<double, 5, 2> G;
+    Eigen::Matrix<double, kStateSize, 2> G;
     for (int j = 0; j < 2; ++j) {
       OdometryIncrement plus = c.u, minus = c.u;
       (j == 0 ? plus.left_m : plus.right_m) += kStep;
       (j == 0 ? minus.left_m : minus.right_m) -= kStep;
-      Vector5 d = motionModel(c.x, plus, b).x - motionModel(c.x, minus, b).x;
+      StateVector d = motionModel(c.x, plus, b).x - motionModel(c.x, minus, b).x;
       d(kTheta) = wrapPi(d(kTheta));
       G.col(j) = d / (2.0 * kStep);
     }
-    for (int r = 0; r < 5; ++r) {
-      for (int col = 0; col < 5; ++col)
+    for (int r = 0; r < kStateSize; ++r) {
+      for (int col = 0; col < kStateSize; ++col)
         ASSERT_NEAR(m.F(r, col), F(r, col), kTolerance)
             << "F(" << r << ", " << col << "), case " << n;
       for (int col = 0; col < 2; ++col)
@@ -110,15 +110,16 @@ TEST(Ekf, ReflectorJacobianMatchesCentralDifferences) {
     const RandomCase c = randomCase(rng);
     const ReflectorModel m = reflectorModel(c.x, c.reflector, c.mount);
     ASSERT_TRUE(m.ok);
-    const auto h = [&](const Vector5& x) { return reflectorModel(x, c.reflector, c.mount).z; };
-    const Eigen::Matrix<double, 2, 5> H = numericJacobian<2>(c.x, h, {1});
+    const auto h = [&](const StateVector& x) { return reflectorModel(x, c.reflector, c.mount).z; };
+    const Eigen::Matrix<double, 2, kStateSize> H = numericJacobian<2>(c.x, h, {1});
     for (int r = 0; r < 2; ++r)
-      for (int col = 0; col < 5; ++col)
+      for (int col = 0; col < kStateSize; ++col)
         ASSERT_NEAR(m.H(r, col), H(r, col), kTolerance)
             << "H(" << r << ", " << col << "), case " << n;
   }
   // The reflector at the sensor has no direction: no model, and the filter never uses it.
-  EXPECT_FALSE(reflectorModel(Vector5::Zero(), Eigen::Vector2d(0.1, 0.0), Mount{0.1, 0.0, 0.0}).ok);
+  EXPECT_FALSE(
+      reflectorModel(StateVector::Zero(), Eigen::Vector2d(0.1, 0.0), Mount{0.1, 0.0, 0.0}).ok);
 }
 
 TEST(Ekf, SensorPoseJacobianMatchesCentralDifferences) {
@@ -126,10 +127,10 @@ TEST(Ekf, SensorPoseJacobianMatchesCentralDifferences) {
   for (int n = 0; n < 200; ++n) {
     const RandomCase c = randomCase(rng);
     const SensorPoseModel m = sensorPoseModel(c.x, c.mount);
-    const auto h = [&](const Vector5& x) { return sensorPoseModel(x, c.mount).h; };
-    const Eigen::Matrix<double, 3, 5> H = numericJacobian<3>(c.x, h, {2});
+    const auto h = [&](const StateVector& x) { return sensorPoseModel(x, c.mount).h; };
+    const Eigen::Matrix<double, 3, kStateSize> H = numericJacobian<3>(c.x, h, {2});
     for (int r = 0; r < 3; ++r)
-      for (int col = 0; col < 5; ++col)
+      for (int col = 0; col < kStateSize; ++col)
         ASSERT_NEAR(m.H(r, col), H(r, col), kTolerance)
             << "H(" << r << ", " << col << "), case " << n;
   }
@@ -140,7 +141,7 @@ TEST(Ekf, FilterUsesItsModels) {
   // above are checks of the filter): the state, and S = H P H' + R element by element.
   std::mt19937 rng(17);
   const RandomCase c = randomCase(rng);
-  Matrix5 P = Matrix5::Identity() * 0.01;
+  StateMatrix P = StateMatrix::Identity() * 0.01;
   P(kX, kTheta) = P(kTheta, kX) = 0.002;
   Ekf ekf;
   ekf.reset(c.x, P);
@@ -154,13 +155,13 @@ TEST(Ekf, FilterUsesItsModels) {
   EXPECT_TRUE(z.isApprox(m.z, 1e-12));
   EXPECT_TRUE(S.isApprox(expected, 1e-12)) << S << "\n" << expected;
   ekf.predict(c.u, 0.4, NoiseModel{});
-  const Vector5 next = motionModel(c.x, c.u, 0.4).x;
+  const StateVector next = motionModel(c.x, c.u, 0.4).x;
   EXPECT_TRUE(ekf.state().isApprox(next, 1e-12)) << ekf.state().transpose();
 }
 
 TEST(Ekf, PredictedRangeAndBearingWithMount) {
   Ekf ekf;
-  ekf.reset(stateOf(1.0, 1.0, M_PI / 2), Matrix5::Identity());
+  ekf.reset(stateOf(1.0, 1.0, M_PI / 2), StateMatrix::Identity());
   // Mount 0.1 m forward: the sensor is at (1.0, 1.1), facing +y.
   Eigen::Vector2d z;
   ekf.predictReflector({1.0, 3.1}, Mount{0.1, 0.0, 0.0}, 0.0, 0.0, &z, nullptr);
@@ -174,14 +175,14 @@ TEST(Ekf, CorrectionPullsTowardsTheTruthAndTheGateRejects) {
   const Mount mount;
   const Eigen::Vector2d m(3.0, 0.0);
   Ekf ekf;
-  Matrix5 P = Matrix5::Identity() * 0.01;
+  StateMatrix P = StateMatrix::Identity() * 0.01;
   ekf.reset(stateOf(0.05, 0.0, 0.0), P);  // truth: (0, 0, 0)
   const Correction c = ekf.correctReflector(m, 3.0, 0.0, 0.01, 0.001, mount, 13.8);
   EXPECT_TRUE(c.applied);
   EXPECT_LT(std::abs(ekf.state()(kX)), 0.01);
   EXPECT_LT(ekf.covariance()(kX, kX), 0.01);
   // A wild observation: rejected, state untouched.
-  const Vector5 before = ekf.state();
+  const StateVector before = ekf.state();
   const Correction wild = ekf.correctReflector(m, 4.5, 0.0, 0.01, 0.001, mount, 13.8);
   EXPECT_FALSE(wild.applied);
   EXPECT_GT(wild.mahalanobis2, 13.8);
@@ -200,7 +201,7 @@ TEST(Ekf, BearingInnovationIsWrappedAcrossZero) {
   const Eigen::Vector2d m(3.0, 0.0);
   Ekf ekf;
   const double heading = -0.2 * M_PI / 180.0;
-  ekf.reset(stateOf(0.0, 0.0, heading), Matrix5::Identity() * 1e-4);
+  ekf.reset(stateOf(0.0, 0.0, heading), StateMatrix::Identity() * 1e-4);
   Eigen::Vector2d z;
   ekf.predictReflector(m, mount, 0.0, 0.0, &z, nullptr);
   ASSERT_NEAR(z(1), 0.2 * M_PI / 180.0, 1e-12);
@@ -214,8 +215,8 @@ TEST(Ekf, BearingInnovationIsWrappedAcrossZero) {
 
 TEST(Ekf, SensorPoseCorrectionAndPredictAhead) {
   Ekf ekf;
-  Matrix5 P = Matrix5::Identity() * 0.01;
-  Vector5 s = stateOf(1.0, 1.0, 0.0);
+  StateMatrix P = StateMatrix::Identity() * 0.01;
+  StateVector s = stateOf(1.0, 1.0, 0.0);
   s(kV) = 0.5;
   ekf.reset(s, P);
   const Mount mount{0.1, 0.0, 0.0};
@@ -224,7 +225,7 @@ TEST(Ekf, SensorPoseCorrectionAndPredictAhead) {
       ekf.correctSensorPose({1.2, 1.0, 0.0}, Eigen::Matrix3d::Identity() * 1e-6, mount, 16.3);
   ASSERT_TRUE(c.applied);
   EXPECT_NEAR(ekf.state()(kX), 1.1, 1e-3);
-  const Vector5 ahead = ekf.predictAhead(0.02);
+  const StateVector ahead = ekf.predictAhead(0.02);
   EXPECT_NEAR(ahead(kX) - ekf.state()(kX), 0.5 * 0.02, 1e-9);
   EXPECT_NEAR(wrapPi(3 * M_PI), M_PI, 1e-12);
   EXPECT_NEAR(wrapPi(-M_PI / 2), -M_PI / 2, 1e-12);

@@ -56,6 +56,8 @@ TEST(LoadOptions, TheShippedConfigStatesTheDefaults) {
   EXPECT_DOUBLE_EQ(l.noise.wheel_m2_per_m, d.localizer.noise.wheel_m2_per_m);
   EXPECT_DOUBLE_EQ(l.noise.slip_xy_m2_per_s, d.localizer.noise.slip_xy_m2_per_s);
   EXPECT_DOUBLE_EQ(l.noise.slip_theta_rad2_per_s, d.localizer.noise.slip_theta_rad2_per_s);
+  EXPECT_DOUBLE_EQ(l.noise.wheel_scale_initial_var, d.localizer.noise.wheel_scale_initial_var);
+  EXPECT_DOUBLE_EQ(l.noise.wheel_scale_var_per_s, d.localizer.noise.wheel_scale_var_per_s);
   EXPECT_EQ(from_file.map_frame, d.map_frame);
   EXPECT_EQ(from_file.odom_frame, d.odom_frame);
   EXPECT_EQ(from_file.left_joint, d.left_joint);

@@ -17,7 +17,7 @@ namespace {
 using testing::SmallSim;
 
 // The figures nav_kalman/README.md quotes for this generator (5 seeds x 30 s).
-constexpr double kReadmeRmsM = 0.00069, kReadmeMaxM = 0.0022, kReadmeHeadingDeg = 0.073;
+constexpr double kReadmeRmsM = 0.00070, kReadmeMaxM = 0.0026, kReadmeHeadingDeg = 0.059;
 
 LocalizerOptions optionsFor(const SmallSim& sim) {
   LocalizerOptions o;
@@ -380,7 +380,7 @@ TEST(Localizer, AKidnappedRobotIsFoundAgainAndNeverClaimsAWrongPose) {
         loc.addWheels(tick.wheels);
         const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
         if (d >= 0.02) last_bad = tick.wheels.t_s;
-        const Matrix5 P = loc.reportedCovariance();
+        const StateMatrix P = loc.reportedCovariance();
         const double three_sigma = 3.0 * std::sqrt(std::max(P(0, 0), P(1, 1)));
         if (tick.wheels.t_s > kidnap_t + 2.0 * sim.scan_period && d > 0.1 && three_sigma < 0.1)
           ++overconfident;
@@ -534,7 +534,7 @@ TEST(Localizer, RejectsBadAndStaleInput) {
   SmallSim sim;
   Localizer loc(optionsFor(sim));
   run(sim, loc, 5.0, 2.0);
-  const Vector5 before = loc.ekf().state();
+  const StateVector before = loc.ekf().state();
   const double t = loc.time();
   WheelSample bad{t + 0.01, std::nan(""), 0.0, 0.0, 0.0};
   EXPECT_FALSE(loc.addWheels(bad));

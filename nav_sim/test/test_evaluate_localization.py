@@ -10,7 +10,7 @@ import unittest
 
 WORLDS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'nav_world', 'worlds')
 # nav_kalman/README.md, "Measured" (the same command).
-README = {'rms_mm': 1.04, 'max_mm': 3.25, 'heading_deg': 0.078, 'tri_rms_mm': 11.7,
+README = {'rms_mm': 0.58, 'max_mm': 2.56, 'heading_deg': 0.056, 'tri_rms_mm': 11.7,
           'offset_recovery_s': 0.0, 'jump_recovery_s': 0.38}
 
 

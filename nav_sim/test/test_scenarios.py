@@ -24,12 +24,14 @@ SEEDS = tuple(range(1, int(os.environ.get('NAV_SCENARIO_SEEDS', '3')) + 1))
 
 
 # The localization level each run must hold, mm (RMS, max after the first 2 s), besides
-# SPEC's 3 mm / 1 cm: the worst of six runs of seeds 1-3 (two whole test runs, 2026-12-21,
-# one beside a CI run) plus 25 % (the room's RMS: SPEC's 3 mm, below 1.25 x 2.47). Run to
-# run the figures move by up to 2x on the same seed (thread timing decides which scan an
-# odometry step meets: Fig. 9 seed 2 gave 0.66 and 1.44 mm RMS); the root README quotes
-# these bounds beside its one-run table.
-LEVEL_MM = {'fig8': (1.75, 3.2), 'fig9': (1.8, 3.9), 'room': (3.0, 6.3)}
+# SPEC's 3 mm / 1 cm. With the wheel scales in the filter's state (2026-12-22) one run of
+# each of seeds 1-3 gave at worst Fig. 8 0.74 / 1.86, Fig. 9 0.79 / 1.63, the room 0.93 /
+# 2.45 mm; run to run the figures have moved by up to 2x on one seed (thread timing
+# decides which scan an odometry step meets), so the level is twice the worst, and never
+# looser than the level before the scales (Fig. 8 1.75 / 3.2, Fig. 9 1.8 / 3.9, the room
+# 3.0 / 6.3, set from six runs: the room's RMS then reached 3.06 mm in a CI run, over SPEC).
+# The root README quotes these bounds beside its one-run table.
+LEVEL_MM = {'fig8': (1.5, 3.2), 'fig9': (1.6, 3.3), 'room': (1.9, 4.9)}
 
 
 class ScenarioTest(unittest.TestCase):
@@ -50,8 +52,8 @@ class ScenarioTest(unittest.TestCase):
     def check_localization(self, m):
         # SPEC's targets, through the nodelets with realistic odometry: RMS <= 3 mm, max <= 1
         # cm, heading RMS <= 0.2 deg (after the first 2 s). Measured on seeds 1-3: Fig. 9
-        # 0.7-1.4 mm, max 1.8-3.0 mm, 0.069-0.077 deg; the room 2.0-2.5 mm, max 3.6-5.1 mm,
-        # 0.068-0.078 deg.
+        # 0.68-0.79 mm, max 1.43-1.63 mm, 0.048-0.060 deg; the room 0.80-0.93 mm, max
+        # 1.84-2.45 mm, 0.056-0.057 deg (LEVEL_MM above).
         self.assertLessEqual(m['loc_rms_m'], 0.003, m)
         self.assertLessEqual(m['loc_max_m'], 0.01, m)
         self.assertLessEqual(m['heading_rms_deg'], 0.2, m)

@@ -1,10 +1,13 @@
 // The extended Kalman filter of the localizer (paper section III.B, made consistent; the
 // derivation is in nav_kalman/README.md).
 //
-// State (map frame, REP 103): s = [x, y, theta, v, omega]: position (m), heading (rad,
-// counter-clockwise), and the body velocity (m/s, rad/s) the paper carries as
-// [dv_x, dv_y]. Prediction takes wheel odometry as the control input; corrections come
-// from NAV200 reflector range/bearing and from the NAV200's own pose.
+// State (map frame, REP 103): s = [x, y, theta, v, omega, k_L, k_R]: position (m), heading
+// (rad, counter-clockwise), the body velocity (m/s, rad/s) the paper carries as
+// [dv_x, dv_y], and each wheel's scale error (the ground moves (1 + k) times the distance
+// odometry reports: a radius off by a fraction of a percent, worn or loaded tyres), which
+// the corrections learn while the robot moves. Prediction takes wheel odometry as the
+// control input; corrections come from NAV200 reflector range/bearing and from the NAV200's
+// own pose.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,9 +16,10 @@
 
 namespace nav_kalman {
 
-using Vector5 = Eigen::Matrix<double, 5, 1>;
-using Matrix5 = Eigen::Matrix<double, 5, 5>;
-enum StateIndex { kX = 0, kY = 1, kTheta = 2, kV = 3, kOmega = 4 };
+constexpr int kStateSize = 7;
+using StateVector = Eigen::Matrix<double, kStateSize, 1>;
+using StateMatrix = Eigen::Matrix<double, kStateSize, kStateSize>;
+enum StateIndex { kX = 0, kY = 1, kTheta = 2, kV = 3, kOmega = 4, kScaleL = 5, kScaleR = 6 };
 
 /// Mounting of the NAV200 head on base_link (nav200_link in base_link).
 struct Mount {
@@ -36,13 +40,16 @@ struct OdometryIncrement {
 struct NoiseModel {
   double wheel_m2_per_m = 1e-6;  ///< wheel distance variance per metre travelled
   double wheel_m2 = 1e-10;       ///< and per step, for numerical health
-  /// Random walk of the position and heading (unmodelled slip, a wheel radius off by a
-  /// fraction of a percent). Set by the NEES test (localizer_test.cpp) on realistic
-  /// odometry: the wheels' own noise covers the position; the heading needs 6e-6 rad^2/s
-  /// for a 0.5 % radius error at 0.45 m/s (at 1e-6 the heading was over-confident, its
-  /// error variance 1.9 times the published one).
+  /// Random walk of the position and heading (unmodelled slip). Set by the NEES test
+  /// (localizer_test.cpp) on realistic odometry: with the wheel scales in the state the
+  /// heading needs 1e-6 rad^2/s (heading NEES 1.01; before the scales, 6e-6 covered a
+  /// 0.5 % radius error, and with the scales it made the heading twice too cautious).
   double slip_xy_m2_per_s = 1e-8;
-  double slip_theta_rad2_per_s = 6e-6;
+  double slip_theta_rad2_per_s = 1e-6;
+  /// The wheel scale errors: their variance at a (re)start (1 %: a radius within a
+  /// percent of the nominal), and their random walk (tyres change slowly).
+  double wheel_scale_initial_var = 1e-4;
+  double wheel_scale_var_per_s = 1e-10;
   double velocity_m2ps2 = 1e-4;  ///< variance of v from the wheel velocities
   double omega_rad2ps2 = 1e-3;
 };
@@ -57,35 +64,37 @@ struct Correction {
 /// The models and their Jacobians (ekf.cpp's, exposed so that tests can compare every
 /// element with central differences).
 struct MotionModel {
-  Vector5 x = Vector5::Zero();                                          ///< s' = f(s, u)
-  Matrix5 F = Matrix5::Identity();                                      ///< df/ds
-  Eigen::Matrix<double, 5, 2> G = Eigen::Matrix<double, 5, 2>::Zero();  ///< df/d(dL, dR)
+  StateVector x = StateVector::Zero();      ///< s' = f(s, u)
+  StateMatrix F = StateMatrix::Identity();  ///< df/ds
+  Eigen::Matrix<double, kStateSize, 2> G =
+      Eigen::Matrix<double, kStateSize, 2>::Zero();  ///< df/d(dL, dR)
 };
-/// Motion of the midpoint between the wheels over one step: ds = (dL + dR) / 2,
-/// dtheta = (dR - dL) / b, along the mid-step heading; v and omega from the input.
-MotionModel motionModel(const Vector5& x, const OdometryIncrement& u, double wheel_base_m);
+/// Motion of the midpoint between the wheels over one step with the wheels' true distances
+/// dL' = (1 + k_L) dL, dR' = (1 + k_R) dR: ds = (dL' + dR') / 2, dtheta = (dR' - dL') / b,
+/// along the mid-step heading; v and omega from the input; k_L, k_R unchanged.
+MotionModel motionModel(const StateVector& x, const OdometryIncrement& u, double wheel_base_m);
 
 struct ReflectorModel {
   bool ok = false;  ///< false: the reflector is at the sensor (no direction)
   Eigen::Vector2d z = Eigen::Vector2d::Zero();  ///< range (m), bearing (rad, wrapped)
-  Eigen::Matrix<double, 2, 5> H = Eigen::Matrix<double, 2, 5>::Zero();  ///< dz/ds
+  Eigen::Matrix<double, 2, kStateSize> H = Eigen::Matrix<double, 2, kStateSize>::Zero();  ///< dz/ds
 };
 /// A reflector at map position m seen from the NAV200 on `mount`.
-ReflectorModel reflectorModel(const Vector5& x, const Eigen::Vector2d& m, const Mount& mount);
+ReflectorModel reflectorModel(const StateVector& x, const Eigen::Vector2d& m, const Mount& mount);
 
 struct SensorPoseModel {
   Eigen::Vector3d h = Eigen::Vector3d::Zero();  ///< nav200_link in map (heading unwrapped)
-  Eigen::Matrix<double, 3, 5> H = Eigen::Matrix<double, 3, 5>::Zero();  ///< dh/ds
+  Eigen::Matrix<double, 3, kStateSize> H = Eigen::Matrix<double, 3, kStateSize>::Zero();  ///< dh/ds
 };
-SensorPoseModel sensorPoseModel(const Vector5& x, const Mount& mount);
+SensorPoseModel sensorPoseModel(const StateVector& x, const Mount& mount);
 
 class Ekf {
  public:
-  Ekf() { reset(Vector5::Zero(), Matrix5::Identity()); }
-  void reset(const Vector5& state, const Matrix5& covariance);
+  Ekf() { reset(StateVector::Zero(), StateMatrix::Identity()); }
+  void reset(const StateVector& state, const StateMatrix& covariance);
 
-  const Vector5& state() const { return x_; }
-  const Matrix5& covariance() const { return P_; }
+  const StateVector& state() const { return x_; }
+  const StateMatrix& covariance() const { return P_; }
 
   /// (1) Predict with wheel odometry: s' = f(s, u), P' = F P F' + G U G' + Q.
   void predict(const OdometryIncrement& u, double wheel_base_m, const NoiseModel& noise);
@@ -110,15 +119,16 @@ class Ekf {
 
   /// The one-step prediction s(k+1|k) dt_s ahead at the current velocity (the paper's
   /// estimate of the next step, used for steering). Covariance not propagated.
-  Vector5 predictAhead(double dt_s) const;
+  StateVector predictAhead(double dt_s) const;
 
  private:
   template <int M>
-  Correction apply(const Eigen::Matrix<double, M, 1>& nu, const Eigen::Matrix<double, M, 5>& H,
+  Correction apply(const Eigen::Matrix<double, M, 1>& nu,
+                   const Eigen::Matrix<double, M, kStateSize>& H,
                    const Eigen::Matrix<double, M, M>& R, double gate_chi2);
 
-  Vector5 x_;
-  Matrix5 P_;
+  StateVector x_;
+  StateMatrix P_;
 };
 
 /// (-pi, pi] (nav_world/common.h).

@@ -123,9 +123,9 @@ class Localizer {
   bool initialized() const { return initialized_; }
   double time() const { return time_; }  ///< time of the current estimate
   const Ekf& ekf() const { return ekf_; }
-  Vector5 predictAhead(double dt_s) const { return ekf_.predictAhead(dt_s); }
+  StateVector predictAhead(double dt_s) const { return ekf_.predictAhead(dt_s); }
   /// The filter's covariance, widened by the lost sigmas while lost() (what to publish).
-  Matrix5 reportedCovariance() const;
+  StateMatrix reportedCovariance() const;
   /// The newest scan's observations mostly disagree with the estimate.
   bool lost() const { return lost_; }
   const LocalizerStats& stats() const { return stats_; }
@@ -151,8 +151,8 @@ class Localizer {
   };
   struct Snapshot {
     double t;
-    Vector5 x;
-    Matrix5 P;
+    StateVector x;
+    StateMatrix P;
     bool initialized;
   };
   struct ScanOutcome {

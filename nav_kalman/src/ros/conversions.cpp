@@ -55,7 +55,8 @@ SensorPose toSensorPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
   return p;
 }
 
-geometry_msgs::PoseWithCovarianceStamped toMsg(const Vector5& state, const Matrix5& covariance,
+geometry_msgs::PoseWithCovarianceStamped toMsg(const StateVector& state,
+                                               const StateMatrix& covariance,
                                                const ros::Time& stamp, const std::string& frame) {
   geometry_msgs::PoseWithCovarianceStamped m;
   m.header.stamp = stamp;

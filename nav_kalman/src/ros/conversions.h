@@ -30,7 +30,8 @@ Eigen::Matrix3d toCovariance3(const boost::array<double, 36>& covariance);
 
 /// The state as a PoseWithCovarianceStamped (z = 0, roll = pitch = 0; the covariance of
 /// z, roll, pitch set to 0 and their cross terms 0).
-geometry_msgs::PoseWithCovarianceStamped toMsg(const Vector5& state, const Matrix5& covariance,
+geometry_msgs::PoseWithCovarianceStamped toMsg(const StateVector& state,
+                                               const StateMatrix& covariance,
                                                const ros::Time& stamp, const std::string& frame);
 
 /// map->odom such that map->odom->base_link equals the filtered map->base_link:

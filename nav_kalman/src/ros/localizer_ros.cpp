@@ -114,7 +114,7 @@ void LocalizerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
                        : "not initialised: several poses explain the reflectors (symmetric "
                          "layout?), waiting for more scans or /initialpose");
   } else {
-    const Matrix5 P = loc.reportedCovariance();
+    const StateMatrix P = loc.reportedCovariance();
     const double sigma = std::sqrt(std::max(P(0, 0), P(1, 1)));
     status.summary(sigma < 0.05 ? diagnostic_msgs::DiagnosticStatus::OK
                                 : diagnostic_msgs::DiagnosticStatus::WARN,

@@ -45,6 +45,9 @@ PipelineOptions loadOptions(nav_ros_util::ParamLoader& p) {
   n.wheel_m2_per_m = p.number("wheel_m2_per_m", n.wheel_m2_per_m, 0.0, 1.0);
   n.slip_xy_m2_per_s = p.number("slip_xy_m2_per_s", n.slip_xy_m2_per_s, 0.0, 1.0);
   n.slip_theta_rad2_per_s = p.number("slip_theta_rad2_per_s", n.slip_theta_rad2_per_s, 0.0, 1.0);
+  n.wheel_scale_initial_var =
+      p.number("wheel_scale_initial_var", n.wheel_scale_initial_var, 0.0, 0.01);
+  n.wheel_scale_var_per_s = p.number("wheel_scale_var_per_s", n.wheel_scale_var_per_s, 0.0, 1e-4);
   o.map_frame = p.text("map_frame", o.map_frame);
   o.odom_frame = p.text("odom_frame", o.odom_frame);
   o.left_joint = p.text("left_joint", o.left_joint);
@@ -87,7 +90,7 @@ std::optional<LocalizerPipeline::Output> LocalizerPipeline::onJointState(
   if (!localizer_.addWheels(*sample) || !localizer_.initialized()) return std::nullopt;
   Output out;
   const auto& ekf = localizer_.ekf();
-  const Matrix5 covariance = localizer_.reportedCovariance();
+  const StateMatrix covariance = localizer_.reportedCovariance();
   out.pose = toMsg(ekf.state(), covariance, msg.header.stamp, options_.map_frame);
   out.predicted =
       toMsg(localizer_.predictAhead(options_.prediction_horizon_s), covariance,
