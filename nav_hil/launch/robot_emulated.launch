@@ -24,7 +24,8 @@
   <arg name="seed" default="1"/>
   <arg name="method" default="exact" doc="planner: exact | paper"/>
   <arg name="controller" default="track" doc="controller: track | paper"/>
-  <arg name="faults" default="" doc="sick_emulator fault options, e.g. --corrupt 0.03"/>
+  <arg name="faults" default="" doc="sick_emulator fault options for both devices, e.g. --corrupt 0.03"/>
+  <arg name="nav200_faults" default="" doc="more for the NAV200's emulator alone, e.g. --vanish-at 5 --vanish-for 1"/>
   <arg name="loss" default="0.0" doc="emulated LCM link loss, both ways, [0, 1)"/>
   <arg name="nav350_device_ids" default="false"
        doc="landmark mode: true: the emulated device numbers the reflectors as the world does; false: unlabelled (a device without a landmark layout), the localizer matches the constellation against the map"/>
@@ -65,7 +66,7 @@
   <node pkg="nav_hil" type="mcu_emulator" name="mcu_emulator" output="screen" required="true"
         args="--sim --lcm-url $(arg lcm_url) --loss $(arg loss) --seed $(arg seed)"/>
   <node pkg="nav_hil" type="sick_emulator" name="nav200_emulator" output="screen" required="true"
-        args="--device $(arg nav200_device) --link $(arg links)/robot_nav200_pty --world $(arg world) --truth-lcm $(arg lcm_url) --seed $(arg seed) $(arg faults)"/>
+        args="--device $(arg nav200_device) --link $(arg links)/robot_nav200_pty --world $(arg world) --truth-lcm $(arg lcm_url) --seed $(arg seed) $(arg faults) $(arg nav200_faults)"/>
   <node if="$(arg lms291)" pkg="nav_hil" type="sick_emulator" name="lms291_emulator"
         output="screen" required="true"
         args="--device lms291 --link $(arg links)/robot_lms291_pty --world $(arg world) --truth-lcm $(arg lcm_url) --seed $(arg seed) $(arg faults)"/>

@@ -17,6 +17,7 @@
   <arg name="nav200_protocol" default="nav200" doc="nav200 | nav350_landmark"/>
   <arg name="lms291" default="true"/>
   <arg name="faults" default=""/>
+  <arg name="nav200_faults" default=""/>
   <arg name="loss" default="0.0"/>
   <include file="$(find nav_hil)/launch/robot_emulated.launch">
     <arg name="world" value="$(arg world)"/>
@@ -28,6 +29,7 @@
     <arg name="nav200_protocol" value="$(arg nav200_protocol)"/>
     <arg name="lms291" value="$(arg lms291)"/>
     <arg name="faults" value="$(arg faults)"/>
+    <arg name="nav200_faults" value="$(arg nav200_faults)"/>
     <arg name="loss" value="$(arg loss)"/>
   </include>
   <node if="$(arg record_bag)" pkg="rosbag" type="record" name="recorder"

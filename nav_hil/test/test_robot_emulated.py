@@ -6,7 +6,9 @@ terminals). Each run is `run_scenario --launch nav_hil/robot_emulated_scenario.l
 real time, inside a private network namespace of its own (`unshare -n`, lo up, multicast
 routed on it; needs root, as CI runs), and is judged on its metrics.json against issue 17's
 targets: the goal within 2 cm, no contact, localization within 1 cm throughout (after the
-first 2 s, as every scenario). The obstacles are unknown and found through the drivers."""
+first 2 s, as every scenario). The obstacles are unknown and found through the drivers.
+Also Fig. 9 with the laser off (the sonar ring alone) and with faults on every device at
+once (their counts in /diagnostics)."""
 import json
 import os
 import shutil
@@ -29,17 +31,42 @@ def world_path(name):
     return os.path.join(share, 'worlds', name + '.yaml')
 
 
-def run_emulated(world, *args):
+def last_diagnostics(bag_path):
+    """The last values of each diagnostic status recorded in the run, by status name."""
+    import rosbag  # Debian's python3-rosbag
+    last = {}
+    with rosbag.Bag(bag_path) as bag:
+        for _, msg, _ in bag.read_messages(topics=['/diagnostics']):
+            for status in msg.status:
+                last[status.name] = {kv.key: kv.value for kv in status.values}
+    return last
+
+
+def status_of(diagnostics, part):
+    for name, values in diagnostics.items():
+        if part in name:
+            return values
+    return {}
+
+
+def count(values, *keys):
+    return sum(int(float(values.get(k, 0))) for k in keys)
+
+
+def run_emulated(world, *args, record=False):
     out = tempfile.mkdtemp(prefix='robot_emulated_')
     env = dict(os.environ, ROS_IP='127.0.0.1')
     env.pop('ROS_MASTER_URI', None)  # run_scenario starts a master of its own
     cmd = ['unshare', '-n', 'bash', '-c', NETNS_UP, 'netns', 'rosrun', 'nav_sim', 'run_scenario',
            '--world', world_path(world), '--out', out,
            '--launch', 'nav_hil/robot_emulated_scenario.launch', '--timeout', '60',
-           '--wall-timeout', '240'] + [a for x in args for a in ('--arg', x)]
+           '--wall-timeout', '240'] + (['--record'] if record else []) + \
+        [a for x in args for a in ('--arg', x)]
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=300, env=env)
     metrics_path = os.path.join(out, 'metrics.json')
     metrics = json.load(open(metrics_path)) if os.path.exists(metrics_path) else None
+    if metrics is not None and record and os.path.exists(os.path.join(out, 'run.bag')):
+        metrics['diagnostics'] = last_diagnostics(os.path.join(out, 'run.bag'))
     log = ''
     if os.path.exists(os.path.join(out, 'roslaunch.log')):
         log = open(os.path.join(out, 'roslaunch.log'), errors='replace').read()
@@ -48,8 +75,8 @@ def run_emulated(world, *args):
 
 
 class RobotLaunchClosedLoop(unittest.TestCase):
-    def check(self, world, *args):
-        rc, m, out, log = run_emulated(world, *args)
+    def check(self, world, *args, record=False, loc_max_m=0.01):
+        rc, m, out, log = run_emulated(world, *args, record=record)
         tail = '\n'.join(log.splitlines()[-40:])
         self.assertIsNotNone(m, 'no metrics.json (exit %d):\n%s\n%s' % (rc, out[-3000:], tail))
         summary = {k: m.get(k) for k in (
@@ -62,7 +89,8 @@ class RobotLaunchClosedLoop(unittest.TestCase):
         self.assertLessEqual(m['final_position_error_m'], 0.02, summary)
         if m['min_clearance_m'] is not None:  # None: a world without obstacles
             self.assertGreater(m['min_clearance_m'], 0.0, summary)  # no contact
-        self.assertLessEqual(m['loc_max_m'], 0.01, summary)
+        if loc_max_m is not None:
+            self.assertLessEqual(m['loc_max_m'], loc_max_m, summary)
         return m
 
     def test_fig9_positioning_mode(self):
@@ -75,6 +103,32 @@ class RobotLaunchClosedLoop(unittest.TestCase):
 
     def test_fig8_positioning_mode(self):
         self.check('fig8', 'nav200_protocol:=nav200')
+
+    def test_fig9_laser_off_sonar_alone_through_the_bridge(self):
+        # No LMS291: the obstacles are found by the ultrasonic ring alone, its ranges
+        # measured in the world and sent by the emulated board over LCM to the bridge.
+        m = self.check('fig9', 'nav200_protocol:=nav200', 'lms291:=false')
+        self.assertGreaterEqual(m['obstacles_detected'], 1, m)
+
+    def test_fig9_with_faults_on_every_device_at_once(self):
+        # 3 % corrupt, truncated and noisy telegrams on both serial devices, the NAV200's
+        # port gone for 1 s mid-route (5 s after the emulator's start: the robot sets off
+        # about 2 s after it and drives for about 9 s), 10 % of the LCM packets lost each
+        # way: the goal is still reached, and every kind of fault is counted in
+        # /diagnostics by the part that saw it.
+        m = self.check('fig9', 'nav200_protocol:=nav200',
+                       'faults:=--corrupt 0.03 --truncate 0.03 --noise 0.03',
+                       'nav200_faults:=--vanish-at 5 --vanish-for 1', 'loss:=0.1', record=True,
+                       loc_max_m=None)  # the issue asks for the goal; odometry bridges the gap
+        diag = m['diagnostics']
+        nav200, lms291 = status_of(diag, 'NAV200'), status_of(diag, 'LMS291')
+        bridge = status_of(diag, 'LCM bridge')
+        print('diagnostics: NAV200 %s; LMS291 %s; bridge %s' % (nav200, lms291, bridge))
+        self.assertGreater(count(nav200, 'NAV200_BAD_BCC', 'NAV200_SKIPPED_BYTES'), 0, nav200)
+        self.assertGreaterEqual(count(nav200, 'NAV200_RECONNECT'), 1, nav200)
+        self.assertGreater(count(lms291, 'LMS291_BAD_CRC', 'LMS291_SKIPPED_BYTES'), 0, lms291)
+        gaps = [k for k in bridge if k.startswith('BRIDGE_SEQ_GAP')]
+        self.assertGreater(count(bridge, *gaps), 0, bridge)
 
 
 if __name__ == '__main__':
