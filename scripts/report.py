@@ -13,6 +13,9 @@ rows = [
     ('fig8_paper', "Fig. 8, the paper's controller alone", '(the paper: Fig. 5)'),
     ('fig9_paper', "Fig. 9, the paper's controller alone", '(the paper: Fig. 5)'),
     ('fig7_paper', "Fig. 7, the paper's controller alone", '(the paper: Fig. 5)'),
+    ('robot_fig8', "robot.launch on emulators: Fig. 8, positioning", '(the robot PC, Fig. 11)'),
+    ('robot_fig9', "robot.launch on emulators: Fig. 9, positioning", '(the robot PC, Fig. 12)'),
+    ('robot_fig9_landmark', "robot.launch on emulators: Fig. 9, landmark", '(the robot PC, Fig. 12)'),
 ]
 
 
@@ -76,4 +79,8 @@ print('x limit: time over the minimum time of the executed plan under the wheel 
 print('turn at heading jumps); xtrk: the worst distance of the true position from the plan in force')
 print('(track, the default controller: x limit <= 1.10 and xtrk <= 20 mm outside the 2 s after a')
 print('disturbance, when the robot steers by a wrong estimate; the paper\'s controller for comparison).')
+print('robot.launch on emulators: nav_bringup/robot.launch unchanged, its drivers on closed-loop')
+print('device emulators (nav_hil), real time (RTF 1.0): goal within 2 cm, no contact, loc max <= 1 cm')
+print('(issue 17); the NAV200 in positioning mode (its own pose) or landmark mode (raw reflectors,')
+print('unlabelled).')
 print('Images and metrics.json: %s/<scenario>/' % out)

@@ -3,7 +3,10 @@
 # the simulator (Fig. 8 route, Fig. 9 two obstacles, Fig. 7 long run with disturbances,
 # a room of 24 obstacles; obstacles are found by detection on the way; the paper's three
 # again with the paper's controller alone)
-# through the real nodelets, and prints a table beside the paper's numbers.
+# through the real nodelets; then the robot's own configuration (nav_bringup/robot.launch,
+# unchanged) on closed-loop device emulators in real time (Fig. 8, Fig. 9 in both NAV200
+# modes; each in a private network namespace, for its LCM multicast); and prints a table
+# beside the paper's numbers.
 # Results: out/<scenario>/{metrics.json, occupancy.png, path.png, localization_error.png}.
 set -euo pipefail
 
@@ -38,10 +41,39 @@ for i in "${!scenarios[@]}"; do
     failed+=("${scenario}: ${reason}")
   fi
 done
+
+# The robot's own configuration on closed-loop emulators (nav_hil/robot_emulated_scenario.launch):
+# name:world:NAV200 protocol. Real time, each in a network namespace of its own: as root
+# `unshare -n`, otherwise a user namespace with it (`unshare -rn`).
+robot_scenarios=(robot_fig8:fig8:nav200 robot_fig9:fig9:nav200
+  robot_fig9_landmark:fig9:nav350_landmark)
+netns=(unshare -n)
+[[ "$(id -u)" -eq 0 ]] || netns=(unshare -rn)
+if ! "${netns[@]}" true 2>/dev/null; then
+  echo "[main] skipping the robot.launch runs: '${netns[*]}' is not allowed here (run as root)" >&2
+  robot_scenarios=()
+fi
+netns_up='ip link set lo up && ip route add 224.0.0.0/4 dev lo && exec "$@"'
+for i in "${!robot_scenarios[@]}"; do
+  IFS=: read -r scenario world protocol <<< "${robot_scenarios[$i]}"
+  echo "[main] robot.launch on emulators $((i + 1)) of ${#robot_scenarios[@]}: ${scenario}:" \
+    "${netns[*]} ... rosrun nav_sim run_scenario --world nav_world/worlds/${world}.yaml" \
+    "--launch nav_hil/robot_emulated_scenario.launch --arg nav200_protocol:=${protocol}" \
+    "--out ${out}/${scenario} (real time)"
+  if ! "${netns[@]}" bash -c "${netns_up}" netns rosrun nav_sim run_scenario \
+       --world "${repo}/nav_world/worlds/${world}.yaml" --timeout 60 --out "${out}/${scenario}" \
+       --launch nav_hil/robot_emulated_scenario.launch --arg "nav200_protocol:=${protocol}" \
+       > "${out}/${scenario}.json"; then
+    reason="$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["reason"])' \
+      "${out}/${scenario}/status.json" 2>/dev/null || echo "no status written")"
+    echo "[main] ${scenario} FAILED: ${reason} (log: ${out}/${scenario}/roslaunch.log)" >&2
+    failed+=("${scenario}: ${reason}")
+  fi
+done
 /usr/bin/python3 "${repo}/scripts/report.py" "${out}"
 if ((${#failed[@]} > 0)); then
-  echo "[main] ${#failed[@]} of ${#scenarios[@]} scenarios failed:" >&2
+  echo "[main] ${#failed[@]} of $((${#scenarios[@]} + ${#robot_scenarios[@]})) scenarios failed:" >&2
   printf '  %s\n' "${failed[@]}" >&2
   exit 1
 fi
-echo "[main] all ${#scenarios[@]} scenarios reached their goal; images and metrics in ${out}/<scenario>/"
+echo "[main] all $((${#scenarios[@]} + ${#robot_scenarios[@]})) scenarios reached their goal; images and metrics in ${out}/<scenario>/"
