@@ -28,6 +28,25 @@ def children(pid):
     return out
 
 
+def descendants(pid):
+    """Every process under pid, at this instant."""
+    out, todo = [], [pid]
+    while todo:
+        for child in children(todo.pop()):
+            out.append(child)
+            todo.append(child)
+    return out
+
+
+def alive(pid):
+    """Running (a zombie, waiting for its parent to reap it, is gone as far as we care)."""
+    try:
+        with open('/proc/%d/stat' % pid) as f:
+            return f.read().rsplit(')', 1)[1].split()[0] != 'Z'
+    except OSError:
+        return False
+
+
 def cmdline(pid):
     try:
         with open('/proc/%d/cmdline' % pid, 'rb') as f:
@@ -106,6 +125,29 @@ class RunScenarioTest(unittest.TestCase):
         with open(os.path.join(out, 'status.json')) as f:
             status = json.load(f)
         self.assertEqual((status['ok'], status['reached']), (True, False))
+
+
+class RunScenarioCleanupTest(unittest.TestCase):
+    def test_sigterm_stops_the_run_and_leaves_nothing_behind(self):
+        # A test's timeout or a supervisor stops run_scenario with SIGTERM: roslaunch and
+        # everything it started (master, rosout, the manager, the monitor) must be gone
+        # when it has exited, as after Ctrl-C; roslaunch runs in a session of its own, so
+        # nothing else would stop them (found: a master, rosout and a rosbag recorder
+        # alive an hour after a failed run).
+        out = tempfile.mkdtemp(prefix='term_')
+        run = start('fig9.yaml', out, '--real-time-factor', '1')
+        manager_of(run)  # the stack is up
+        wait_for_sim_time(out, 1.0)
+        started = descendants(run.pid)
+        self.assertGreater(len(started), 5, [cmdline(p) for p in started])
+        run.send_signal(signal.SIGTERM)
+        _, err = run.communicate(timeout=40)
+        self.assertEqual(run.returncode, 1, err)
+        self.assertIn('SCENARIO_INTERRUPTED', err)
+        deadline = time.monotonic() + 5  # the kernel reaps the orphans' exits
+        while time.monotonic() < deadline and any(alive(p) for p in started):
+            time.sleep(0.1)
+        self.assertEqual([cmdline(p) for p in started if alive(p)], [])
 
 
 if __name__ == '__main__':
