@@ -32,8 +32,13 @@
   <arg name="nav200_device" value="$(eval 'nav200' if arg('nav200_protocol') == 'nav200' else 'nav350')"/>
 
   <!-- The world: physics only. -->
-  <node pkg="nodelet" type="nodelet" name="sim_manager" args="manager" output="screen"
-        required="true"/>
+  <!-- nav_ros_util's manager.launch: under scripts/sanitize.sh it preloads the sanitizer
+       runtime (NAV_MANAGER_PREFIX), which the instrumented nodelets need. If it dies, the
+       simulator's loader below (required) ends with it. -->
+  <include file="$(find nav_ros_util)/launch/manager.launch">
+    <arg name="manager" value="sim_manager"/>
+    <arg name="num_worker_threads" value="2"/>
+  </include>
   <node pkg="nodelet" type="nodelet" name="simulator" output="screen" required="true"
         args="load nav_sim/SimulatorNodelet sim_manager">
     <param name="world_file" value="$(arg world)"/>
