@@ -416,6 +416,15 @@ TEST(Localizer, ASymmetricRoomIsReportedAmbiguousAndNeverLocksOnAGuess) {
   EXPECT_LT(to_twin, 0.1);
 }
 
+/// Fig. 7 (a) from t0: 0.5 s of NAV200 data as if from 0.3 m away along x (four revolutions
+/// of 0.125 s; the one starting at t0 + 0.5 is clean again). For the disturb argument.
+std::function<void(SmallSim&)> fig7aOffset(double t0) {
+  return [t0](SmallSim& s) {
+    s.measurement_offset =
+        (s.t >= t0 && s.t < t0 + 0.5 - 1e-6) ? Eigen::Vector2d(0.3, 0.0) : Eigen::Vector2d::Zero();
+  };
+}
+
 TEST(Localizer, BridgesAShortGlitchOfTheNavigatorWithOdometry) {
   // Fig. 7 (a): 0.5 s of NAV200 data as if from 0.3 m away (same heading): the filter keeps
   // to odometry and never leaves 2 cm.
@@ -423,11 +432,7 @@ TEST(Localizer, BridgesAShortGlitchOfTheNavigatorWithOdometry) {
   Localizer loc(optionsFor(sim));
   run(sim, loc, 10.0, 2.0);
   const double t0 = sim.t;
-  const double last_bad = lastBadAfter(sim, loc, 3.0, t0, [&](SmallSim& s) {
-    // Four revolutions of 0.125 s (the scan starting at t0 + 0.5 is clean again).
-    s.measurement_offset =
-        (s.t >= t0 && s.t < t0 + 0.5 - 1e-6) ? Eigen::Vector2d(0.3, 0.0) : Eigen::Vector2d::Zero();
-  });
+  const double last_bad = lastBadAfter(sim, loc, 3.0, t0, fig7aOffset(t0));
   EXPECT_LT(last_bad, 0.0) << "error over 2 cm at " << last_bad - t0 << " s";
   EXPECT_EQ(loc.stats().recoveries, 0);
   EXPECT_GT(loc.stats().rejected_gate, 10);
@@ -512,10 +517,7 @@ TEST(Localizer, PositioningModeBridgesAShortOffsetOfTheNavigator) {
   Localizer loc(optionsFor(sim));
   lastBadOnNavigatorPoses(sim, loc, 5.0, 1.0, [](SmallSim&) {});
   const double t0 = sim.t;
-  const double last_bad = lastBadOnNavigatorPoses(sim, loc, 3.0, t0, [&](SmallSim& s) {
-    s.measurement_offset =
-        (s.t >= t0 && s.t < t0 + 0.5 - 1e-6) ? Eigen::Vector2d(0.3, 0.0) : Eigen::Vector2d::Zero();
-  });
+  const double last_bad = lastBadOnNavigatorPoses(sim, loc, 3.0, t0, fig7aOffset(t0));
   EXPECT_LT(last_bad, 0.0) << "error over 2 cm at " << last_bad - t0 << " s";
   EXPECT_EQ(loc.stats().pose_recoveries, 0);
   EXPECT_EQ(loc.stats().poses_rejected, 4);
