@@ -8,7 +8,10 @@
  * Channels: receives NAV_MOTOR_CMD, publishes NAV_ENCODERS (100 Hz), NAV_MCU_STATUS
  * (10 Hz) and NAV_SONAR (10 Hz). With --sim it also publishes NAV_SIM_WHEELS (the true rim
  * speeds, 200 Hz) for nav_sim, and reports as sonar the ranges nav_sim measures in its
- * world (NAV_SIM_SONAR); without a simulator the sonar reports no echo (+inf).
+ * world (NAV_SIM_SONAR): the ring fires when the simulator's does, and each NAV_SONAR is
+ * sent on its sweep's arrival, stamped at the sweep's time (a board that sent the last
+ * sweep on a timer of its own would stamp readings up to a period old as new: 0-100 ms,
+ * drifting). Without a simulator the sonar reports no echo (+inf) at 10 Hz.
  * --loss drops that fraction of the link's packets in both directions (commands in;
  * encoders, sonar, status out), the simulator's channels excepted.
  * Each board stamps its packets from a clock of its own, as firmware does: it reads
@@ -51,6 +54,7 @@ typedef struct {
   double start_pc_s;                   /* the PC clock at the emulator's start */
   double mcu_clock_start_s, mcu_drift; /* the microcontroller clock: start (s), drift (+: slow) */
   double sonar_clock_start_s, sonar_drift;
+  int32_t sonar_seq;
 } emulator_t;
 
 static volatile sig_atomic_t g_stop = 0;
@@ -101,8 +105,12 @@ static void on_command(const lcm_recv_buf_t* rbuf, const char* channel,
   mcu_apply_command(&e->mcu, msg, now_s());
 }
 
+static void publish_sonar(emulator_t* e, double t);
+
 /* Raw handler for the simulator's sonar: the count is checked before the generated
- * decoder allocates an array of that size. */
+ * decoder allocates an array of that size. The sweep is sent on at once, stamped at the
+ * time nav_sim's link stamped it (the PC clock; its own arrival time if that is more than
+ * 0.5 s away, a link that stalled or a clock that stepped). */
 static void on_sim_sonar_raw(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   emulator_t* e = (emulator_t*)user;
   nav_lcm_sonar_ranges_t msg;
@@ -126,6 +134,11 @@ static void on_sim_sonar_raw(const lcm_recv_buf_t* rbuf, const char* channel, vo
   }
   for (i = 0; i < msg.count; ++i) e->sonar[i] = msg.range_m[i];
   ++e->rx_sim_sonar;
+  {
+    const double now = now_s();
+    const double swept = 1e-6 * (double)msg.utime;
+    publish_sonar(e, fabs(now - swept) <= 0.5 ? swept : now);
+  }
   nav_lcm_sonar_ranges_t_decode_cleanup(&msg);
 }
 
@@ -150,10 +163,11 @@ static void publish_status(emulator_t* e, double t) {
   if (send_or_lose(e)) nav_lcm_mcu_status_t_publish(e->lcm, "NAV_MCU_STATUS", &msg);
 }
 
-static void publish_sonar(emulator_t* e, double t, int32_t seq) {
+/* The ring's ranges as measured at PC time t. */
+static void publish_sonar(emulator_t* e, double t) {
   nav_lcm_sonar_ranges_t msg;
   msg.utime = utime_of(board_clock(e, e->sonar_clock_start_s, e->sonar_drift, t));
-  msg.seq = seq;
+  msg.seq = e->sonar_seq++;
   msg.count = (int16_t)e->sonar_count;
   msg.range_m = e->sonar;
   if (send_or_lose(e)) nav_lcm_sonar_ranges_t_publish(e->lcm, "NAV_SONAR", &msg);
@@ -348,7 +362,7 @@ int main(int argc, char** argv) {
     double next = start + dt, t = start, last = start;
     e.start_pc_s = start;
     long tick = 0;
-    int32_t encoder_seq = 0, sonar_seq = 0;
+    int32_t encoder_seq = 0;
     const int fd = lcm_get_fileno(e.lcm);
     while (!g_stop && (duration <= 0.0 || t - start < duration)) {
       /* (1) Serve LCM until the next tick is due. */
@@ -376,7 +390,7 @@ int main(int argc, char** argv) {
       if (e.sim && tick % 5 == 0) publish_sim_wheels(&e, t);
       if (tick % 100 == 0) {
         publish_status(&e, t);
-        publish_sonar(&e, t, sonar_seq++);
+        if (!e.sim) publish_sonar(&e, t); /* with nav_sim: on each of its sweeps */
       }
     }
   }

@@ -33,7 +33,7 @@
     <arg name="loss" value="$(arg loss)"/>
   </include>
   <node if="$(arg record_bag)" pkg="rosbag" type="record" name="recorder"
-        args="-b 1024 -O $(arg out_dir)/run.bag /joint_states /odom /nav200/reflectors /nav200/pose /scan /sonar /pose /ground_truth /plan /obstacles /wheel_cmd /diagnostics"/>
+        args="-b 1024 -O $(arg out_dir)/run.bag /joint_states /odom /nav200/reflectors /nav200/pose /scan /sonar /sim/sonar /pose /ground_truth /plan /obstacles /wheel_cmd /diagnostics"/>
   <node pkg="nav_sim" type="scenario_monitor" name="scenario_monitor" required="true" output="screen">
     <param name="world_file" value="$(arg world)"/>
     <param name="out_dir" value="$(arg out_dir)"/>

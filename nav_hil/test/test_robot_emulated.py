@@ -43,6 +43,24 @@ def last_diagnostics(bag_path):
     return last
 
 
+def sonar_stamp_errors(bag_path):
+    """Each /sonar sweep's stamp (the bridge's, from the emulated board's clock) minus the
+    stamp of the simulator's sweep it carries (/sim/sonar: when the ranges were measured),
+    s. Sweeps are matched by their ranges, bit for bit, where the simulator's are unique
+    (the robot moving); a sweep lost on the way has no match."""
+    import collections
+    import rosbag
+    by_topic = {'/sonar': collections.defaultdict(dict), '/sim/sonar': collections.defaultdict(dict)}
+    with rosbag.Bag(bag_path) as bag:
+        for topic, msg, _ in bag.read_messages(topics=list(by_topic)):
+            by_topic[topic][msg.header.stamp.to_nsec()][msg.header.frame_id] = msg.range
+    sweeps = {topic: {t: tuple(sorted(r.items())) for t, r in s.items()}
+              for topic, s in by_topic.items()}
+    seen = collections.Counter(sweeps['/sim/sonar'].values())
+    measured = {v: t for t, v in sweeps['/sim/sonar'].items() if seen[v] == 1}
+    return sorted(1e-9 * (t - measured[v]) for t, v in sweeps['/sonar'].items() if v in measured)
+
+
 def status_of(diagnostics, part):
     for name, values in diagnostics.items():
         if part in name:
@@ -68,6 +86,7 @@ def run_emulated(world, *args, record=False):
     metrics = json.load(open(metrics_path)) if os.path.exists(metrics_path) else None
     if metrics is not None and record and os.path.exists(os.path.join(out, 'run.bag')):
         metrics['diagnostics'] = last_diagnostics(os.path.join(out, 'run.bag'))
+        metrics['sonar_stamp_errors_s'] = sonar_stamp_errors(os.path.join(out, 'run.bag'))
     log = ''
     if os.path.exists(os.path.join(out, 'roslaunch.log')):
         log = open(os.path.join(out, 'roslaunch.log'), errors='replace').read()
@@ -122,8 +141,22 @@ class RobotLaunchClosedLoop(unittest.TestCase):
     def test_fig9_laser_off_sonar_alone_through_the_bridge(self):
         # No LMS291: the obstacles are found by the ultrasonic ring alone, its ranges
         # measured in the world and sent by the emulated board over LCM to the bridge.
-        m = self.check('fig9', 'nav200_protocol:=nav200', 'lms291:=false')
+        # Each sweep is stamped when it was measured: the board sends it on the
+        # simulator's sweep, not on a timer of its own (which stamped readings up to a
+        # period, 100 ms, old as new: 0-100 ms late, median 54 ms, drifting; on a busy
+        # machine the misplaced echoes made 13 false obstacles and a collision). Measured
+        # since: median -0.1 to -2.1 ms, 99 % within 6 ms, one sweep 92 ms late while the
+        # simulator's clock had stalled for 0.1 s.
+        m = self.check('fig9', 'nav200_protocol:=nav200', 'lms291:=false', record=True)
         self.assertGreaterEqual(m['obstacles_detected'], 1, m)
+        errors = m['sonar_stamp_errors_s']
+        magnitudes = sorted(abs(e) for e in errors)
+        print('sonar stamps: %d sweeps matched, median %.1f ms, 90 %% within %.1f ms'
+              % (len(errors), 1e3 * errors[len(errors) // 2],
+                 1e3 * magnitudes[9 * len(magnitudes) // 10]))
+        self.assertGreater(len(errors), 50, errors)  # of about 105 in the run
+        self.assertLessEqual(abs(errors[len(errors) // 2]), 0.005, errors)
+        self.assertLessEqual(magnitudes[9 * len(magnitudes) // 10], 0.020, errors)
 
     def test_fig9_with_faults_on_every_device_at_once(self):
         # 3 % corrupt, truncated and noisy telegrams on both serial devices, the NAV200's
