@@ -380,8 +380,15 @@ int main(int argc, char** argv) {
       }
       /* (2) Physics and watchdog, then the periodic outputs. */
       t = now_s();
-      /* the time that really passed (a late tick integrates a longer step) */
-      mcu_step(&e.mcu, t, t - last > 0.05 ? 0.05 : t - last);
+      /* The time that really passed: a late tick integrates a longer step (the model's
+       * discretisation is exact for any step), so that the counters follow the wheels
+       * through a stall of this process as hardware counters do (and as nav_sim, which
+       * integrates the same speeds over the same wall time, has the robot move). Not
+       * across a step of the clock (over 1 s, or back). */
+      {
+        const double dt_s = t - last;
+        mcu_step(&e.mcu, t, dt_s < 0.0 ? 0.0 : (dt_s > 1.0 ? 1.0 : dt_s));
+      }
       last = t;
       ++tick;
       next += dt;
