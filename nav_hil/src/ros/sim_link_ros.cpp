@@ -72,7 +72,10 @@ void SimLinkRos::onRawWheels(const lcm_recv_buf_t* rbuf, const char* /*channel*/
   }
   const auto& w = std::get<SimWheels>(decoded);
   nav_stack_msgs::WheelSpeeds msg;
-  msg.header.stamp = ros::Time::now();
+  // The emulator's wall clock at the measurement (not ROS time): the simulator runs the
+  // speeds at their wall times (nav_sim's hardware_in_the_loop), also when its clock
+  // catches up after a stall, where ROS time would have stood still.
+  msg.header.stamp.fromSec(w.t_s);
   msg.left = w.left_mps;
   msg.right = w.right_mps;
   wheel_pub_.publish(msg);

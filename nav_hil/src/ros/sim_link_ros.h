@@ -1,6 +1,7 @@
 // SimLinkNodelet's wrapper (hardware-in-the-loop only): couples nav_sim's world to the
 // microcontroller emulator over LCM. The emulator's true rim speeds (NAV_SIM_WHEELS) drive
-// the simulated robot (sim/wheel_truth, which nav_sim takes as exact wheel speeds); the
+// the simulated robot (sim/wheel_truth, which nav_sim takes as exact wheel speeds, stamped
+// with the emulator's wall clock at the measurement); the
 // ultrasonic ranges nav_sim measures in its world (sim/sonar, one Range per transducer)
 // go to the emulated ultrasonic board as one sweep (NAV_SIM_SONAR). Where nav_sim has the
 // robot (ground_truth) goes to the SICK emulators (NAV_SIM_TRUTH, nav_hil_lcm::sim_truth_t;

@@ -54,6 +54,7 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   // motors' true speeds, and the base (odom -> base_link) is the LCM bridge's, not ours.
   o.wheels_follow_command = p.boolean("hardware_in_the_loop", false);
   publish_odom_tf_ = !o.wheels_follow_command;
+  wheels_by_wall_time_ = o.wheels_follow_command && real_time_factor_ > 0.0;
   p.rejectUnknown();
   using namespace nav_world;
   const World world = loadWorld(
@@ -143,9 +144,23 @@ void SimulatorRos::onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg) {
     ROS_WARN_THROTTLE(5.0, "%s_BAD_COMMAND: non-finite wheel command ignored", kTag);
     return;
   }
+  cmd_t_ = sim_time_;
+  if (wheels_by_wall_time_) {
+    // A stamp that is no wall time of now (a link that stamps otherwise): its arrival.
+    constexpr double kMaxAgeS = 5.0;
+    constexpr size_t kMaxSamples = 2000;  // 10 s of the emulator's 200 Hz
+    const double now = ros::WallTime::now().toSec();
+    double wall = msg.header.stamp.toSec();
+    if (!(std::abs(now - wall) <= kMaxAgeS)) wall = now;
+    if (!wheel_history_.empty() && wall < wheel_history_.back().wall_s)
+      wall = wheel_history_.back().wall_s;
+    wheel_history_.push_back({wall, msg.left, msg.right});
+    if (wheel_history_.size() > kMaxSamples) wheel_history_.pop_front();
+    last_cmd_stamp_ = sim_time_;
+    return;
+  }
   cmd_left_ = msg.left;
   cmd_right_ = msg.right;
-  cmd_t_ = sim_time_;
   last_cmd_stamp_ = msg.header.stamp.toSec();
   command_arrived_.notify_all();
 }
@@ -216,6 +231,14 @@ void SimulatorRos::run() {
       }
       pending_disturbances_.clear();
       // A base stops when commands stop (as a real motor controller's watchdog does).
+      if (wheels_by_wall_time_ && !wheel_history_.empty()) {
+        // The newest sample measured by this step's wall time (the oldest if none was).
+        const double wall_now = wall_start.toSec() + sim_->time() / real_time_factor_;
+        while (wheel_history_.size() > 1 && wheel_history_[1].wall_s <= wall_now)
+          wheel_history_.pop_front();
+        cmd_left_ = wheel_history_.front().left;
+        cmd_right_ = wheel_history_.front().right;
+      }
       if (sim_->time() - cmd_t_ > command_timeout_s_)
         sim_->command(0.0, 0.0);
       else
