@@ -74,7 +74,11 @@ Simulator::Simulator(const nav_world::World& world, SimOptions options)
 }
 
 void Simulator::command(double left_mps, double right_mps) {
-  const double vmax = world_.robot.max_wheel_speed_mps;
+  // Hardware in the loop: the emulated motors' true speeds, whatever they are (their
+  // controller may drive them past the world's max_wheel_speed for a while; clamped here,
+  // the robot turned 2 % less than its encoders counted on Fig. 8's turn on the spot).
+  const double vmax = options_.wheels_follow_command ? std::numeric_limits<double>::infinity()
+                                                     : world_.robot.max_wheel_speed_mps;
   target_left_ = std::isfinite(left_mps) ? std::clamp(left_mps, -vmax, vmax) : 0.0;
   target_right_ = std::isfinite(right_mps) ? std::clamp(right_mps, -vmax, vmax) : 0.0;
 }

@@ -92,7 +92,8 @@ class Simulator {
  public:
   Simulator(const nav_world::World& world, SimOptions options);
 
-  /// Wheel rim speeds to aim for (m/s); limited to the robot's speed and acceleration.
+  /// Wheel rim speeds to aim for (m/s); limited to the robot's speed and acceleration (with
+  /// wheels_follow_command: the wheels' true speeds, taken as they are).
   void command(double left_mps, double right_mps);
   /// Advances physics and sensors by dt_s (in physics_dt_s steps).
   void step(double dt_s);
