@@ -33,6 +33,24 @@ TEST(Simulator, DrivesStraightWithinTheLimits) {
   EXPECT_NEAR(std::fmod(wheels.back().left_rad / (2 * M_PI / 2048), 1.0), 0.0, 1e-6);
 }
 
+TEST(Simulator, HardwareInTheLoopTakesTheWheelsTrueSpeedsAsTheyAre) {
+  // The emulated motors' speeds: past max_wheel_speed (0.5) too, and at once.
+  SimOptions hil;
+  hil.wheels_follow_command = true;
+  Simulator sim(fig9(), hil);
+  const Pose2 start = sim.truth();
+  sim.command(0.6, 0.6);
+  sim.step(1.0);
+  EXPECT_NEAR(std::hypot(sim.truth().x - start.x, sim.truth().y - start.y), 0.6, 1e-9);
+  EXPECT_NEAR(sim.trueSpeed(), 0.6, 1e-9);
+  // On the spot at 0.55 m/s a wheel: (0.55 + 0.55) / 0.40 = 2.75 rad/s for 1 s.
+  const double yaw = sim.truth().yaw;
+  sim.command(-0.55, 0.55);
+  sim.step(1.0);
+  EXPECT_NEAR(std::remainder(sim.truth().yaw - yaw, 2 * M_PI), std::remainder(2.75, 2 * M_PI),
+              1e-9);
+}
+
 TEST(Simulator, Nav200SeesEachReflectorAtItsInstantOncePerRevolution) {
   SimOptions labelled;
   labelled.nav200_report_ids = true;
