@@ -11,9 +11,12 @@
      is (NAV_SIM_TRUTH) to the SICK emulators, which answer from there: the NAV200 with its
      pose at the instant of each request, the NAV350 with its head's sweep, the LMS291 with
      the scan ray-cast in the world. Its own sensor outputs go aside (sim/...): everything
-     the stack sees comes through robot.launch's drivers. The stack runs on the simulator's
-     clock (/use_sim_time, set after robot.launch), at real time: the clock against which
-     the scenario monitor measures the truth. -->
+     the stack sees comes through robot.launch's drivers. Everything runs on the wall clock,
+     as on the robot: the simulator stamps its truth with the wall time of its sim time
+     (wall_clock, the epoch latched on /sim/epoch for the scenario monitor) and publishes no
+     /clock. (On a simulated clock, a stall of the machine stopped ROS time while the
+     emulated devices' clocks ran on: the drivers then stamped what came in meanwhile at
+     the stalled time, 2-5 cm off the truth for a moment.) -->
 <launch>
   <arg name="world" default="$(find nav_world)/worlds/fig9.yaml"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>
@@ -45,7 +48,7 @@
     <param name="real_time_factor" value="1.0"/>
     <param name="sync_period_s" value="0.0"/>
     <param name="clock_step_s" value="0.002"/>
-    <param name="clock_publish_period_s" value="0.002"/>
+    <param name="wall_clock" value="true"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_laser" value="false"/>
     <param name="start_subscribers" value="0"/>
@@ -88,5 +91,4 @@
     <arg name="lms291" value="$(arg lms291)"/>
   </include>
   <param name="nav200/use_device_ids" value="$(arg nav350_device_ids)"/>
-  <param name="/use_sim_time" value="true"/>
 </launch>

@@ -38,5 +38,6 @@
     <param name="world_file" value="$(arg world)"/>
     <param name="out_dir" value="$(arg out_dir)"/>
     <param name="timeout_s" value="$(arg timeout_s)"/>
+    <param name="wall_clock" value="true"/>
   </node>
 </launch>

@@ -17,6 +17,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/Range.h>
+#include <std_msgs/Time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +25,7 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "nav_sim/metrics.h"
@@ -46,6 +48,10 @@ class Monitor {
     judge.no_plan_timeout_s = p.number("no_plan_timeout_s", judge.no_plan_timeout_s, 0.1, 1e6);
     judge.stall_timeout_s = p.number("stall_timeout_s", judge.stall_timeout_s, 0.1, 1e6);
     const double progress_period_wall_s = p.number("progress_period_wall_s", 1.0, 0.05, 60.0);
+    // A simulator on the wall clock (its wall_clock parameter): stamps are wall times,
+    // taken back to sim time by the epoch it latches on sim/epoch; readings stamped before
+    // the epoch arrived are not recorded (counted in the log).
+    wall_clock_ = p.boolean("wall_clock", false);
     // Detection metrics: an obstacle counts as sighted once laser beams within this
     // range end on it (nav_tangent's detector ignores hits beyond its laser_max_range_m).
     record_.sight_range_m = p.number("sight_range_m", 6.0, 0.1, 100.0);
@@ -62,6 +68,7 @@ class Monitor {
     nav_sim::writeOccupancyImage(world_, out_dir_ + "/occupancy.png");
     progress_timer_ = nh.createWallTimer(ros::WallDuration(progress_period_wall_s),
                                          [this](const ros::WallTimerEvent&) { writeProgress(); });
+    if (wall_clock_) subs_.push_back(nh.subscribe("sim/epoch", 1, &Monitor::onEpoch, this));
     subs_.push_back(nh.subscribe("pose", 1000, &Monitor::onPose, this));
     subs_.push_back(nh.subscribe("plan", 10, &Monitor::onPlan, this));
     subs_.push_back(nh.subscribe("wheel_cmd", 1000, &Monitor::onWheelCmd, this));
@@ -83,10 +90,28 @@ class Monitor {
   }
 
  private:
+  void onEpoch(const std_msgs::Time& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    epoch_s_ = msg.data.toSec();
+    ROS_INFO("SCENARIO: the simulator's sim time 0 is wall time %.6f s", *epoch_s_);
+  }
+
+  /// A stamp in sim time; nullopt (and counted) before a wall-clock simulator's epoch.
+  std::optional<double> simTime(const ros::Time& stamp) {
+    if (!wall_clock_) return stamp.toSec();
+    if (!epoch_s_) {
+      if (++before_epoch_ == 1) ROS_INFO("SCENARIO: readings before sim/epoch are not recorded");
+      return std::nullopt;
+    }
+    return stamp.toSec() - *epoch_s_;
+  }
+
   void onTruth(const nav_msgs::Odometry& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
-    const double t = msg.header.stamp.toSec();
+    const auto sim_t = simTime(msg.header.stamp);
+    if (!sim_t) return;
+    const double t = *sim_t;
     if (record_.truth.empty()) {
       wall_start_ = ros::WallTime::now();
       sim_start_ = t;
@@ -123,18 +148,22 @@ class Monitor {
   void onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
-    record_.wheel_commands.push_back({msg.header.stamp.toSec(), msg.left, msg.right});
+    const auto t = simTime(msg.header.stamp);
+    if (!t) return;
+    record_.wheel_commands.push_back({*t, msg.left, msg.right});
   }
 
   void onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
+    const auto t = simTime(msg.header.stamp);
+    if (!t) return;
     const auto& p = msg.pose.pose;
     // The position's largest standard deviation: the 2x2 block's larger eigenvalue.
     const auto& c = msg.pose.covariance;
     const double mean = 0.5 * (c[0] + c[7]), half = 0.5 * (c[0] - c[7]);
     const double largest = mean + std::sqrt(half * half + c[1] * c[1]);
-    record_.estimate.push_back({msg.header.stamp.toSec(), p.position.x, p.position.y,
+    record_.estimate.push_back({*t, p.position.x, p.position.y,
                                 nav_ros_util::yawOf(p.orientation),
                                 std::sqrt(std::max(largest, 0.0))});
   }
@@ -142,25 +171,29 @@ class Monitor {
   void onPlan(const nav_msgs::Path& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
+    const auto t = simTime(msg.header.stamp);
+    if (!t) return;
     std::vector<Eigen::Vector2d> pts;
     double length = 0.0;
     for (const auto& pose : msg.poses) {
       pts.emplace_back(pose.pose.position.x, pose.pose.position.y);
       if (pts.size() > 1) length += (pts.back() - pts[pts.size() - 2]).norm();
     }
-    judge_->onPlan(msg.header.stamp.toSec(), pts);
+    judge_->onPlan(*t, pts);
     // An empty /plan stops the robot (no path, or the planner withholds it while detection
     // is blind): the judge sees it; the metrics count and measure plans.
     if (pts.empty()) return;
     if (record_.plans.empty()) record_.planned_length_m = length;
     record_.plans.push_back(pts);
-    record_.plan_times_s.push_back(msg.header.stamp.toSec());
+    record_.plan_times_s.push_back(*t);
   }
 
   void onObstacles(const nav_stack_msgs::CircleObstacleArray& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
-    nav_sim::DetectionSnapshot snap{msg.header.stamp.toSec(), {}};
+    const auto t = simTime(msg.header.stamp);
+    if (!t) return;
+    nav_sim::DetectionSnapshot snap{*t, {}};
     for (const auto& o : msg.obstacles) snap.circles.emplace_back(o.center.x, o.center.y, o.radius);
     record_.detections.push_back(std::move(snap));
   }
@@ -168,8 +201,9 @@ class Monitor {
   void onScan(const sensor_msgs::LaserScan& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
-    record_.scans.push_back(
-        {msg.header.stamp.toSec(), msg.angle_min, msg.angle_increment, msg.ranges});
+    const auto t = simTime(msg.header.stamp);
+    if (!t) return;
+    record_.scans.push_back({*t, msg.angle_min, msg.angle_increment, msg.ranges});
   }
 
   void onSonar(const sensor_msgs::Range& msg) {
@@ -177,7 +211,9 @@ class Monitor {
     if (index < 0) return;
     std::lock_guard<std::mutex> lock(mutex_);
     if (done_) return;
-    record_.sonar.push_back({msg.header.stamp.toSec(), index, msg.range});
+    const auto t = simTime(msg.header.stamp);
+    if (!t) return;
+    record_.sonar.push_back({*t, index, msg.range});
   }
 
   void finish(const nav_sim::Verdict& verdict) {
@@ -207,6 +243,9 @@ class Monitor {
   nav_sim::ScenarioRecord record_;
   std::unique_ptr<nav_sim::ScenarioJudge> judge_;
   bool done_ = false;
+  bool wall_clock_ = false;
+  std::optional<double> epoch_s_;  ///< wall_clock: the simulator's sim time 0 (wall time)
+  long before_epoch_ = 0;
   double sim_start_ = 0.0;
   ros::WallTime wall_start_;
 };

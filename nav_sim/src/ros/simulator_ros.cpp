@@ -12,6 +12,7 @@
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/Range.h>
+#include <std_msgs/Time.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
@@ -37,6 +38,7 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   obstacle_oracle_ = p.boolean("obstacle_oracle", false);
   o.sighting_range_m = p.number("sighting_range_m", o.sighting_range_m, 0.0, 100.0);
   real_time_factor_ = p.number("real_time_factor", 1.0, 0.0, 1000.0);
+  wall_clock_ = p.boolean("wall_clock", false);
   clock_step_s_ = p.number("clock_step_s", 0.01, 0.001, 0.1);
   clock_publish_period_s_ = p.number("clock_publish_period_s", 0.01, 0.001, 1.0);
   command_timeout_s_ = p.number("command_timeout_s", 0.5, 0.01, 10.0);
@@ -56,6 +58,11 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   publish_odom_tf_ = !o.wheels_follow_command;
   wheels_by_wall_time_ = o.wheels_follow_command && real_time_factor_ > 0.0;
   p.rejectUnknown();
+  if (wall_clock_ && (real_time_factor_ != 1.0 || sync_period_s_ > 0.0)) {
+    throw nav_ros_util::ParamError(
+        "SIM_PARAM: wall_clock needs real_time_factor 1 and sync_period_s 0 (the stamps are "
+        "wall times)");
+  }
   using namespace nav_world;
   const World world = loadWorld(
       world_file,
@@ -64,7 +71,10 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   sim_ = std::make_unique<Simulator>(world, simOptionsFromWorld(world, o));
   sim_->enableLaser(laser);
 
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  if (wall_clock_)
+    epoch_pub_ = nh_.advertise<std_msgs::Time>("sim/epoch", 1, true);
+  else
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 2000);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 2000);
   truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 2000);
@@ -210,6 +220,13 @@ void SimulatorRos::run() {
   }
   ros::WallDuration(0.2).sleep();  // let the connections settle
   const ros::WallTime wall_start = ros::WallTime::now();
+  if (wall_clock_) {
+    epoch_s_ = wall_start.toSec();
+    std_msgs::Time epoch;
+    epoch.data = ros::Time(epoch_s_);
+    epoch_pub_.publish(epoch);
+    ROS_INFO("%s: on the wall clock, sim time 0 at %.6f s (sim/epoch)", kTag, epoch_s_);
+  }
   double next_sync = sync_period_s_;
   // Obstacle detection places its first reading only once its tf (the localizer's map ->
   // odom, robot_state_publisher's mounts) has connected: on a busy machine that took up to
@@ -248,7 +265,7 @@ void SimulatorRos::run() {
     sim_time_ = sim_->time();
     // /clock goes to every node over TCP (each has use_sim_time): publishing it less often
     // than the physics steps saves most of the wall time per step when running fast.
-    if (sim_->time() + 1e-9 >= next_clock) {
+    if (!wall_clock_ && sim_->time() + 1e-9 >= next_clock) {
       rosgraph_msgs::Clock clock;
       clock.clock = ros::Time(sim_->time());
       clock_pub_.publish(clock);
@@ -308,7 +325,7 @@ void SimulatorRos::run() {
 void SimulatorRos::publishOutputs() {
   const auto& world = sim_->world();
   for (const auto& w : sim_->takeWheels()) {
-    const ros::Time stamp(w.t_s);
+    const ros::Time stamp = stampAt(w.t_s);
     nav_drivers::OdometryState o;
     o.t_s = w.t_s;
     o.left_rad = w.left_rad;
@@ -338,19 +355,19 @@ void SimulatorRos::publishOutputs() {
   }
   for (const auto& s : sim_->takeScans()) {
     nav200_scan_pub_.publish(nav_drivers::toReflectorScan(
-        s.range_m, s.bearing_rad, s.id, ros::Time(std::max(s.stamp_s, 1e-6)), s.scan_time_s,
+        s.range_m, s.bearing_rad, s.id, stampAt(std::max(s.stamp_s, 1e-6)), s.scan_time_s,
         nav_world::frames::kNav200));
   }
   for (const auto& pose : sim_->takePoses()) {
     if (pose.quality == 0) continue;  // invalid: the device reports no position
     nav200_pose_pub_.publish(nav_drivers::toPoseWithCovariance(
         pose.sensor.x, pose.sensor.y, pose.sensor.yaw, sim_->options().nav200_pose_sigma_m,
-        sim_->options().nav200_pose_sigma_rad, ros::Time(pose.t_s), map_frame_));
+        sim_->options().nav200_pose_sigma_rad, stampAt(pose.t_s), map_frame_));
   }
   for (const auto& s : sim_->takeSonar()) {
     const auto& sonar = sim_->world().sonar;
     const sensor_msgs::Range r =
-        nav_drivers::toRange(s.range_m, ros::Time(s.t_s), nav_world::frames::sonar(s.index),
+        nav_drivers::toRange(s.range_m, stampAt(s.t_s), nav_world::frames::sonar(s.index),
                              sonar.fov_rad, sonar.min_range_m, sonar.max_range_m);
     sonar_pub_.publish(r);
   }
@@ -358,7 +375,7 @@ void SimulatorRos::publishOutputs() {
     sensor_msgs::LaserScan scan;
     // The simulated scan takes all its beams at one instant (t_s), so it is stamped then,
     // with time_increment 0; the LMS291 driver stamps a real sweep at its middle.
-    scan.header.stamp = ros::Time(std::max(l.t_s, 1e-6));
+    scan.header.stamp = stampAt(std::max(l.t_s, 1e-6));
     scan.header.frame_id = nav_world::frames::kLaser;
     scan.angle_min = static_cast<float>(-M_PI / 2);
     scan.angle_increment = static_cast<float>(sim_->world().laser.resolution_rad);
@@ -373,7 +390,7 @@ void SimulatorRos::publishOutputs() {
   }
   if (sim_->sightingsChanged() && obstacle_oracle_) {
     nav_stack_msgs::CircleObstacleArray a;
-    a.header.stamp = ros::Time(sim_->time());
+    a.header.stamp = stampAt(sim_->time());
     a.header.frame_id = map_frame_;
     for (int i : sim_->sighted()) {
       nav_stack_msgs::CircleObstacle o;

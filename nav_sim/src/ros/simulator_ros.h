@@ -38,6 +38,12 @@ class SimulatorRos {
   ros::NodeHandle nh_;
   std::unique_ptr<Simulator> sim_;
   double real_time_factor_ = 1.0;  ///< 0: as fast as the stack keeps up
+  /// wall_clock: no /clock; every stamp is the wall time of its sim time (epoch_ + t, the
+  /// epoch the wall time the clock started at, latched on sim/epoch), for a stack on the
+  /// wall clock as on the robot (nav_hil/robot_emulated.launch). Real time only.
+  bool wall_clock_ = false;
+  double epoch_s_ = 0.0;
+  ros::Time stampAt(double t_s) const { return ros::Time(epoch_s_ + t_s); }
   double clock_step_s_ = 0.01;
   double clock_publish_period_s_ = 0.01;  ///< /clock at most this often (sim time)
   double command_timeout_s_ = 0.5;
@@ -60,6 +66,7 @@ class SimulatorRos {
   int start_truth_subscribers_ = 0;
   std::string odom_frame_ = nav_world::frames::kOdom, base_frame_ = nav_world::frames::kBaseLink,
               map_frame_ = nav_world::frames::kMap;
+  ros::Publisher epoch_pub_;
   ros::Publisher clock_pub_, joint_pub_, odom_pub_, truth_pub_, scan_pub_, nav200_scan_pub_,
       nav200_pose_pub_, sonar_pub_, obstacles_pub_, world_pub_;
   std::vector<ros::Subscriber> subs_;
