@@ -6,8 +6,8 @@ terminals). Each run is `run_scenario --launch nav_hil/robot_emulated_scenario.l
 real time, inside a private network namespace of its own (`unshare -n`, lo up, multicast
 routed on it; needs root, as CI runs), Fig. 8 and Fig. 9 in both NAV200 modes, and is
 judged on its metrics.json against issue 17's targets: the goal within 2 cm, no contact,
-localization within 1 cm throughout (after the first 2 s, as every scenario; in Fig. 9,
-not yet met in Fig. 8, below). The obstacles are unknown and found through the drivers.
+localization within 1 cm throughout (after the first 2 s, as every scenario). The
+obstacles are unknown and found through the drivers.
 Also Fig. 9 with the laser off (the sonar ring alone) and with faults on every device at
 once (their counts in /diagnostics)."""
 import json
@@ -121,22 +121,16 @@ class RobotLaunchClosedLoop(unittest.TestCase):
         m = self.check('fig9', 'nav200_protocol:=nav350_landmark')
         self.assertEqual(m['obstacles_detected'], 2, m)
 
-    # Fig. 8 in both modes: localization not held to 1 cm here, issue 17's target not met
-    # yet. Measured on this machine alone: max 6.7-14.4 mm (positioning), 9.7-11.3 mm
-    # (landmark); 22 mm in a CI run (positioning). The heading RMS is 0.41-0.43 deg against
-    # 0.056 deg in the simulator alone, largest at the turn on the spot (2.5 rad/s): not the
-    # link between the emulated motors and the simulator (at 1 kHz instead of 200 Hz,
-    # unchanged), cause not found.
-    def check_fig8(self, protocol):
-        m = self.check('fig8', 'nav200_protocol:=' + protocol, loc_max_m=None)
-        print('fig8 %s: loc max %.1f mm, heading RMS %.2f deg (target 10 mm, not asserted)'
-              % (protocol, 1000 * m['loc_max_m'], m['heading_rms_deg']))
-
+    # Fig. 8 in both modes, held to 1 cm since the simulator stopped clamping the emulated
+    # motors' true speeds to max_wheel_speed (the robot's truth turned 2 % less than its
+    # encoders counted on the turn on the spot) and the emulated loop runs on the wall
+    # clock. Measured since (seeds 1-3, this machine alone): loc max 3.0-5.6 mm, heading
+    # RMS 0.10-0.14 deg (before: 6.7-22 mm, 0.37-0.45 deg).
     def test_fig8_positioning_mode(self):
-        self.check_fig8('nav200')
+        self.check('fig8', 'nav200_protocol:=nav200')
 
     def test_fig8_landmark_mode_unlabelled(self):
-        self.check_fig8('nav350_landmark')
+        self.check('fig8', 'nav200_protocol:=nav350_landmark')
 
     def test_fig9_laser_off_sonar_alone_through_the_bridge(self):
         # No LMS291: the obstacles are found by the ultrasonic ring alone, its ranges
