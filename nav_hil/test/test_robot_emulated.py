@@ -61,6 +61,43 @@ def sonar_stamp_errors(bag_path):
     return sorted(1e-9 * (t - measured[v]) for t, v in sweeps['/sonar'].items() if v in measured)
 
 
+def replay_errors(bag_path, world):
+    """The recorded run through nav_kalman's localize_bag as robot.launch configures a
+    positioning-mode NAV200 (nav200_pose_mode always): its /pose against the recorded
+    /ground_truth and against the live /pose of the same stamp, m, after the first 2 s."""
+    import bisect
+    import rosbag
+    out = bag_path + '.replay.bag'
+    r = subprocess.run(['rosrun', 'nav_kalman', 'localize_bag', bag_path, out, '--world', world,
+                        '--param', 'nav200_pose_mode:=always'], capture_output=True, text=True,
+                       timeout=300)
+    if r.returncode != 0:
+        raise AssertionError('localize_bag failed (%d): %s' % (r.returncode, r.stderr))
+    truth, live = [], {}
+    with rosbag.Bag(bag_path) as bag:
+        for topic, msg, _ in bag.read_messages(topics=['/ground_truth', '/pose']):
+            p = msg.pose.pose.position
+            if topic == '/ground_truth':
+                truth.append((msg.header.stamp.to_sec(), p.x, p.y))
+            else:
+                live[msg.header.stamp.to_nsec()] = (p.x, p.y)
+    times = [t for t, _, _ in truth]
+    to_truth, to_live = [], []
+    with rosbag.Bag(out) as bag:
+        for _, msg, _ in bag.read_messages(topics=['/pose']):
+            t, p = msg.header.stamp.to_sec(), msg.pose.pose.position
+            i = bisect.bisect_left(times, t)
+            if t - times[0] < 2.0 or i == 0 or i == len(times):
+                continue
+            (t0, x0, y0), (t1, x1, y1) = truth[i - 1], truth[i]
+            a = (t - t0) / (t1 - t0)
+            to_truth.append(((p.x - x0 - a * (x1 - x0)) ** 2 + (p.y - y0 - a * (y1 - y0)) ** 2) ** 0.5)
+            same = live.get(msg.header.stamp.to_nsec())
+            if same is not None:
+                to_live.append(((p.x - same[0]) ** 2 + (p.y - same[1]) ** 2) ** 0.5)
+    return to_truth, to_live
+
+
 def status_of(diagnostics, part):
     for name, values in diagnostics.items():
         if part in name:
@@ -72,7 +109,7 @@ def count(values, *keys):
     return sum(int(float(values.get(k, 0))) for k in keys)
 
 
-def run_emulated(world, *args, record=False):
+def run_emulated(world, *args, record=False, replay=False):
     out = tempfile.mkdtemp(prefix='robot_emulated_')
     env = dict(os.environ, ROS_IP='127.0.0.1')
     env.pop('ROS_MASTER_URI', None)  # run_scenario starts a master of its own
@@ -87,6 +124,9 @@ def run_emulated(world, *args, record=False):
     if metrics is not None and record and os.path.exists(os.path.join(out, 'run.bag')):
         metrics['diagnostics'] = last_diagnostics(os.path.join(out, 'run.bag'))
         metrics['sonar_stamp_errors_s'] = sonar_stamp_errors(os.path.join(out, 'run.bag'))
+        if replay:
+            metrics['replay_to_truth_m'], metrics['replay_to_live_m'] = replay_errors(
+                os.path.join(out, 'run.bag'), world_path(world))
     log = ''
     if os.path.exists(os.path.join(out, 'roslaunch.log')):
         log = open(os.path.join(out, 'roslaunch.log'), errors='replace').read()
@@ -95,8 +135,8 @@ def run_emulated(world, *args, record=False):
 
 
 class RobotLaunchClosedLoop(unittest.TestCase):
-    def check(self, world, *args, record=False, loc_max_m=0.01):
-        rc, m, out, log = run_emulated(world, *args, record=record)
+    def check(self, world, *args, record=False, replay=False, loc_max_m=0.01):
+        rc, m, out, log = run_emulated(world, *args, record=record or replay, replay=replay)
         tail = '\n'.join(log.splitlines()[-40:])
         self.assertIsNotNone(m, 'no metrics.json (exit %d):\n%s\n%s' % (rc, out[-3000:], tail))
         summary = {k: m.get(k) for k in (
@@ -113,9 +153,23 @@ class RobotLaunchClosedLoop(unittest.TestCase):
             self.assertLessEqual(m['loc_max_m'], loc_max_m, summary)
         return m
 
-    def test_fig9_positioning_mode(self):
-        m = self.check('fig9', 'nav200_protocol:=nav200')
+    def test_fig9_positioning_mode_and_its_replay(self):
+        # The recorded run replays through localize_bag (the robot's configuration) to the
+        # same localization: measured (5 runs) 1.25-2.14 mm RMS, 2.4-4.2 mm at most from the
+        # truth, within 0.37-1.40 mm of the live poses (the live filter started on a few
+        # messages from before the recorder's first, up to 0.11 s; the difference decays
+        # over the run), held to twice that.
+        m = self.check('fig9', 'nav200_protocol:=nav200', replay=True)
         self.assertEqual(m['obstacles_detected'], 2, m)
+        to_truth, to_live = m['replay_to_truth_m'], m['replay_to_live_m']
+        print('replay: %d poses, %.2f mm RMS, %.2f mm max from the truth; %d with a live pose '
+              'of their stamp, %.3f mm from it at most'
+              % (len(to_truth), 1e3 * (sum(e * e for e in to_truth) / len(to_truth)) ** 0.5,
+                 1e3 * max(to_truth), len(to_live), 1e3 * max(to_live)))
+        self.assertGreater(len(to_truth), 500, m)  # 100 Hz over about 9 s
+        self.assertLessEqual(max(to_truth), 0.01)
+        self.assertGreater(len(to_live), 0.9 * len(to_truth))
+        self.assertLessEqual(max(to_live), 0.003)
 
     def test_fig9_landmark_mode_unlabelled(self):
         m = self.check('fig9', 'nav200_protocol:=nav350_landmark')
