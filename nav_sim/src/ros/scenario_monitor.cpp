@@ -163,8 +163,7 @@ class Monitor {
     const auto& c = msg.pose.covariance;
     const double mean = 0.5 * (c[0] + c[7]), half = 0.5 * (c[0] - c[7]);
     const double largest = mean + std::sqrt(half * half + c[1] * c[1]);
-    record_.estimate.push_back({*t, p.position.x, p.position.y,
-                                nav_ros_util::yawOf(p.orientation),
+    record_.estimate.push_back({*t, p.position.x, p.position.y, nav_ros_util::yawOf(p.orientation),
                                 std::sqrt(std::max(largest, 0.0))});
   }
 
