@@ -1,5 +1,6 @@
 // rosrun nav_sim evaluate_localization --world W.yaml [--seeds N] [--duration S] [--speed V]
 // [--slip SIGMA] (default: the world's sensors.encoders, as the rest of the odometry)
+// [--positioning]
 // rosrun nav_sim evaluate_localization --global --world W.yaml [--seeds N] [--rounds R]
 //
 // The localization evaluation of nav_kalman (ROS-free, as fast as it can): the simulator
@@ -9,6 +10,10 @@
 // heading RMS, and the same for triangulation alone (each scan on its own) and odometry
 // alone (dead reckoning from the true start); then runs with the world's disturbances
 // (Fig. 7) and reports the recovery times (back under 2 cm for good). One table on stdout.
+//
+// --positioning: a NAV200 in positioning mode (robot.launch's default): the localizer gets
+// the device's own poses (sigma the world's nav200 pose sigma, as the simulator publishes
+// them) instead of its reflectors, and the baseline is those poses on their own.
 //
 // --global: global localization with unlabelled reflectors and no initial pose
 // (nav_sim/global_localization_eval.h): per seed, the start at a random pose, then R rounds
@@ -44,7 +49,7 @@ using nav_world::kPi;
 using nav_world::wrapPi;
 
 Result runOnce(nav_world::World world, unsigned seed, double duration, double speed,
-               std::optional<double> slip, bool disturbances) {
+               std::optional<double> slip, bool disturbances, bool positioning) {
   if (!disturbances) world.disturbances.clear();
   world.obstacles.clear();  // open loop: nothing to avoid, nothing to hide reflectors
   // A circle around the room's centre, as large as the room allows.
@@ -97,7 +102,27 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
         r.odo_max = std::max(r.odo_max, eo);
       }
     }
+    for (const auto& p : sim.takePoses()) {
+      if (!positioning || p.quality == 0) continue;  // quality 0: the device has no position
+      nav_kalman::SensorPose pose;
+      pose.t_s = p.t_s;
+      pose.pose = Eigen::Vector3d(p.sensor.x, p.sensor.y, p.sensor.yaw);
+      const double sxy = so.nav200_pose_sigma_m, syaw = so.nav200_pose_sigma_rad;
+      pose.covariance = Eigen::Vector3d(sxy * sxy, sxy * sxy, syaw * syaw).asDiagonal();
+      loc.addSensorPose(pose);
+      // The device's poses on their own (base_link from nav200_link), against the truth now.
+      if (sim.time() >= 2.0) {
+        const double yaw = p.sensor.yaw - lo.mount.yaw_rad;
+        const double x = p.sensor.x - std::cos(yaw) * lo.mount.x_m + std::sin(yaw) * lo.mount.y_m;
+        const double y = p.sensor.y - std::sin(yaw) * lo.mount.x_m - std::cos(yaw) * lo.mount.y_m;
+        const double e = std::hypot(x - truth.x, y - truth.y);
+        tri2 += e * e;
+        r.tri_max = std::max(r.tri_max, e);
+        ++n_tri;
+      }
+    }
     for (const auto& s : sim.takeScans()) {
+      if (positioning) continue;
       loc.addScan(
           {s.stamp_s, s.scan_time_s, s.range_m, s.bearing_rad, std::vector<int>(s.id.size(), -1)});
       // Triangulation alone, against the truth at the scan's end (now, within 10 ms).
@@ -115,7 +140,6 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
         ++n_tri;
       }
     }
-    sim.takePoses();
     sim.takeSonar();
     sim.takeLaser();
   }
@@ -190,7 +214,7 @@ int runGlobal(const nav_world::World& world, const std::string& path, int seeds,
 int main(int argc, char** argv) {
   std::string world_path;
   int seeds = 10, rounds = 3;
-  bool global = false;
+  bool global = false, positioning = false;
   double duration = 300.0, speed = 0.45;
   std::optional<double> slip;  // the world's (sensors.encoders) unless given
   for (int i = 1; i < argc; ++i) {
@@ -207,11 +231,13 @@ int main(int argc, char** argv) {
       slip = std::stod(argv[++i]);
     else if (a == "--global")
       global = true;
+    else if (a == "--positioning")
+      positioning = true;
     else if (a == "--rounds" && i + 1 < argc)
       rounds = std::stoi(argv[++i]);
     else {
       std::cerr << "evaluate_localization: usage: --world W.yaml [--seeds N] [--duration S] "
-                   "[--speed V] [--slip SIGMA] [--global [--rounds R]]"
+                   "[--speed V] [--slip SIGMA] [--positioning] [--global [--rounds R]]"
                 << std::endl;
       return 2;
     }
@@ -227,11 +253,12 @@ int main(int argc, char** argv) {
     std::printf(
         "world %s, %d seeds, %.0f s each at %.2f m/s on a circle, NAV200 %.0f Hz, +-%.1f %% range, "
         "+-%.2f deg bearing, wheel slip sigma %.3f per ms, left wheel radius %+.2f %%, %d "
-        "ticks per turn\n",
+        "ticks per turn%s\n",
         world_path.c_str(), seeds, duration, speed, world.nav200->rate_hz,
         world.nav200->range_noise_pct, world.nav200->bearing_noise_deg,
         slip.value_or(odometry.slip_sigma), 100.0 * odometry.left_wheel_radius_error,
-        world.robot.encoder_ticks_per_rev);
+        world.robot.encoder_ticks_per_rev,
+        positioning ? "; positioning mode: the NAV200's own poses (tri: those poses alone)" : "");
     std::printf("%-6s %10s %10s %10s | %10s %10s | %10s %10s", "seed", "ekf rms mm", "ekf max mm",
                 "head rms", "tri rms mm", "tri max mm", "odo rms mm", "odo max mm");
     if (!world.disturbances.empty()) std::printf(" | recovery s");
@@ -240,14 +267,14 @@ int main(int argc, char** argv) {
     std::vector<double> worst_recovery(world.disturbances.size(), 0.0);
     for (int seed = 1; seed <= seeds; ++seed) {
       const Result clean =
-          runOnce(world, static_cast<unsigned>(seed), duration, speed, slip, false);
+          runOnce(world, static_cast<unsigned>(seed), duration, speed, slip, false, positioning);
       std::printf("%-6d %10.3f %10.3f %10.4f | %10.2f %10.2f | %10.1f %10.1f", seed,
                   clean.ekf_rms * 1e3, clean.ekf_max * 1e3, clean.ekf_heading_rms,
                   clean.tri_rms * 1e3, clean.tri_max * 1e3, clean.odo_rms * 1e3,
                   clean.odo_max * 1e3);
       if (!world.disturbances.empty()) {
         const Result dist =
-            runOnce(world, static_cast<unsigned>(seed), duration, speed, slip, true);
+            runOnce(world, static_cast<unsigned>(seed), duration, speed, slip, true, positioning);
         std::printf(" |");
         for (size_t i = 0; i < dist.recovery.size(); ++i) {
           std::printf(" %.3f", dist.recovery[i]);
