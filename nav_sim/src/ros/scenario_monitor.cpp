@@ -50,7 +50,7 @@ class Monitor {
     const double progress_period_wall_s = p.number("progress_period_wall_s", 1.0, 0.05, 60.0);
     // A simulator on the wall clock (its wall_clock parameter): stamps are wall times,
     // taken back to sim time by the epoch it latches on sim/epoch; readings stamped before
-    // the epoch arrived are not recorded (counted in the log).
+    // the epoch arrived are not recorded (said once in the log).
     wall_clock_ = p.boolean("wall_clock", false);
     // Detection metrics: an obstacle counts as sighted once laser beams within this
     // range end on it (nav_tangent's detector ignores hits beyond its laser_max_range_m).
@@ -96,7 +96,7 @@ class Monitor {
     ROS_INFO("SCENARIO: the simulator's sim time 0 is wall time %.6f s", *epoch_s_);
   }
 
-  /// A stamp in sim time; nullopt (and counted) before a wall-clock simulator's epoch.
+  /// A stamp in sim time; nullopt before a wall-clock simulator's epoch arrived.
   std::optional<double> simTime(const ros::Time& stamp) {
     if (!wall_clock_) return stamp.toSec();
     if (!epoch_s_) {
