@@ -65,6 +65,13 @@ ReflectorModel reflectorModel(const StateVector& x, const Eigen::Vector2d& m, co
   return out;
 }
 
+Eigen::Vector3d basePoseFromSensor(const Eigen::Vector3d& sensor, const Mount& mount) {
+  const double theta = wrapPi(sensor(2) - mount.yaw_rad);
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {sensor(0) - (c * mount.x_m - s * mount.y_m), sensor(1) - (s * mount.x_m + c * mount.y_m),
+          theta};
+}
+
 SensorPoseModel sensorPoseModel(const StateVector& x, const Mount& mount) {
   const double c = std::cos(x(kTheta)), s = std::sin(x(kTheta));
   SensorPoseModel out;

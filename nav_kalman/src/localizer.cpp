@@ -172,13 +172,10 @@ void Localizer::addSensorPose(const SensorPose& p) {
 
 Localizer::Event Localizer::resetOnSensorPose(const Event& e) const {
   // base_link = nav200_link - mount; the NAV200's covariance for the pose.
-  const auto& m = options_.mount;
-  const double theta = wrapPi(e.pose(2) - m.yaw_rad);
-  const double c = std::cos(theta), s = std::sin(theta);
   Event reset = e;
   reset.kind = Event::Kind::kReset;
   reset.seen = true;
-  reset.pose << e.pose(0) - (c * m.x_m - s * m.y_m), e.pose(1) - (s * m.x_m + c * m.y_m), theta;
+  reset.pose = basePoseFromSensor(e.pose, options_.mount);
   return reset;
 }
 

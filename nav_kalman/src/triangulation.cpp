@@ -86,10 +86,7 @@ std::optional<TriangulationResult> triangulate(const std::vector<MatchedObservat
 
   // (3) Sensor pose to base_link pose: theta = psi - mount yaw, p = p_s - R(theta) t.
   TriangulationResult out;
-  const double theta = wrapPi(sensor(2) - mount.yaw_rad);
-  const double c = std::cos(theta), s = std::sin(theta);
-  out.pose << sensor(0) - (c * mount.x_m - s * mount.y_m),
-      sensor(1) - (s * mount.x_m + c * mount.y_m), theta;
+  out.pose = basePoseFromSensor(sensor, mount);
   out.rms_normalized = std::sqrt(r.squaredNorm() / static_cast<double>(2 * n));
   if (!out.pose.allFinite()) return std::nullopt;
   return out;

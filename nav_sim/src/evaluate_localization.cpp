@@ -112,10 +112,8 @@ Result runOnce(nav_world::World world, unsigned seed, double duration, double sp
       loc.addSensorPose(pose);
       // The device's poses on their own (base_link from nav200_link), against the truth now.
       if (sim.time() >= 2.0) {
-        const double yaw = p.sensor.yaw - lo.mount.yaw_rad;
-        const double x = p.sensor.x - std::cos(yaw) * lo.mount.x_m + std::sin(yaw) * lo.mount.y_m;
-        const double y = p.sensor.y - std::sin(yaw) * lo.mount.x_m - std::cos(yaw) * lo.mount.y_m;
-        const double e = std::hypot(x - truth.x, y - truth.y);
+        const Eigen::Vector3d base = nav_kalman::basePoseFromSensor(pose.pose, lo.mount);
+        const double e = std::hypot(base(0) - truth.x, base(1) - truth.y);
         tri2 += e * e;
         r.tri_max = std::max(r.tri_max, e);
         ++n_tri;

@@ -28,6 +28,10 @@ struct Mount {
   double yaw_rad = 0.0;
 };
 
+/// base_link's pose (x, y, theta) in map from nav200_link's (x, y, psi) there:
+/// theta = psi - mount yaw, p = p_s - R(theta) t.
+Eigen::Vector3d basePoseFromSensor(const Eigen::Vector3d& sensor, const Mount& mount);
+
 /// Wheel odometry between two instants, and the wheel velocities at the second one.
 struct OdometryIncrement {
   double left_m = 0.0;  ///< rim distance of the left wheel, forward positive
