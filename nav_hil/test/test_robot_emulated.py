@@ -161,6 +161,7 @@ class RobotLaunchClosedLoop(unittest.TestCase):
         # over the run), held to twice that.
         m = self.check('fig9', 'nav200_protocol:=nav200', replay=True)
         self.assertEqual(m['obstacles_detected'], 2, m)
+        self.assertEqual(m['false_detections'], 0, m)  # over the whole run, duplicates too
         to_truth, to_live = m['replay_to_truth_m'], m['replay_to_live_m']
         print('replay: %d poses, %.2f mm RMS, %.2f mm max from the truth; %d with a live pose '
               'of their stamp, %.3f mm from it at most'
@@ -174,6 +175,8 @@ class RobotLaunchClosedLoop(unittest.TestCase):
     def test_fig9_landmark_mode_unlabelled(self):
         m = self.check('fig9', 'nav200_protocol:=nav350_landmark')
         self.assertEqual(m['obstacles_detected'], 2, m)
+        # The CI run that failed stop 28 had 13 here (the sonar's stale stamps, since fixed).
+        self.assertEqual(m['false_detections'], 0, m)
 
     # Fig. 8 in both modes, held to 1 cm since the simulator stopped clamping the emulated
     # motors' true speeds to max_wheel_speed (the robot's truth turned 2 % less than its
