@@ -89,8 +89,10 @@ if(CATKIN_ENABLE_TESTING)
   # run_scenario's exit codes: a killed manager named within 5 s, a run out of time.
   catkin_add_nosetests(test/test_run_scenario.py
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 600)
-  # rviz on a running simulation under Xvfb, a screenshot kept as an artifact.
-  catkin_add_nosetests(test/test_rviz.py DEPENDENCIES ${PROJECT_NAME}_nodelet TIMEOUT 300)
+  # A robot and a remote workstation in two network namespaces: rviz under Xvfb, the goal
+  # and rosbag record on the workstation, the bag replayed (needs root); the screenshot kept
+  # as an artifact.
+  catkin_add_nosetests(test/test_two_hosts.py DEPENDENCIES ${PROJECT_NAME}_nodelet TIMEOUT 300)
   # Alone: the lock-stepped runs and the recorder want both cores.
   set_tests_properties(_ctest_${PROJECT_NAME}_nosetests_test.test_scenarios.py PROPERTIES RUN_SERIAL TRUE)
 endif()

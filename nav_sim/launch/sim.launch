@@ -11,6 +11,8 @@
   <arg name="seed" default="1"/>
   <arg name="method" default="exact" doc="planner: exact | paper"/>
   <arg name="controller" default="track" doc="controller: track | paper"/>
+  <arg name="route_from_world" default="true"
+       doc="plan the world's route once localized (false: wait for a goal on /move_base_simple/goal)"/>
   <arg name="publish_laser" default="true"/>
   <arg name="num_worker_threads" default="4"/>
   <arg name="start_subscribers" default="1" doc="the clock starts when this many listen to the sensors"/>
@@ -48,6 +50,7 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="method" value="$(arg method)"/>
     <arg name="controller" value="$(arg controller)"/>
+    <arg name="route_from_world" value="$(arg route_from_world)"/>
     <arg name="detector" value="$(eval arg('obstacles') == 'detector')"/>
     <arg name="use_laser" value="$(arg publish_laser)"/>
   </include>
