@@ -53,7 +53,7 @@ add_executable(evaluate_localization src/evaluate_localization.cpp)
 target_include_directories(evaluate_localization SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
 target_link_libraries(evaluate_localization ${PROJECT_NAME}_localization_eval)
 
-catkin_install_python(PROGRAMS scripts/run_scenario DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/run_scenario scripts/replay_run scripts/odom_tf_relay DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/evaluate_localization.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_localization_eval ${PROJECT_NAME}_nodelet scenario_monitor soak_monitor
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -89,6 +89,9 @@ if(CATKIN_ENABLE_TESTING)
   # run_scenario's exit codes: a killed manager named within 5 s, a run out of time.
   catkin_add_nosetests(test/test_run_scenario.py
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 600)
+  # A recorded run replayed through localizer, detector, planner and controller.
+  catkin_add_nosetests(test/test_replay_run.py DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor
+    TIMEOUT 600)
   # A robot and a remote workstation in two network namespaces: rviz under Xvfb, the goal
   # and rosbag record on the workstation, the bag replayed (needs root); the screenshot kept
   # as an artifact.

@@ -36,6 +36,7 @@
   <exec_depend>nav_description</exec_depend>
   <exec_depend>nav_fuzzy</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rviz</exec_depend>
 

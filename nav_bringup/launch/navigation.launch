@@ -12,6 +12,8 @@
   <arg name="route_from_world" default="true" doc="plan the world's route once localized"/>
   <arg name="detector" default="true" doc="false: obstacles come from elsewhere (an oracle)"/>
   <arg name="use_laser" default="true" doc="detection uses the LMS291 /scan (and /sonar)"/>
+  <arg name="controller_plan" default="plan"
+       doc="the topic the controller follows (a replay: the recorded plans, nav_sim replay.launch)"/>
 
   <include file="$(find nav_kalman)/launch/localizer.launch">
     <arg name="manager" value="$(arg manager)"/>
@@ -32,6 +34,7 @@
   <param name="planner/obstacles_max_age_s" value="$(eval 1.0 if arg('detector') else 0.0)"/>
   <include file="$(find nav_fuzzy)/launch/controller.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="plan" value="$(arg controller_plan)"/>
     <arg name="world_file" value="$(arg world)"/>
     <arg name="mode" value="$(arg controller)"/>
   </include>

@@ -35,7 +35,7 @@
     <arg name="clock_publish_period_s" value="$(arg clock_publish_period_s)"/>
   </include>
   <node if="$(arg record_bag)" pkg="rosbag" type="record" name="recorder"
-        args="-b 1024 -O $(arg out_dir)/run.bag /joint_states /odom /nav200/reflectors /nav200/pose /initialpose /pose /pose_predicted /ground_truth /plan /wheel_cmd"/>
+        args="-b 1024 -O $(arg out_dir)/run.bag /joint_states /odom /nav200/reflectors /nav200/pose /initialpose /scan /sonar /obstacles /pose /pose_predicted /ground_truth /plan /wheel_cmd /diagnostics"/>
   <node pkg="nav_sim" type="scenario_monitor" name="scenario_monitor" required="true" output="screen">
     <param name="world_file" value="$(arg world)"/>
     <param name="out_dir" value="$(arg out_dir)"/>
