@@ -3,7 +3,8 @@ laser and the sonar ring): the recording keeps what a replay needs beside the ba
 localizer, detector, planner and controller replayed on it (no simulator) give the recorded
 obstacles, plans, poses and commands back within replay_run's tolerances; a replay on a
 reflector map 5 cm off is caught (one reflector moved 5 cm is not: the localizer gives it
-little weight and the poses stay within 1 mm); a directory without a recording is refused
+little weight and the poses stay within 1 mm), and so is a parameter the live run had
+otherwise; a directory without a recording is refused
 by name."""
 import json
 import os
@@ -47,6 +48,10 @@ class ReplayRun(unittest.TestCase):
         with open(os.path.join(self.rec, 'run_info.json')) as f:
             info = json.load(f)
         self.assertEqual(info['bag'], 'run.bag')
+        with open(os.path.join(self.rec, 'params.yaml')) as f:
+            params = yaml.safe_load(f)
+        for node in ('localizer', 'obstacle_detector', 'planner', 'controller'):
+            self.assertIn(node, params)
         self.assertTrue(info['version'].startswith(('git ', 'nav_sim ')), info)
         with open(os.path.join(WORLDS, 'fig9.yaml')) as a, open(os.path.join(self.rec, info['world_copy'])) as b:
             self.assertEqual(a.read(), b.read())
@@ -57,6 +62,7 @@ class ReplayRun(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr[-3000:])
         print(json.dumps({k: m[k] for k in ('commands', 'poses', 'plans', 'obstacles')}))
         self.assertEqual(m['failed'], [])
+        self.assertEqual(m['parameter_differences'], [])  # the same launch, the same parameters
         # Not an empty comparison: the whole run came back through every component.
         self.assertGreaterEqual(m['commands']['matched'], 0.95 * m['commands']['recorded'])
         self.assertGreater(m['commands']['recorded'], 500)
@@ -75,10 +81,19 @@ class ReplayRun(unittest.TestCase):
             reflector['x'] += 0.05
         with open(os.path.join(moved, 'world.yaml'), 'w') as f:
             yaml.safe_dump(world, f)
+        # ... and a parameter the live run had otherwise (a config file edited since).
+        with open(os.path.join(moved, 'params.yaml')) as f:
+            params = yaml.safe_load(f)
+        params['controller']['lookahead_m'] += 0.05
+        with open(os.path.join(moved, 'params.yaml'), 'w') as f:
+            yaml.safe_dump(params, f)
         r, m = self.replay(moved, 'replay_moved')
         self.assertEqual(r.returncode, 2, r.stderr[-3000:])
         self.assertIn('REPLAY_DIFFERS: poses', r.stderr)
         self.assertTrue(any(line.startswith('poses') for line in m['failed']), m['failed'])
+        self.assertEqual(len(m['parameter_differences']), 1, m['parameter_differences'])
+        self.assertIn('/controller/lookahead_m: recorded', m['parameter_differences'][0])
+        self.assertIn('REPLAY_PARAMETERS: /controller/lookahead_m', r.stderr)
 
     def test_a_directory_without_a_recording(self):
         empty = tempfile.mkdtemp(dir=self.tmp)
