@@ -186,11 +186,11 @@ class ScenarioTest(unittest.TestCase):
         # pose within 2 s (measured 0.38 s on seeds 1-3), and never a pose over 10 cm off
         # published with a 3 sigma under 10 cm, but for the instants before the first whole
         # scan after the lift has seen it (measured 0.12 s: at most two 8 Hz scans); the
-        # robot still reaches the goal from where it was set down. Not asserted, a known
-        # defect left open (issue 19): no contact. After the kidnap the robot drives back
-        # to rejoin its old route and the replanned path can pass inside the second
-        # obstacle's collision circle: contact on seeds 1 and 3 in runs on this machine
-        # (-13.6 cm, -6.1 cm; seed 2 +2.9 cm), none in a CI run of seed 1.
+        # robot still reaches the goal from where it was set down, without touching a
+        # collision circle. Until the planner replanned on a pose that jumps off the plan
+        # (PlannerRos, kJumpReplanM), the robot drove back to rejoin its old plan along a
+        # way nothing had checked, through the first obstacle's circle: contact on seeds
+        # 1-3 (-14.1, -15.5, -16.2 cm); now +2.5 to +2.6 cm, replanned 1.21-1.30 m off.
         # nav_world/worlds/fig9_kidnap.yaml: lifted 1.3 m and turned 90 deg 3 s into the
         # route; seed 1.
         m = run_scenario('fig9_kidnap.yaml', tempfile.mkdtemp(prefix='fig9_kidnap_'))
@@ -199,6 +199,7 @@ class ScenarioTest(unittest.TestCase):
         self.assertEqual(len(m['recovery_s']), 1, m)
         self.assertLessEqual(m['recovery_s'][0], 2.0, m)
         self.assertLessEqual(m['overconfident_max_s'], 0.25, m)
+        self.assertGreaterEqual(m['min_clearance_m'], 0.0, m)
 
     def test_room_of_24_obstacles_found_on_the_way(self):
         # Every obstacle is found: the route passes near most of them, the scanner sees
@@ -269,9 +270,11 @@ class ScenarioTest(unittest.TestCase):
         with rosbag.Bag(os.path.join(out, 'run.bag')) as bag:
             live = {m.header.stamp.to_nsec(): (m.pose.pose.position.x, m.pose.pose.position.y)
                     for _, m, _ in bag.read_messages(topics=['/pose'])}
-        diffs = [((x - live[t][0]) ** 2 + (y - live[t][1]) ** 2) ** 0.5
-                 for t, x, y, _, _ in replays[0] if t in live and t >= 2e9]  # after 2 s of settling
-        self.assertGreater(len(diffs), 0.8 * len(replays[0]))
+        settled = [p for p in replays[0] if p[0] >= 2e9]  # after 2 s of settling
+        diffs = [((x - live[t][0]) ** 2 + (y - live[t][1]) ** 2) ** 0.5 for t, x, y, _, _ in settled if t in live]
+        # Every replayed pose has its live one (the recorder keeps up at 4x real time); the
+        # share is not of all the poses, whose first 2 s are a fifth of a 10 s run.
+        self.assertGreaterEqual(len(diffs), 0.98 * len(settled))
         # The live node publishes each pose with what it has at that instant; when a scan
         # reaches it after the next odometry messages (the recorder may have them the other
         # way round), those live poses lack the scan's last observations and differ by a

@@ -31,3 +31,8 @@ route_from_world: false
 # watched (obstacles from an oracle, or known only). navigation.launch sets 1.0 when it
 # runs the detector (s, 0 .. 60).
 obstacles_max_age_s: 0.0
+# A plan made while the robot moves starts with a straight lead-in along its heading, as
+# long as it needs to brake to a stop at the world's max_wheel_accel (heading-continuous
+# replans: the robot never meets a plan that turns away under it). false: every plan
+# starts where the robot is.
+heading_continuous: true

@@ -1,5 +1,7 @@
 #include "nav_tangent/replanner.h"
 
+#include <cmath>
+
 namespace nav_tangent {
 
 const PlanResult& Replanner::setRoute(const Eigen::Vector2d& robot,
@@ -15,12 +17,51 @@ const PlanResult& Replanner::setRoute(const Eigen::Vector2d& robot,
 void Replanner::replan() {
   const std::vector<Eigen::Vector2d> rest(route_.begin() + static_cast<long>(next_waypoint_),
                                           route_.end());
-  result_ = planner_.plan(robot_, rest, obstacles_);
   progress_m_ = 0.0;
+  lead_in_m_ = 0.0;
+  if (const auto lead = leadInEnd()) {
+    PlanResult from_lead = planner_.plan(*lead, rest, obstacles_);
+    if (from_lead.ok()) {
+      Path path;
+      path.segments.push_back(Segment::line(robot_, *lead));
+      path.append(from_lead.path);
+      from_lead.path = std::move(path);
+      lead_in_m_ = (*lead - robot_).norm();
+      for (double& s : from_lead.waypoint_s_m) s += lead_in_m_;
+      result_ = std::move(from_lead);
+      return;
+    }
+  }
+  result_ = planner_.plan(robot_, rest, obstacles_);
 }
 
-void Replanner::updateRobot(const Eigen::Vector2d& robot) {
+std::optional<Eigen::Vector2d> Replanner::leadInEnd() const {
+  if (braking_decel_mps2_ <= 0.0 || speed_mps_ < kMovingMps) return std::nullopt;
+  const double length = speed_mps_ * speed_mps_ / (2.0 * braking_decel_mps2_) + kLeadInExtraM;
+  const Eigen::Vector2d end =
+      robot_ + length * Eigen::Vector2d(std::cos(heading_rad_), std::sin(heading_rad_));
+  const auto& o = planner_.options();
+  if (o.room_xmin_ymin_xmax_ymax) {  // a convex room: both ends inside keeps the line inside
+    const auto& b = *o.room_xmin_ymin_xmax_ymax;
+    const double r = o.robot_radius_m;
+    if (end.x() < b[0] + r || end.y() < b[1] + r || end.x() > b[2] - r || end.y() > b[3] - r) {
+      return std::nullopt;
+    }
+  }
+  Path lead;
+  lead.segments.push_back(Segment::line(robot_, end));
+  // The whole margin, as every plan keeps it.
+  if (lead.clearance(inflate(obstacles_, o.robot_radius_m + o.clearance_margin_m)) <
+      -o.tolerance_m) {
+    return std::nullopt;
+  }
+  return end;
+}
+
+void Replanner::updateRobot(const Eigen::Vector2d& robot, double heading_rad, double speed_mps) {
   robot_ = robot;
+  heading_rad_ = heading_rad;
+  speed_mps_ = speed_mps;
   if (!hasPlan()) return;
   // Searched a window ahead only: a route driven in laps passes each place once a lap,
   // and the nearest point over the whole rest of the plan is then on any lap (a 0.3 m

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace nav_tangent {
@@ -45,6 +46,66 @@ TEST(Replanner, BlockingObstacleReplansFromTheRobot) {
   EXPECT_NEAR((rp.result().path.start() - Vector2d(1.0, 0.0)).norm(), 0.0, 1e-12);
   EXPECT_GE(rp.result().path.clearance(inflate(obstacles, 0.30)), -1e-9);
   EXPECT_NEAR(rp.progress(), 0.0, 1e-12);
+}
+
+TEST(Replanner, AReplanWhileMovingStartsAlongTheHeadingForTheBrakingDistance) {
+  // Driving east at 0.5 m/s, braking at 1 m/s^2: 0.125 m to stop, plus kLeadInExtraM.
+  Replanner rp(defaults());
+  rp.setBrakingDeceleration(1.0);
+  ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());
+  EXPECT_DOUBLE_EQ(rp.leadIn(), 0.0);    // set standing still: from the robot
+  rp.updateRobot({1.0, 0.0}, 0.3, 0.5);  // heading 0.3 rad off the line (a swing)
+  ASSERT_TRUE(rp.setObstacles({{{2.5, 0.1}, 0.2}}));
+  const auto& r = rp.result();
+  ASSERT_TRUE(r.ok());
+  const double lead = 0.5 * 0.5 / 2.0 + Replanner::kLeadInExtraM;
+  EXPECT_NEAR(rp.leadIn(), lead, 1e-12);
+  const Segment& first = r.path.segments.front();
+  ASSERT_EQ(first.type, Segment::Type::kLine);
+  EXPECT_LT((first.start - Vector2d(1.0, 0.0)).norm(), 1e-12);  // where the robot is
+  EXPECT_LT((first.end - Vector2d(1.0 + lead * std::cos(0.3), lead * std::sin(0.3))).norm(), 1e-12);
+  EXPECT_LT((r.path.end() - Vector2d(4, 0)).norm(), 1e-9);
+  EXPECT_NEAR(r.waypoint_s_m.back(), r.path.length(), 1e-9);
+  EXPECT_GE(r.path.clearance(inflate({{{2.5, 0.1}, 0.2}}, 0.30)), -1e-9);
+}
+
+TEST(Replanner, NoLeadInStandingStillOffOrIntoACollisionCircleOrAWall) {
+  const std::vector<Circle> blocking{{{2.5, 0.1}, 0.2}};
+  {  // slower than kMovingMps: standing still
+    Replanner rp(defaults());
+    rp.setBrakingDeceleration(1.0);
+    ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());
+    rp.updateRobot({1.0, 0.0}, 0.0, 0.5 * Replanner::kMovingMps);
+    ASSERT_TRUE(rp.setObstacles(blocking));
+    EXPECT_DOUBLE_EQ(rp.leadIn(), 0.0);
+    EXPECT_LT((rp.result().path.start() - Vector2d(1.0, 0.0)).norm(), 1e-12);
+  }
+  {  // off (the default)
+    Replanner rp(defaults());
+    ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());
+    rp.updateRobot({1.0, 0.0}, 0.0, 0.5);
+    ASSERT_TRUE(rp.setObstacles(blocking));
+    EXPECT_DOUBLE_EQ(rp.leadIn(), 0.0);
+  }
+  {  // the lead-in (to x = 1.145) would enter the new collision circle (edge at x = 1.05)
+    Replanner rp(defaults());
+    rp.setBrakingDeceleration(1.0);
+    ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());
+    rp.updateRobot({1.0, 0.0}, 0.0, 0.5);
+    ASSERT_TRUE(rp.setObstacles({{{1.55, 0.0}, 0.2}}));
+    EXPECT_DOUBLE_EQ(rp.leadIn(), 0.0);
+    ASSERT_TRUE(rp.result().ok()) << rp.result().message;
+  }
+  {  // the lead-in would leave the room (robot radius inside the walls)
+    PlannerOptions o = defaults();
+    o.room_xmin_ymin_xmax_ymax = std::array<double, 4>{-1.0, -1.0, 5.0, 1.0};
+    Replanner rp(o);
+    rp.setBrakingDeceleration(1.0);
+    ASSERT_TRUE(rp.setRoute({0, 0.5}, {{4, 0.5}}).ok());
+    rp.updateRobot({1.0, 0.6}, M_PI / 2, 0.5);  // heading for the wall at y = 1, 0.1 m away
+    ASSERT_TRUE(rp.setObstacles({{{2.5, 0.5}, 0.1}}));
+    EXPECT_DOUBLE_EQ(rp.leadIn(), 0.0);
+  }
 }
 
 TEST(Replanner, HalfTheMarginAbsorbsEstimatesThatSettle) {

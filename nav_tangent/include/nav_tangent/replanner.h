@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <vector>
 
 #include "nav_tangent/planner.h"
@@ -24,8 +25,22 @@ class Replanner {
   const PlanResult& setRoute(const Eigen::Vector2d& robot,
                              const std::vector<Eigen::Vector2d>& route);
 
-  /// The robot moved: progress along the plan is tracked (monotonically).
-  void updateRobot(const Eigen::Vector2d& robot);
+  /// The robot moved: progress along the plan is tracked (monotonically). With its
+  /// heading (rad) and its speed along it (m/s, forward positive), a replan while it moves
+  /// starts with a lead-in (see setBrakingDeceleration).
+  void updateRobot(const Eigen::Vector2d& robot, double heading_rad = 0.0, double speed_mps = 0.0);
+
+  /// Heading-continuous replanning: a plan made while the robot moves forward at v starts
+  /// with a straight lead-in along its heading, as long as the robot needs to brake to a
+  /// stop at this deceleration (v^2 / 2a, plus kLeadInExtraM), and the new plan goes on
+  /// from the end of it. The robot then never meets a plan that turns away under it: it
+  /// rounds or stops and turns at the lead-in's end, on the plan. Without a lead-in (0,
+  /// the default; standing still; a lead-in that would leave the room or touch a
+  /// collision circle) the plan starts where the robot is.
+  void setBrakingDeceleration(double decel_mps2) { braking_decel_mps2_ = decel_mps2; }
+  static constexpr double kLeadInExtraM = 0.02;
+  /// Slower than this is standing still: no lead-in, m/s.
+  static constexpr double kMovingMps = 0.05;
 
   /// The obstacle set changed (raw circles). Replans from the robot's position when the
   /// rest of the current plan now comes closer to an obstacle than r_R plus half the
@@ -34,6 +49,8 @@ class Replanner {
 
   bool hasPlan() const { return has_route_ && result_.ok(); }
   const PlanResult& result() const { return result_; }
+  /// Length of the current plan's lead-in (0: it starts where the robot was), m.
+  double leadIn() const { return lead_in_m_; }
   /// Arc length reached along the current plan.
   double progress() const { return progress_m_; }
   /// Route points not yet reached (the last is the goal).
@@ -44,12 +61,18 @@ class Replanner {
 
  private:
   void replan();
+  /// The lead-in's end for the robot's motion now, when it is drivable.
+  std::optional<Eigen::Vector2d> leadInEnd() const;
 
   Planner planner_;
   std::vector<Circle> obstacles_;
   std::vector<Eigen::Vector2d> route_;
   size_t next_waypoint_ = 0;
   Eigen::Vector2d robot_ = Eigen::Vector2d::Zero();
+  double heading_rad_ = 0.0;
+  double speed_mps_ = 0.0;
+  double braking_decel_mps2_ = 0.0;
+  double lead_in_m_ = 0.0;
   PlanResult result_;
   bool has_route_ = false;
   double progress_m_ = 0.0;

@@ -1,6 +1,7 @@
 #include "planner_ros.h"
 
 #include <nav_ros_util/ros/params.h>
+#include <nav_ros_util/ros/yaw.h>
 #include <nav_world/world.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -55,6 +56,7 @@ PlannerRosOptions PlannerRos::loadOptions(const ros::NodeHandle& private_nh) {
   o.world_file = p.text("world_file", "");
   o.route_from_world = p.boolean("route_from_world", o.route_from_world);
   o.obstacles_max_age_s = p.number("obstacles_max_age_s", o.obstacles_max_age_s, 0.0, 60.0);
+  o.heading_continuous = p.boolean("heading_continuous", o.heading_continuous);
   p.rejectUnknown();
   if (o.world_file.empty()) {
     throw nav_ros_util::ParamError(
@@ -67,6 +69,8 @@ PlannerRosOptions PlannerRos::loadOptions(const ros::NodeHandle& private_nh) {
                               kRoom | kGoal | kStart);
     // r_R: the world file's robot section, nowhere else.
     pl.robot_radius_m = w.robot.radius_m;
+    o.braking_decel_mps2 = w.robot.max_wheel_accel_mps2;
+    o.max_speed_mps = w.robot.max_wheel_speed_mps;
     for (const auto& ob : w.obstacles) {
       if (ob.known) o.known_obstacles.push_back(Circle{ob.center_m, ob.radius_m});
     }
@@ -90,6 +94,7 @@ PlannerRos::PlannerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private
       tf_listener_(tf_buffer_),
       diagnostics_(nh, private_nh),
       replanner_(options_.planner) {
+  if (options_.heading_continuous) replanner_.setBrakingDeceleration(options_.braking_decel_mps2);
   replanner_.setObstacles(options_.known_obstacles);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("plan_markers", 1, true);
@@ -123,7 +128,42 @@ void PlannerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
   const bool first = !robot_;
   robot_ = toEigen(p);
   pose_stamp_ = msg.header.stamp;
-  replanner_.updateRobot(*robot_);
+  // The speed along the heading over the last kSpeedWindowS (one pose to the next is
+  // 5 mm at full speed: a NAV200 correction of a millimetre would swing it by 20 %).
+  const double t = msg.header.stamp.toSec();
+  const double heading = nav_ros_util::yawOf(msg.pose.pose.orientation);
+  if (!recent_poses_.empty() && t <= recent_poses_.back().first) recent_poses_.clear();
+  recent_poses_.emplace_back(t, *robot_);
+  while (recent_poses_.size() > 2 && t - recent_poses_[1].first >= kSpeedWindowS) {
+    recent_poses_.pop_front();
+  }
+  double speed = 0.0;
+  const double dt = t - recent_poses_.front().first;
+  if (dt > 0.0 && dt < 1.0) {
+    speed = (*robot_ - recent_poses_.front().second)
+                .dot(Eigen::Vector2d(std::cos(heading), std::sin(heading))) /
+            dt;
+  }
+  const bool jumped = std::abs(speed) > 1.5 * options_.max_speed_mps;
+  if (jumped) {
+    // Faster than the wheels go: the pose jumped (a recovery, a kidnap, a 2D Pose
+    // Estimate), not the robot. Standing still for the lead-in, and measured afresh.
+    speed = 0.0;
+    recent_poses_.clear();
+    recent_poses_.emplace_back(t, *robot_);
+  }
+  replanner_.updateRobot(*robot_, heading, speed);
+  if (jumped && replanner_.hasPlan() && !first) {
+    // The plan in force now starts where the robot is not: the way back to it was never
+    // checked against the collision circles (a kidnapped robot drove back through one).
+    const double off = replanner_.result().path.clearance({Circle{*robot_, 0.0}});
+    if (off > kJumpReplanM) {
+      const std::string why =
+          "the pose jumped " + std::to_string(off) + " m off the plan: replanned from there";
+      startRoute(replanner_.remainingRoute(), why);
+      return;
+    }
+  }
   if (!pending_route_.empty()) {
     auto route = std::move(pending_route_);
     pending_route_.clear();
@@ -224,8 +264,8 @@ void PlannerRos::onObstacles(const nav_stack_msgs::CircleObstacleArray& msg) {
     ++plans_;
     const auto& r = replanner_.result();
     if (r.ok()) {
-      ROS_INFO("%s: replanned around %zu obstacles: %.3f m in %.3f ms", kTag, all.size(),
-               r.path.length(), last_plan_ms_);
+      ROS_INFO("%s: replanned around %zu obstacles: %.3f m (lead-in %.3f m) in %.3f ms", kTag,
+               all.size(), r.path.length(), replanner_.leadIn(), last_plan_ms_);
     } else {
       ROS_ERROR("%s: %s: %s; stopping", kTag, toString(r.status), r.message.c_str());
     }
@@ -328,6 +368,7 @@ void PlannerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   status.add("obstacles", replanner_.obstacles().size());
   status.add("path_length_m", r.ok() ? r.path.length() : 0.0);
   status.add("progress_m", replanner_.progress());
+  status.add("lead_in_m", replanner_.leadIn());
   status.add("last_plan_ms", last_plan_ms_);
   status.add("rejected_inputs", rejected_inputs_);
   if (options_.obstacles_max_age_s > 0.0) {

@@ -14,6 +14,7 @@
 
 #include <nav_world/common.h>
 
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -36,6 +37,12 @@ struct PlannerRosOptions {
   /// /plan: the robot stops) and replanned from where the robot is once it reports again.
   /// 0: /obstacles is not watched (an oracle, known obstacles only).
   double obstacles_max_age_s = 0.0;
+  /// Heading-continuous replans (Replanner::setBrakingDeceleration): a plan made while the
+  /// robot moves starts with the straight lead-in it needs to brake at the world's
+  /// max_wheel_accel. false: every plan starts where the robot is.
+  bool heading_continuous = true;
+  double braking_decel_mps2 = 0.0;      ///< from world_file's robot (max_wheel_accel)
+  double max_speed_mps = 0.0;           ///< from world_file's robot (max_wheel_speed)
   std::vector<Circle> known_obstacles;  ///< from world_file (raw)
   std::vector<Eigen::Vector2d> world_route;
 };
@@ -72,6 +79,12 @@ class PlannerRos {
   std::mutex mutex_;
   Replanner replanner_;
   std::optional<Eigen::Vector2d> robot_;
+  /// Recent poses (stamp s, position), kSpeedWindowS of them: the robot's speed along its
+  /// heading for the replanner's lead-in.
+  std::deque<std::pair<double, Eigen::Vector2d>> recent_poses_;
+  static constexpr double kSpeedWindowS = 0.1;
+  /// A pose that jumps farther than this from the plan in force is replanned from, m.
+  static constexpr double kJumpReplanM = 0.1;
   ros::Time pose_stamp_;                        ///< of the latest pose
   ros::Time obstacles_stamp_;                   ///< newest reading detection accounted for
   bool withheld_ = false;                       ///< the plan is withheld: detection blind
