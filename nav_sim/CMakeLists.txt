@@ -53,7 +53,8 @@ add_executable(evaluate_localization src/evaluate_localization.cpp)
 target_include_directories(evaluate_localization SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
 target_link_libraries(evaluate_localization ${PROJECT_NAME}_localization_eval)
 
-catkin_install_python(PROGRAMS scripts/run_scenario scripts/replay_run scripts/odom_tf_relay DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/run_scenario scripts/replay_run scripts/odom_tf_relay
+  scripts/random_routes DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/evaluate_localization.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_localization_eval ${PROJECT_NAME}_nodelet scenario_monitor soak_monitor
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
