@@ -138,13 +138,14 @@ void PlannerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
     recent_poses_.pop_front();
   }
   double speed = 0.0;
+  bool jumped = false;
   const double dt = t - recent_poses_.front().first;
   if (dt > 0.0 && dt < 1.0) {
-    speed = (*robot_ - recent_poses_.front().second)
-                .dot(Eigen::Vector2d(std::cos(heading), std::sin(heading))) /
-            dt;
+    const Eigen::Vector2d moved = *robot_ - recent_poses_.front().second;
+    speed = moved.dot(Eigen::Vector2d(std::cos(heading), std::sin(heading))) / dt;
+    // More than kJumpReplanM faster than the wheels go (in any direction): a jump.
+    jumped = moved.norm() > kJumpReplanM && moved.norm() / dt > 1.5 * options_.max_speed_mps;
   }
-  const bool jumped = std::abs(speed) > 1.5 * options_.max_speed_mps;
   if (jumped) {
     // Faster than the wheels go: the pose jumped (a recovery, a kidnap, a 2D Pose
     // Estimate), not the robot. Standing still for the lead-in, and measured afresh.
