@@ -36,7 +36,7 @@ class ReplayRun(unittest.TestCase):
 
     def replay(self, run_dir, name):
         out = os.path.join(self.tmp, name)
-        r = run('rosrun', 'nav_sim', 'replay_run', run_dir, '--out', out, '--rate', '2')
+        r = run('rosrun', 'nav_sim', 'replay_run', run_dir, '--out', out)
         metrics = None
         if os.path.exists(os.path.join(out, 'metrics.json')):
             with open(os.path.join(out, 'metrics.json')) as f:
