@@ -34,9 +34,9 @@ class ReplayRun(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def replay(self, run_dir, name):
+    def replay(self, run_dir, name, rate=1.0):
         out = os.path.join(self.tmp, name)
-        r = run('rosrun', 'nav_sim', 'replay_run', run_dir, '--out', out)
+        r = run('rosrun', 'nav_sim', 'replay_run', run_dir, '--out', out, '--rate', str(rate))
         metrics = None
         if os.path.exists(os.path.join(out, 'metrics.json')):
             with open(os.path.join(out, 'metrics.json')) as f:
@@ -71,6 +71,8 @@ class ReplayRun(unittest.TestCase):
         self.assertEqual(m['obstacles']['replayed'], 2)
         self.assertEqual(m['obstacle_source'], 'detector')
 
+    @unittest.skipIf(os.environ.get('NAV_TOOLING_ONCE'), 'the comparison logic is Python: the plain build checks it '
+                     '(scripts/sanitize.sh)')
     def test_a_map_5_cm_off_is_caught(self):
         self.assertEqual(self.recorded.returncode, 0, self.recorded.stderr[-3000:])
         moved = os.path.join(self.tmp, 'shifted')
@@ -87,7 +89,7 @@ class ReplayRun(unittest.TestCase):
         params['controller']['lookahead_m'] += 0.05
         with open(os.path.join(moved, 'params.yaml'), 'w') as f:
             yaml.safe_dump(params, f)
-        r, m = self.replay(moved, 'replay_moved')
+        r, m = self.replay(moved, 'replay_moved', rate=4.0)  # off by centimetres: no need for the pace
         self.assertEqual(r.returncode, 2, r.stderr[-3000:])
         self.assertIn('REPLAY_DIFFERS: poses', r.stderr)
         self.assertTrue(any(line.startswith('poses') for line in m['failed']), m['failed'])

@@ -118,6 +118,8 @@ def render_area(img):
     return left, top, right, bottom, cols
 
 
+@unittest.skipIf(os.environ.get('NAV_TOOLING_ONCE'), 'rviz, rosbag and the network: the plain build checks them; '
+                 'the Fig. 9 stack runs under the sanitizer in test_scenarios (scripts/sanitize.sh)')
 class TwoHosts(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
