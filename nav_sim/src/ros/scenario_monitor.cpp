@@ -94,6 +94,13 @@ class Monitor {
     std::lock_guard<std::mutex> lock(mutex_);
     epoch_s_ = msg.data.toSec();
     ROS_INFO("SCENARIO: the simulator's sim time 0 is wall time %.6f s", *epoch_s_);
+    // A plan comes once (latched) and may come first: a route's only plan, released
+    // before the epoch on a busy machine, left a run without plan metrics.
+    if (plan_before_epoch_) {
+      const nav_msgs::Path plan = *plan_before_epoch_;
+      plan_before_epoch_.reset();
+      recordPlan(plan);
+    }
   }
 
   /// A stamp in sim time; nullopt before a wall-clock simulator's epoch arrived.
@@ -169,6 +176,14 @@ class Monitor {
 
   void onPlan(const nav_msgs::Path& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (wall_clock_ && !epoch_s_) {
+      plan_before_epoch_ = msg;  // the newest: recorded once the epoch comes
+      return;
+    }
+    recordPlan(msg);
+  }
+
+  void recordPlan(const nav_msgs::Path& msg) {  // needs mutex_
     if (done_) return;
     const auto t = simTime(msg.header.stamp);
     if (!t) return;
@@ -245,6 +260,7 @@ class Monitor {
   bool wall_clock_ = false;
   std::optional<double> epoch_s_;  ///< wall_clock: the simulator's sim time 0 (wall time)
   long before_epoch_ = 0;
+  std::optional<nav_msgs::Path> plan_before_epoch_;  ///< wall_clock: the newest plan before it
   double sim_start_ = 0.0;
   ros::WallTime wall_start_;
 };
