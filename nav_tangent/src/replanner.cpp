@@ -4,6 +4,25 @@
 
 namespace nav_tangent {
 
+MotionTracker::Motion MotionTracker::update(double t_s, const Eigen::Vector2d& position,
+                                            double heading_rad) {
+  if (!recent_.empty() && t_s <= recent_.back().first) recent_.clear();
+  recent_.emplace_back(t_s, position);
+  while (recent_.size() > 2 && t_s - recent_[1].first >= kWindowS) recent_.pop_front();
+  Motion m;
+  const double dt = t_s - recent_.front().first;
+  if (dt <= 0.0 || dt >= 1.0) return m;
+  const Eigen::Vector2d moved = position - recent_.front().second;
+  m.jumped = moved.norm() > kJumpM && moved.norm() / dt > 1.5 * max_speed_mps_;
+  if (m.jumped) {
+    recent_.clear();
+    recent_.emplace_back(t_s, position);
+    return m;
+  }
+  m.speed_mps = moved.dot(Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad))) / dt;
+  return m;
+}
+
 const PlanResult& Replanner::setRoute(const Eigen::Vector2d& robot,
                                       const std::vector<Eigen::Vector2d>& route) {
   route_ = route;

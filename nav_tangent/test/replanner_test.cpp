@@ -108,6 +108,26 @@ TEST(Replanner, NoLeadInStandingStillOffOrIntoACollisionCircleOrAWall) {
   }
 }
 
+TEST(MotionTracker, SpeedAlongTheHeadingAndJumpsInAnyDirection) {
+  MotionTracker m(0.5);
+  MotionTracker::Motion out;
+  for (int i = 0; i <= 30; ++i) out = m.update(0.01 * i, {0.004 * i, 0.0}, 0.0);  // 0.4 m/s east
+  EXPECT_NEAR(out.speed_mps, 0.4, 1e-9);
+  EXPECT_FALSE(out.jumped);
+  // Facing backwards while moving east: negative along the heading.
+  EXPECT_LT(m.update(0.31, {0.124, 0.0}, M_PI).speed_mps, -0.3);
+  // 0.3 m sideways between two poses: a jump, measured afresh after it.
+  out = m.update(0.32, {0.128, 0.3}, 0.0);
+  EXPECT_TRUE(out.jumped);
+  EXPECT_DOUBLE_EQ(out.speed_mps, 0.0);
+  out = m.update(0.33, {0.132, 0.3}, 0.0);
+  EXPECT_FALSE(out.jumped);
+  EXPECT_NEAR(out.speed_mps, 0.4, 1e-9);
+  // A NAV200 correction of 5 mm is no jump (not over kJumpM), a stamp going back restarts.
+  EXPECT_FALSE(m.update(0.34, {0.141, 0.3}, 0.0).jumped);
+  EXPECT_DOUBLE_EQ(m.update(0.2, {0.141, 0.3}, 0.0).speed_mps, 0.0);
+}
+
 TEST(Replanner, HalfTheMarginAbsorbsEstimatesThatSettle) {
   PlannerOptions o = defaults();
   o.clearance_margin_m = 0.04;

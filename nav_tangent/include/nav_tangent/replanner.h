@@ -5,12 +5,37 @@
 
 #include <Eigen/Core>
 
+#include <deque>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "nav_tangent/planner.h"
 
 namespace nav_tangent {
+
+/// The robot's motion from its poses alone (ROS-free): the speed along its heading over
+/// the last kWindowS (one pose to the next is 5 mm at full speed: a NAV200 correction of a
+/// millimetre would swing it by 20 %), and jumps: a displacement of more than kJumpM
+/// faster than 1.5 x the wheels' top speed, in any direction (a recovery, a kidnap, a 2D
+/// Pose Estimate), after which it measures afresh.
+class MotionTracker {
+ public:
+  static constexpr double kWindowS = 0.1;
+  static constexpr double kJumpM = 0.1;
+  explicit MotionTracker(double max_speed_mps) : max_speed_mps_(max_speed_mps) {}
+
+  struct Motion {
+    double speed_mps = 0.0;  ///< along the heading, forward positive; 0 after a jump
+    bool jumped = false;
+  };
+  /// A pose at t_s (a stamp going back starts afresh).
+  Motion update(double t_s, const Eigen::Vector2d& position, double heading_rad);
+
+ private:
+  double max_speed_mps_;
+  std::deque<std::pair<double, Eigen::Vector2d>> recent_;
+};
 
 class Replanner {
  public:

@@ -93,7 +93,8 @@ PlannerRos::PlannerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private
       nh_(nh),
       tf_listener_(tf_buffer_),
       diagnostics_(nh, private_nh),
-      replanner_(options_.planner) {
+      replanner_(options_.planner),
+      motion_(options_.max_speed_mps) {
   if (options_.heading_continuous) replanner_.setBrakingDeceleration(options_.braking_decel_mps2);
   replanner_.setObstacles(options_.known_obstacles);
   plan_pub_ = nh_.advertise<nav_msgs::Path>("plan", 1, true);
@@ -128,37 +129,14 @@ void PlannerRos::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg) {
   const bool first = !robot_;
   robot_ = toEigen(p);
   pose_stamp_ = msg.header.stamp;
-  // The speed along the heading over the last kSpeedWindowS (one pose to the next is
-  // 5 mm at full speed: a NAV200 correction of a millimetre would swing it by 20 %).
-  const double t = msg.header.stamp.toSec();
   const double heading = nav_ros_util::yawOf(msg.pose.pose.orientation);
-  if (!recent_poses_.empty() && t <= recent_poses_.back().first) recent_poses_.clear();
-  recent_poses_.emplace_back(t, *robot_);
-  while (recent_poses_.size() > 2 && t - recent_poses_[1].first >= kSpeedWindowS) {
-    recent_poses_.pop_front();
-  }
-  double speed = 0.0;
-  bool jumped = false;
-  const double dt = t - recent_poses_.front().first;
-  if (dt > 0.0 && dt < 1.0) {
-    const Eigen::Vector2d moved = *robot_ - recent_poses_.front().second;
-    speed = moved.dot(Eigen::Vector2d(std::cos(heading), std::sin(heading))) / dt;
-    // More than kJumpReplanM faster than the wheels go (in any direction): a jump.
-    jumped = moved.norm() > kJumpReplanM && moved.norm() / dt > 1.5 * options_.max_speed_mps;
-  }
-  if (jumped) {
-    // Faster than the wheels go: the pose jumped (a recovery, a kidnap, a 2D Pose
-    // Estimate), not the robot. Standing still for the lead-in, and measured afresh.
-    speed = 0.0;
-    recent_poses_.clear();
-    recent_poses_.emplace_back(t, *robot_);
-  }
-  replanner_.updateRobot(*robot_, heading, speed);
-  if (jumped && replanner_.hasPlan() && !first) {
+  const MotionTracker::Motion motion = motion_.update(msg.header.stamp.toSec(), *robot_, heading);
+  replanner_.updateRobot(*robot_, heading, motion.speed_mps);
+  if (motion.jumped && replanner_.hasPlan() && !first) {
     // The plan in force now starts where the robot is not: the way back to it was never
     // checked against the collision circles (a kidnapped robot drove back through one).
     const double off = replanner_.result().path.clearance({Circle{*robot_, 0.0}});
-    if (off > kJumpReplanM) {
+    if (off > MotionTracker::kJumpM) {
       const std::string why =
           "the pose jumped " + std::to_string(off) + " m off the plan: replanned from there";
       startRoute(replanner_.remainingRoute(), why);

@@ -14,7 +14,6 @@
 
 #include <nav_world/common.h>
 
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -79,12 +78,9 @@ class PlannerRos {
   std::mutex mutex_;
   Replanner replanner_;
   std::optional<Eigen::Vector2d> robot_;
-  /// Recent poses (stamp s, position), kSpeedWindowS of them: the robot's speed along its
-  /// heading for the replanner's lead-in.
-  std::deque<std::pair<double, Eigen::Vector2d>> recent_poses_;
-  static constexpr double kSpeedWindowS = 0.1;
-  /// A pose that jumps farther than this from the plan in force is replanned from, m.
-  static constexpr double kJumpReplanM = 0.1;
+  /// The robot's speed for the replanner's lead-in, and its pose's jumps: a jump farther
+  /// than MotionTracker::kJumpM from the plan in force is replanned from.
+  MotionTracker motion_;
   ros::Time pose_stamp_;                        ///< of the latest pose
   ros::Time obstacles_stamp_;                   ///< newest reading detection accounted for
   bool withheld_ = false;                       ///< the plan is withheld: detection blind
