@@ -6,15 +6,16 @@ set(CATKIN_DEPS
   pluginlib rosbag roscpp roslib sensor_msgs tf2 tf2_geometry_msgs tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}
+  LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_survey_report
   CATKIN_DEPENDS ${CATKIN_DEPS}
-  DEPENDS EIGEN3
+  DEPENDS EIGEN3 OpenCV
 )
 
-include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # ROS-free core: the EKF, triangulation, the time-ordered localizer.
 add_library(${PROJECT_NAME}
@@ -22,11 +23,16 @@ add_library(${PROJECT_NAME}
   src/ekf.cpp
   src/localizer.cpp
   src/localizer_recovery.cpp
+  src/survey.cpp
   src/triangulation.cpp
   src/world_options.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
 target_link_libraries(${PROJECT_NAME} ${nav_world_LIBRARIES})
+
+# The survey's outputs (ROS-free): the surveyed world file, the JSON and PNG reports.
+add_library(${PROJECT_NAME}_survey_report src/survey_report.cpp)
+target_link_libraries(${PROJECT_NAME}_survey_report ${PROJECT_NAME} ${OpenCV_LIBS})
 
 # ROS side: the pipeline the nodelet and localize_bag share, the nodelet, the bag tool.
 add_library(${PROJECT_NAME}_ros
@@ -46,7 +52,13 @@ add_executable(${PROJECT_NAME}_localize_bag src/ros/localize_bag_main.cpp)
 set_target_properties(${PROJECT_NAME}_localize_bag PROPERTIES OUTPUT_NAME localize_bag)
 target_link_libraries(${PROJECT_NAME}_localize_bag ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
+add_executable(${PROJECT_NAME}_survey_reflectors src/ros/survey_reflectors_main.cpp)
+set_target_properties(${PROJECT_NAME}_survey_reflectors PROPERTIES OUTPUT_NAME survey_reflectors)
+target_link_libraries(${PROJECT_NAME}_survey_reflectors ${PROJECT_NAME}_ros ${PROJECT_NAME}_survey_report
+  ${catkin_LIBRARIES})
+
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_localize_bag ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
+  ${PROJECT_NAME}_survey_reflectors ${PROJECT_NAME}_survey_report
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -59,6 +71,8 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()
+  catkin_add_gtest(${PROJECT_NAME}_survey_test test/survey_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_survey_test ${PROJECT_NAME}_survey_report GTest::gtest_main)
   catkin_add_gtest(${PROJECT_NAME}_conversions_test test/conversions_test.cpp)
   target_link_libraries(${PROJECT_NAME}_conversions_test ${PROJECT_NAME}_ros GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_conversions_test PRIVATE

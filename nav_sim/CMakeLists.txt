@@ -52,11 +52,15 @@ target_link_libraries(${PROJECT_NAME}_localization_eval ${PROJECT_NAME} ${nav_ka
 add_executable(evaluate_localization src/evaluate_localization.cpp)
 target_include_directories(evaluate_localization SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
 target_link_libraries(evaluate_localization ${PROJECT_NAME}_localization_eval)
+# The reflector survey's evaluation against the simulator's true map, many seeds.
+add_executable(survey_eval src/survey_eval.cpp)
+target_include_directories(survey_eval SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
+target_link_libraries(survey_eval ${PROJECT_NAME} ${nav_kalman_LIBRARIES})
 
 catkin_install_python(PROGRAMS scripts/run_scenario scripts/replay_run scripts/odom_tf_relay
   scripts/random_routes DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/evaluate_localization.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_localization_eval ${PROJECT_NAME}_nodelet scenario_monitor soak_monitor
+install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_localization_eval ${PROJECT_NAME}_nodelet scenario_monitor soak_monitor survey_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -92,6 +96,9 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 600)
   # A recorded run replayed through localizer, detector, planner and controller.
   catkin_add_nosetests(test/test_replay_run.py DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor
+    TIMEOUT 600)
+  # The reflector survey from a recorded drive (survey_reflectors), and survey_eval.
+  catkin_add_nosetests(test/test_survey.py DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor survey_eval
     TIMEOUT 600)
   # A robot and a remote workstation in two network namespaces: rviz under Xvfb, the goal
   # and rosbag record on the workstation, the bag replayed (needs root); the screenshot kept

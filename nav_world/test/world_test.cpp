@@ -140,8 +140,9 @@ TEST(World, RoomContainsWithMargin) {
 }
 
 TEST(World, ShippedWorldsLoad) {
-  for (const char* name : {"fig7.yaml", "fig8.yaml", "fig9.yaml", "fig9_kidnap.yaml",
-                           "large_room.yaml", "symmetric_room.yaml"}) {
+  for (const char* name :
+       {"fig7.yaml", "fig8.yaml", "fig9.yaml", "fig9_kidnap.yaml", "large_room.yaml",
+        "symmetric_room.yaml", "survey_drive.yaml", "survey_drive_rough.yaml"}) {
     const std::string path = std::string(NAV_WORLD_DIR) + "/" + name;
     SCOPED_TRACE(path);
     const World w = loadWorld(path, kAll, kDisturbances);

@@ -1,0 +1,175 @@
+"""The reflector survey end to end (issue 22): a short drive (one lap of survey_drive.yaml)
+recorded by run_scenario --record (the simulator, the whole stack, rosbag), then
+`rosrun nav_kalman survey_reflectors` on the bag from a starting map 0.3 m off (anchors 1
+and 5 exact): every reflector back within 2 mm of the simulator's true one, the surveyed
+world file loads and keeps the rest of the file, the JSON and PNG reports written; from a
+partial map the missing reflector is found; localize_bag on the surveyed map gives the
+poses it gives on the true map within 2 mm. Bad command lines are refused by name.
+Also survey_eval, the 10-seed evaluation the README quotes, on 2 seeds of 60 s."""
+import json
+import math
+import os
+import random
+import re
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import yaml
+
+WORLDS = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'nav_world', 'worlds')
+ANCHORS = (1, 5)
+
+
+def run(*cmd, timeout=600):
+    return subprocess.run(list(cmd), capture_output=True, text=True, timeout=timeout)
+
+
+def reflectors(path):
+    with open(path) as f:
+        return {r['id']: (r['x'], r['y']) for r in yaml.safe_load(f)['reflectors']}
+
+
+class Survey(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix='survey_')
+        with open(os.path.join(WORLDS, 'survey_drive.yaml')) as f:
+            text = f.read()
+        cls.truth = reflectors(os.path.join(WORLDS, 'survey_drive.yaml'))
+        # One lap of the three: a short drive for CI (about 30 s of simulated time).
+        lap = '[{x: 3.80, y: 1.20}, {x: 3.80, y: 4.30}, {x: 1.20, y: 4.30}, {x: 1.20, y: 1.20}]'
+        short = re.sub(r'^route: .*$', 'route: ' + lap, text, flags=re.M)
+        assert short != text
+        cls.world = os.path.join(cls.tmp, 'one_lap.yaml')
+        with open(cls.world, 'w') as f:
+            f.write(short)
+        cls.rec = os.path.join(cls.tmp, 'rec')
+        cls.recorded = run('rosrun', 'nav_sim', 'run_scenario', '--world', cls.world, '--out', cls.rec,
+                           '--record', '--progress-period', '0')
+        cls.bag = os.path.join(cls.rec, 'run.bag')
+        # The starting map: the true one with every reflector but the anchors 0.3 m off, in
+        # the world file's own text (its comments and layout kept).
+        rng = random.Random(7)
+        lines = []
+        for line in short.splitlines():
+            m = re.match(r'  - \{id: (\d+), x: ([-\d.]+), y: ([-\d.]+)\}', line)
+            if m and int(m.group(1)) not in ANCHORS:
+                a = rng.uniform(-math.pi, math.pi)
+                line = '  - {id: %s, x: %.3f, y: %.3f}' % (m.group(1), float(m.group(2)) + 0.3 * math.cos(a),
+                                                          float(m.group(3)) + 0.3 * math.sin(a))
+            lines.append(line)
+        cls.rough = os.path.join(cls.tmp, 'rough.yaml')
+        with open(cls.rough, 'w') as f:
+            f.write('\n'.join(lines) + '\n')
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def survey(self, world, out, *extra):
+        return run('rosrun', 'nav_kalman', 'survey_reflectors', self.bag, '--world', world, '--out', out,
+                   '--anchors', ','.join(map(str, ANCHORS)), *extra, timeout=120)
+
+    def test_a_map_0_3_m_off_comes_back_within_2_mm(self):
+        self.assertEqual(self.recorded.returncode, 0, self.recorded.stderr[-3000:])
+        out = os.path.join(self.tmp, 'surveyed.yaml')
+        r = self.survey(self.rough, out)
+        self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        self.assertIn('of the drive solved', r.stderr)  # progress
+        got = reflectors(out)
+        self.assertEqual(sorted(got), sorted(self.truth))
+        for rid, (x, y) in self.truth.items():
+            e = math.hypot(got[rid][0] - x, got[rid][1] - y)
+            print('reflector %d: %.2f mm from the truth' % (rid, 1000 * e))
+            self.assertLess(e, 0.002, 'reflector %d' % rid)
+        with open(out) as f:
+            text = f.read()
+        self.assertIn('# Realistic odometry', text)  # the rest of the file as it was
+        self.assertRegex(text, r'\{id: 2, x: [-\d.]+, y: [-\d.]+\}  # sigma [\d.]+ / [\d.]+ mm, \d+ observations')
+        self.assertIn('{id: 1, x: 0.0000, y: 1.0000}  # anchor', text)
+        with open(os.path.join(self.tmp, 'surveyed_report.json')) as f:
+            report = json.load(f)
+        self.assertEqual(report['outliers'] + report['unassociated'], 0)
+        self.assertAlmostEqual(report['reduced_chi2'], 1.0, delta=0.2)
+        by_id = {r['id']: r for r in report['reflectors']}
+        for rid in self.truth:
+            if rid in ANCHORS:
+                self.assertTrue(by_id[rid]['anchor'])
+                continue
+            self.assertGreater(by_id[rid]['observations'], 100)
+            self.assertGreater(by_id[rid]['sigma_major_m'], 0.0)
+            self.assertLess(by_id[rid]['sigma_major_m'], 0.002)
+            self.assertAlmostEqual(by_id[rid]['moved_m'], 0.3, delta=0.003)
+        png = os.path.join(self.tmp, 'surveyed_report.png')
+        with open(png, 'rb') as f:
+            self.assertEqual(f.read(8), b'\x89PNG\r\n\x1a\n')
+        self.assertGreater(os.path.getsize(png), 20000)
+        artifacts = os.environ.get('NAV_ARTIFACTS_DIR')
+        if artifacts:
+            shutil.copy(png, os.path.join(artifacts, 'survey_report.png'))
+
+        # The localizer on the surveyed map: the poses of the true map within the 2 mm the
+        # reflectors are held to (measured on this one-lap drive: median 0.9, max 1.2 mm;
+        # the 10-seed evaluation compares the accuracy against the truth).
+        poses = {}
+        for name, world in (('true', self.world), ('surveyed', out)):
+            bag = os.path.join(self.tmp, 'localized_%s.bag' % name)
+            lr = run('rosrun', 'nav_kalman', 'localize_bag', self.bag, bag, '--world', world, timeout=120)
+            self.assertEqual(lr.returncode, 0, lr.stderr[-2000:])
+            import rosbag
+            with rosbag.Bag(bag) as b:
+                poses[name] = {m.header.stamp.to_nsec(): (m.pose.pose.position.x, m.pose.pose.position.y)
+                               for _, m, _ in b.read_messages(topics=['/pose'])}
+        common = sorted(set(poses['true']) & set(poses['surveyed']))
+        self.assertGreater(len(common), 1000)
+        d = sorted(math.hypot(poses['true'][t][0] - poses['surveyed'][t][0],
+                              poses['true'][t][1] - poses['surveyed'][t][1]) for t in common[200:])
+        print('localizer, surveyed against true map: median %.3f mm, max %.3f mm' % (
+            1000 * d[len(d) // 2], 1000 * d[-1]))
+        self.assertLess(d[-1], 0.002)
+
+    def test_a_reflector_missing_from_the_map_is_found(self):
+        self.assertEqual(self.recorded.returncode, 0, self.recorded.stderr[-3000:])
+        with open(self.rough) as f:
+            text = f.read()
+        partial = os.path.join(self.tmp, 'partial.yaml')
+        with open(partial, 'w') as f:
+            f.write(re.sub(r'^  - \{id: 3,.*\n', '', text, flags=re.M))
+        out = os.path.join(self.tmp, 'found.yaml')
+        r = self.survey(partial, out)
+        self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        self.assertIn('reflector 9 is new', r.stderr)
+        got = reflectors(out)
+        self.assertEqual(sorted(got), [1, 2, 4, 5, 6, 7, 8, 9])
+        self.assertLess(math.hypot(got[9][0] - self.truth[3][0], got[9][1] - self.truth[3][1]), 0.002)
+        with open(out) as f:
+            self.assertIn('NEW: not in the starting map', f.read())
+
+    def test_bad_command_lines(self):
+        r = run('rosrun', 'nav_kalman', 'survey_reflectors', self.bag, '--world', self.rough, '--out',
+                os.path.join(self.tmp, 'x.yaml'), '--anchors', '1')
+        self.assertEqual(r.returncode, 2)
+        self.assertIn('--anchors: give two or three reflector ids', r.stderr)
+        r = run('rosrun', 'nav_kalman', 'survey_reflectors', self.bag, '--world', self.rough, '--out',
+                os.path.join(self.tmp, 'x.yaml'), '--anchors', '1,42')
+        self.assertEqual(r.returncode, 1)
+        self.assertIn('SURVEY_ANCHORS: anchor 42 is not in', r.stderr)
+        r = run('rosrun', 'nav_kalman', 'survey_reflectors', os.path.join(self.tmp, 'none.bag'), '--world',
+                self.rough, '--out', os.path.join(self.tmp, 'x.yaml'), '--anchors', '1,5')
+        self.assertEqual(r.returncode, 1)
+        self.assertIn('none.bag', r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, 'x.yaml')))
+
+    def test_the_evaluation_meets_the_targets_on_two_short_seeds(self):
+        r = run('rosrun', 'nav_sim', 'survey_eval', '--world', os.path.join(WORLDS, 'fig9.yaml'), '--seeds', '2',
+                '--duration', '60')
+        print(r.stdout)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn('targets met', r.stdout)
+        self.assertEqual(len(re.findall(r'^\s+\d+\s+[\d.]+', r.stdout, flags=re.M)), 2)
+
+
+if __name__ == '__main__':
+    unittest.main()
