@@ -6,16 +6,15 @@ set(CATKIN_DEPS
   pluginlib rosbag roscpp roslib sensor_msgs tf2 tf2_geometry_msgs tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_survey_report
   CATKIN_DEPENDS ${CATKIN_DEPS}
-  DEPENDS EIGEN3 OpenCV
+  DEPENDS EIGEN3
 )
 
-include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
 # ROS-free core: the EKF, triangulation, the time-ordered localizer.
 add_library(${PROJECT_NAME}
@@ -23,6 +22,7 @@ add_library(${PROJECT_NAME}
   src/ekf.cpp
   src/localizer.cpp
   src/localizer_recovery.cpp
+  src/map_health.cpp
   src/survey.cpp
   src/triangulation.cpp
   src/world_options.cpp
@@ -30,9 +30,10 @@ add_library(${PROJECT_NAME}
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
 target_link_libraries(${PROJECT_NAME} ${nav_world_LIBRARIES})
 
-# The survey's outputs (ROS-free): the surveyed world file, the JSON and PNG reports.
+# The survey's outputs (ROS-free, no OpenCV): the surveyed world file and the JSON report
+# (nav_sim's render_survey draws the PNG from it).
 add_library(${PROJECT_NAME}_survey_report src/survey_report.cpp)
-target_link_libraries(${PROJECT_NAME}_survey_report ${PROJECT_NAME} ${OpenCV_LIBS})
+target_link_libraries(${PROJECT_NAME}_survey_report ${PROJECT_NAME})
 
 # ROS side: the pipeline the nodelet and localize_bag share, the nodelet, the bag tool.
 add_library(${PROJECT_NAME}_ros

@@ -15,8 +15,6 @@
   <depend>diagnostic_updater</depend>
   <depend>eigen</depend>
   <depend>geometry_msgs</depend>
-  <build_depend>libopencv-dev</build_depend>
-  <exec_depend>libopencv-imgcodecs406</exec_depend>
   <depend>nav_msgs</depend>
   <depend>nav_ros_util</depend>
   <depend>nav_stack_msgs</depend>

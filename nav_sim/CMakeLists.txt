@@ -52,6 +52,10 @@ target_link_libraries(${PROJECT_NAME}_localization_eval ${PROJECT_NAME} ${nav_ka
 add_executable(evaluate_localization src/evaluate_localization.cpp)
 target_include_directories(evaluate_localization SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
 target_link_libraries(evaluate_localization ${PROJECT_NAME}_localization_eval)
+# The reflector survey's PNG report, from its JSON (the robot side has no OpenCV).
+add_executable(render_survey src/render_survey.cpp)
+target_include_directories(render_survey SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
+target_link_libraries(render_survey ${nav_kalman_LIBRARIES} ${OpenCV_LIBS})
 # The reflector survey's evaluation against the simulator's true map, many seeds.
 add_executable(survey_eval src/survey_eval.cpp)
 target_include_directories(survey_eval SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
@@ -60,7 +64,7 @@ target_link_libraries(survey_eval ${PROJECT_NAME} ${nav_kalman_LIBRARIES})
 catkin_install_python(PROGRAMS scripts/run_scenario scripts/replay_run scripts/odom_tf_relay
   scripts/random_routes DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/evaluate_localization.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_localization_eval ${PROJECT_NAME}_nodelet scenario_monitor soak_monitor survey_eval
+install(TARGETS evaluate_localization ${PROJECT_NAME} ${PROJECT_NAME}_localization_eval ${PROJECT_NAME}_nodelet render_survey scenario_monitor soak_monitor survey_eval
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -84,6 +88,13 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_NAME}_localization_eval GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_global_localization_test PRIVATE
     NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds")
+  # The localizer's map health on the simulator: a reflector moved, removed, unmapped.
+  catkin_add_gtest(${PROJECT_NAME}_map_health_test test/map_health_test.cpp)
+  target_include_directories(${PROJECT_NAME}_map_health_test SYSTEM PRIVATE ${nav_kalman_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_map_health_test ${PROJECT_NAME} ${nav_kalman_LIBRARIES}
+    GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_map_health_test PRIVATE
+    NAV_WORLD_DIR="${nav_world_SOURCE_PREFIX}/worlds")
   # The 10-seed x 300 s evaluation nav_kalman's README quotes, in full (about 10 s).
   catkin_add_nosetests(test/test_evaluate_localization.py DEPENDENCIES evaluate_localization
     TIMEOUT 600)
@@ -96,6 +107,9 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor TIMEOUT 600)
   # A recorded run replayed through localizer, detector, planner and controller.
   catkin_add_nosetests(test/test_replay_run.py DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor
+    TIMEOUT 600)
+  # The map's health through the stack: a knocked and a missing reflector named.
+  catkin_add_nosetests(test/test_map_health.py DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor
     TIMEOUT 600)
   # The reflector survey from a recorded drive (survey_reflectors), and survey_eval.
   catkin_add_nosetests(test/test_survey.py DEPENDENCIES ${PROJECT_NAME}_nodelet scenario_monitor survey_eval

@@ -36,6 +36,16 @@ lost_sigma_xy_m: 0.5
 lost_sigma_theta_rad: 0.35
 # Smallest range sigma (m); otherwise sigma = range * range_noise_pct / 100 / sqrt(3).
 range_sigma_min_m: 0.002
+# The reflector map's health (/diagnostics "reflector map"; nav_kalman/README.md): a
+# reflector whose observations sit consistently more than reflector_moved_m (m) off its
+# map position (over a window of about reflector_window_s, s) is reported moved and, with
+# exclude_moved_reflectors, left out of the fix until it is back; one in range but not seen
+# for reflector_missing_after_s (s) is reported missing (covered or gone); observations of
+# an unmapped reflector are reported where they cluster.
+exclude_moved_reflectors: true
+reflector_moved_m: 0.01
+reflector_window_s: 4.0
+reflector_missing_after_s: 3.0
 # Odometry noise: wheel distance variance per metre (m^2/m), position and heading random
 # walk for unmodelled slip (m^2/s, rad^2/s); the published covariance is consistent with
 # them on realistic odometry (nav_kalman/README.md, NEES). The wheels' scale errors (the

@@ -46,6 +46,7 @@ void LocalizerOptions::validate() const {
     check(id >= 0 && p.allFinite(),
           "reflector " + std::to_string(id) + " needs id >= 0 and a finite position");
   }
+  health.validate();
 }
 
 namespace {
@@ -65,7 +66,8 @@ ConstellationOptions constellationOptions(const LocalizerOptions& o) {
 
 Localizer::Localizer(LocalizerOptions options)
     : options_(std::move(options)),
-      matcher_(options_.reflectors, options_.mount, constellationOptions(options_)) {}
+      matcher_(options_.reflectors, options_.mount, constellationOptions(options_)),
+      health_(options_.health, options_.reflectors) {}
 
 void Localizer::problem(long* counter, const std::string& text) {
   ++*counter;
@@ -229,6 +231,7 @@ void Localizer::process(double until_t) {
     }
   }
   checkRecovery();
+  checkMapHealth();
 }
 
 bool Localizer::wheelsAt(double t, double* left, double* right, double* vl, double* vr) const {
@@ -390,6 +393,13 @@ void Localizer::applyReflector(Event& e) {
     if (first)
       problem(&stats_.unknown_id,
               "KALMAN_UNKNOWN_REFLECTOR: id " + std::to_string(id) + " not in the map");
+    return;
+  }
+  if (options_.exclude_moved && health_.excluded(id)) {
+    // Found moved (map health): not where the map says, so no evidence of the pose.
+    if (first)
+      problem(&stats_.excluded_moved, "KALMAN_MAP_MOVED: reflector " + std::to_string(id) +
+                                          " is left out: it moved (see the map health)");
     return;
   }
   const double sr = std::max(options_.range_sigma_fraction * e.range, options_.range_sigma_min_m);

@@ -18,6 +18,7 @@ LocalizerOptions fromWorld(const nav_world::World& world, LocalizerOptions base)
     // A noiseless simulated sensor still gets a small sigma (the filter needs R > 0).
     base.range_sigma_fraction = std::max(n.range_noise_pct / 100.0 / sqrt3, 1e-4);
     base.bearing_sigma_rad = std::max(n.bearing_noise_deg / sqrt3, 0.005) * kDeg;
+    base.health.max_range_m = n.max_range_m;
   }
   base.validate();
   return base;

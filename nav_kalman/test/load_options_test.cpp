@@ -53,6 +53,10 @@ TEST(LoadOptions, TheShippedConfigStatesTheDefaults) {
   EXPECT_DOUBLE_EQ(l.lost_sigma_xy_m, d.localizer.lost_sigma_xy_m);
   EXPECT_DOUBLE_EQ(l.lost_sigma_theta_rad, d.localizer.lost_sigma_theta_rad);
   EXPECT_DOUBLE_EQ(l.range_sigma_min_m, d.localizer.range_sigma_min_m);
+  EXPECT_EQ(l.exclude_moved, d.localizer.exclude_moved);
+  EXPECT_DOUBLE_EQ(l.health.moved_m, d.localizer.health.moved_m);
+  EXPECT_DOUBLE_EQ(l.health.window_s, d.localizer.health.window_s);
+  EXPECT_DOUBLE_EQ(l.health.missing_after_s, d.localizer.health.missing_after_s);
   EXPECT_DOUBLE_EQ(l.noise.wheel_m2_per_m, d.localizer.noise.wheel_m2_per_m);
   EXPECT_DOUBLE_EQ(l.noise.slip_xy_m2_per_s, d.localizer.noise.slip_xy_m2_per_s);
   EXPECT_DOUBLE_EQ(l.noise.slip_theta_rad2_per_s, d.localizer.noise.slip_theta_rad2_per_s);

@@ -199,10 +199,14 @@ TEST(SurveyReport, TheWorldFileKeepsEverythingButTheReflectors) {
             "0.316 m from the starting map\n"
             "\nsensors:\n  nav200: {x: 0.0}\n");
   EXPECT_THROW(surveyedWorldText("room: {}\n", r, "x"), std::invalid_argument);
-  const std::string json = surveyJson(r, "run.bag");
-  EXPECT_NE(json.find("\"id\": 2, \"x\": 0.00012, \"y\": 3, \"sigma_x_m\": 0.0003"),
+  const std::string json = surveyJson(r, "run.bag", nav_world::Room{0.0, 0.0, 5.0, 5.5},
+                                      {{1, {0.0, 1.0}}, {2, {0.3, 3.1}}});
+  EXPECT_NE(json.find("\"id\": 2, \"x\": 0.00012, \"y\": 3, \"covariance\": [9e-08, 0, 4e-08], "
+                      "\"sigma_x_m\": 0.0003"),
             std::string::npos)
       << json;
+  EXPECT_NE(json.find("\"room\": [0, 0, 5, 5.5]"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"start_map\": [[1, 0, 1], [2, 0.3, 3.1]]"), std::string::npos) << json;
 }
 
 }  // namespace

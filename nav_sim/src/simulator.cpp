@@ -63,6 +63,17 @@ Simulator::Simulator(const nav_world::World& world, SimOptions options)
     : world_(world), options_(options), rng_(options.seed) {
   if (!world_.nav200)
     throw nav_world::WorldError(world_.source + ": sensors.nav200 is required by the simulator");
+  for (const auto& d : world_.disturbances) {
+    if (d.kind != nav_world::Disturbance::Kind::kReflectorMove &&
+        d.kind != nav_world::Disturbance::Kind::kReflectorRemove)
+      continue;
+    const bool known =
+        std::any_of(world_.reflectors.begin(), world_.reflectors.end(),
+                    [&](const nav_world::Reflector& r) { return r.id == d.reflector_id; });
+    if (!known)
+      throw nav_world::WorldError(world_.source + ": disturbances: no reflector " +
+                                  std::to_string(d.reflector_id) + " to move or remove");
+  }
   nav200_ = *world_.nav200;
   truth_ = Pose2{world_.start.x_m, world_.start.y_m, world_.start.yaw_rad};
   // Known obstacles are in the map (the planner reads them from the world file); the
@@ -155,6 +166,17 @@ void Simulator::physics(double dt) {
       truth_.x += d.dx_m;
       truth_.y += d.dy_m;
       truth_.yaw = wrapPi(truth_.yaw + d.dyaw_rad);
+    }
+    // The map's troubles (issue 22): a reflector knocked or taken away.
+    auto& refl = world_.reflectors;
+    for (auto it = refl.begin(); it != refl.end(); ++it) {
+      if (it->id != d.reflector_id) continue;
+      if (d.kind == nav_world::Disturbance::Kind::kReflectorMove) {
+        it->position_m += Eigen::Vector2d(d.dx_m, d.dy_m);
+      } else if (d.kind == nav_world::Disturbance::Kind::kReflectorRemove) {
+        refl.erase(it);
+      }
+      break;
     }
   }
 }

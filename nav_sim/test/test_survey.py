@@ -2,7 +2,8 @@
 recorded by run_scenario --record (the simulator, the whole stack, rosbag), then
 `rosrun nav_kalman survey_reflectors` on the bag from a starting map 0.3 m off (anchors 1
 and 5 exact): every reflector back within 2 mm of the simulator's true one, the surveyed
-world file loads and keeps the rest of the file, the JSON and PNG reports written; from a
+world file loads and keeps the rest of the file, the JSON report written and the PNG drawn
+from it (nav_sim's render_survey, called by survey_reflectors); from a
 partial map the missing reflector is found; localize_bag on the surveyed map gives the
 poses it gives on the true map within 2 mm. Bad command lines are refused by name.
 Also survey_eval, the 10-seed evaluation the README quotes, on 2 seeds of 60 s."""
@@ -161,6 +162,10 @@ class Survey(unittest.TestCase):
         self.assertEqual(r.returncode, 1)
         self.assertIn('none.bag', r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.tmp, 'x.yaml')))
+        # The PNG's renderer on something that is not a survey report.
+        r = run('rosrun', 'nav_sim', 'render_survey', self.rough, os.path.join(self.tmp, 'x.png'))
+        self.assertEqual(r.returncode, 1)
+        self.assertIn('not a survey report', r.stderr)
 
     def test_the_evaluation_meets_the_targets_on_two_short_seeds(self):
         r = run('rosrun', 'nav_sim', 'survey_eval', '--world', os.path.join(WORLDS, 'fig9.yaml'), '--seeds', '2',

@@ -277,8 +277,23 @@ std::vector<Disturbance> readDisturbances(const YAML::Node& node, const std::str
       d.dx_m = m.number("dx");
       d.dy_m = m.number("dy");
       d.dyaw_rad = m.number("dyaw_deg") * kPi / 180.0;
+    } else if (kind == "reflector_move") {
+      const std::vector<std::string> keys{"t", "kind", "id", "dx", "dy"};
+      const Mapping m(list[i], w, keys, keys);
+      d.kind = Disturbance::Kind::kReflectorMove;
+      d.t_s = m.nonNegative("t");
+      d.reflector_id = static_cast<int>(m.nonNegative("id"));
+      d.dx_m = m.number("dx");
+      d.dy_m = m.number("dy");
+    } else if (kind == "reflector_remove") {
+      const std::vector<std::string> keys{"t", "kind", "id"};
+      const Mapping m(list[i], w, keys, keys);
+      d.kind = Disturbance::Kind::kReflectorRemove;
+      d.t_s = m.nonNegative("t");
+      d.reflector_id = static_cast<int>(m.nonNegative("id"));
     } else {
-      throw WorldError(w + ": unknown kind '" + kind + "' (measurement_offset or pose_jump)");
+      throw WorldError(w + ": unknown kind '" + kind +
+                       "' (measurement_offset, pose_jump, reflector_move or reflector_remove)");
     }
     out.push_back(d);
   }

@@ -74,6 +74,23 @@ TEST(World, ReadsEverySection) {
   EXPECT_NEAR(w.disturbances[1].dyaw_rad, 10.0 * M_PI / 180.0, 1e-12);
 }
 
+TEST(World, TheMapsTroublesAreDisturbancesToo) {
+  const auto d = parseDisturbances(
+      "[{t: 30.0, kind: reflector_remove, id: 6}, {t: 20.0, kind: reflector_move, id: 3, dx: 0.03, "
+      "dy: -0.04}]",
+      "test");
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].kind, Disturbance::Kind::kReflectorMove);
+  EXPECT_EQ(d[0].reflector_id, 3);
+  EXPECT_DOUBLE_EQ(d[0].dy_m, -0.04);
+  EXPECT_EQ(d[1].kind, Disturbance::Kind::kReflectorRemove);
+  EXPECT_EQ(d[1].reflector_id, 6);
+  EXPECT_THROW(parseDisturbances("[{t: 1.0, kind: reflector_move, id: 3, dx: 0.03}]", "test"),
+               WorldError);  // dy missing
+  EXPECT_THROW(parseDisturbances("[{t: 1.0, kind: reflector_remove, id: 3, dx: 0.0}]", "test"),
+               WorldError);  // a key it does not take
+}
+
 TEST(World, RouteIsReadInOrder) {
   const std::string yaml = replace(kMinimal, "goal: {x: 2.30, y: 4.40}",
                                    "route: [{x: 2.35, y: 1.15}, {x: 2.70, y: 4.25}]");

@@ -22,6 +22,7 @@
 
 #include "nav_kalman/constellation.h"
 #include "nav_kalman/ekf.h"
+#include "nav_kalman/map_health.h"
 #include "nav_kalman/triangulation.h"
 
 namespace nav_kalman {
@@ -57,6 +58,10 @@ struct LocalizerOptions {
   /// (a kidnap, slip: until the recovery), so that a wrong pose never claims to be right.
   double lost_sigma_xy_m = 0.5;
   double lost_sigma_theta_rad = 0.35;
+  /// The map's health (map_health.h): per-reflector residual statistics, and a reflector
+  /// found moved left out of the fix (exclude_moved) until it is back.
+  MapHealthOptions health;
+  bool exclude_moved = true;
   /// Throws ConfigError naming the field.
   void validate() const;
 };
@@ -100,6 +105,7 @@ struct LocalizerStats {
   long pose_recoveries = 0;  ///< re-initialisations on the NAV200's pose (positioning mode)
   long global_matches = 0;   ///< constellation matches of unlabelled reflectors tried
   long ambiguous_poses = 0;  ///< ... that found several poses explaining the data equally
+  long excluded_moved = 0;   ///< observations of a reflector found moved, left out
   /// The candidate poses of the last ambiguous match (base_link in map), until a pose is
   /// found.
   std::vector<Eigen::Vector3d> ambiguous_candidates;
@@ -129,6 +135,8 @@ class Localizer {
   /// The newest scan's observations mostly disagree with the estimate.
   bool lost() const { return lost_; }
   const LocalizerStats& stats() const { return stats_; }
+  /// The reflector map's health, from every scan since the start (map_health.h).
+  const MapHealth& mapHealth() const { return health_; }
   const LocalizerOptions& options() const { return options_; }
   /// The map reflector an unlabelled observation (range m, bearing rad in nav200_link)
   /// would be matched to from the current estimate: the nearest by Mahalanobis distance
@@ -169,6 +177,8 @@ class Localizer {
   void applyEvent(Event& e);
   void applyReflector(Event& e);
   void checkRecovery();
+  /// The scans processed since the last call, placed on the estimate, into health_.
+  void checkMapHealth();
   struct MovedObservation {
     RangeBearing at_r;          ///< from the sensor at t_r
     Eigen::Vector2d in_base_r;  ///< the reflector in base_link at t_r
@@ -188,6 +198,8 @@ class Localizer {
 
   LocalizerOptions options_;
   ConstellationMatcher matcher_;
+  MapHealth health_;
+  long last_health_scan_ = -1;
   Ekf ekf_;
   bool initialized_ = false;
   double time_ = 0.0;

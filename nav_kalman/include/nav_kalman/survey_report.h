@@ -1,5 +1,6 @@
-// The survey's outputs (ROS-free): the world file with the surveyed reflectors, the JSON
-// report and the PNG report (OpenCV, off-screen).
+// The survey's outputs (ROS-free, no OpenCV: the robot side builds them): the world file
+// with the surveyed reflectors and the JSON report. The PNG report is drawn from the JSON
+// on the workstation side (rosrun nav_sim render_survey).
 #pragma once
 
 #include <map>
@@ -18,15 +19,18 @@ namespace nav_kalman {
 std::string surveyedWorldText(const std::string& world_text, const SurveyResult& result,
                               const std::string& header);
 
-/// The JSON report: per reflector position, sigma (x, y, the ellipse's major axis), the
-/// observations used and rejected, the move from the starting map; the totals.
-std::string surveyJson(const SurveyResult& result, const std::string& source);
+/// sigma x, sigma y and the 1-sigma ellipse's semi-axes and angle (rad, of the major one).
+struct Ellipse {
+  double sx = 0, sy = 0, major = 0, minor = 0, angle = 0;
+};
+Ellipse ellipseOf(const Eigen::Matrix2d& covariance);
 
-/// The PNG report: the room, the trajectory, the starting and surveyed reflectors with
-/// their 2-sigma ellipses drawn `ellipse_scale` times larger, and the bearing and range
-/// residuals over time. Throws std::runtime_error if the file cannot be written.
-void renderSurveyReport(const SurveyResult& result, const nav_world::World& world,
-                        const std::map<int, Eigen::Vector2d>& start_map, const std::string& title,
-                        const std::string& png_path, double ellipse_scale = 200.0);
+/// The JSON report: per reflector position, covariance and sigmas (x, y, the ellipse's
+/// major axis), the observations used and rejected, the move from the starting map; the
+/// totals; and what the PNG is drawn from: the room, the starting map, the trajectory and
+/// every observation's residuals.
+std::string surveyJson(const SurveyResult& result, const std::string& source,
+                       const nav_world::Room& room,
+                       const std::map<int, Eigen::Vector2d>& start_map);
 
 }  // namespace nav_kalman

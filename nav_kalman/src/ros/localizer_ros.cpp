@@ -44,6 +44,7 @@ LocalizerRos::LocalizerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
       }));
   diagnostics_.setHardwareID("nav_kalman");
   diagnostics_.add("localizer", this, &LocalizerRos::diagnose);
+  diagnostics_.add("reflector map", this, &LocalizerRos::diagnoseMap);
   diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
                                        [this](const ros::TimerEvent&) { diagnostics_.update(); });
   ROS_INFO("%s: localizer up: %zu reflectors, NAV200 at (%.3f, %.3f, %.3f) in base_link", kTag,
@@ -149,6 +150,35 @@ void LocalizerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("last_innovation_range_m", s.last_innovation_range_m);
   status.add("last_innovation_bearing_deg", s.last_innovation_bearing_rad * 180.0 / M_PI);
   status.add("last_problem", s.last_problem.empty() ? pipeline_->lastProblem() : s.last_problem);
+}
+
+void LocalizerRos::diagnoseMap(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto& loc = pipeline_->localizer();
+  const auto& health = loc.mapHealth();
+  const auto problems = health.problems(loc.time());
+  if (loc.stats().scans == 0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                   "no reflector scans (a positioning-mode NAV200): the map is not watched");
+  } else if (problems.empty()) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "every reflector where the map has it");
+  } else {
+    std::string text = problems.front();
+    if (problems.size() > 1) text += " (and " + std::to_string(problems.size() - 1) + " more)";
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, text);
+  }
+  for (size_t k = 0; k < problems.size(); ++k)
+    status.add("problem_" + std::to_string(k + 1), problems[k]);
+  for (const auto& [id, h] : health.reflectors()) {
+    char text[120];
+    const char* state = h.state == ReflectorHealth::State::kMoved     ? "moved"
+                        : h.state == ReflectorHealth::State::kMissing ? "missing"
+                                                                      : "ok";
+    std::snprintf(text, sizeof text, "%s, offset %.1f mm, %.0f observations lately", state,
+                  1000.0 * h.offset.norm(), h.observations);
+    status.add("reflector_" + std::to_string(id), std::string(text));
+  }
+  status.add("excluded_observations", loc.stats().excluded_moved);
 }
 
 }  // namespace nav_kalman

@@ -26,6 +26,8 @@ class LocalizerRos {
   void onOdom(const nav_msgs::Odometry& msg);
   void publishTransformIfMatched(const ros::Time& stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// The reflector map's health (nav_kalman/map_health.h): moved, missing, unmapped.
+  void diagnoseMap(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_;
   ros::Publisher pose_pub_, predicted_pub_;

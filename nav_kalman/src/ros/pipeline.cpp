@@ -42,6 +42,11 @@ PipelineOptions loadOptions(nav_ros_util::ParamLoader& p) {
   l.lost_sigma_theta_rad = p.number("lost_sigma_theta_rad", l.lost_sigma_theta_rad, 0.0, 10.0);
   l.reset_sigma_theta_rad = p.number("reset_sigma_theta_rad", l.reset_sigma_theta_rad, 1e-5, 3.2);
   l.range_sigma_min_m = p.number("range_sigma_min_m", l.range_sigma_min_m, 1e-5, 1.0);
+  l.exclude_moved = p.boolean("exclude_moved_reflectors", l.exclude_moved);
+  l.health.moved_m = p.number("reflector_moved_m", l.health.moved_m, 0.002, 1.0);
+  l.health.missing_after_s =
+      p.number("reflector_missing_after_s", l.health.missing_after_s, 0.5, 600.0);
+  l.health.window_s = p.number("reflector_window_s", l.health.window_s, 0.5, 600.0);
   n.wheel_m2_per_m = p.number("wheel_m2_per_m", n.wheel_m2_per_m, 0.0, 1.0);
   n.slip_xy_m2_per_s = p.number("slip_xy_m2_per_s", n.slip_xy_m2_per_s, 0.0, 1.0);
   n.slip_theta_rad2_per_s = p.number("slip_theta_rad2_per_s", n.slip_theta_rad2_per_s, 0.0, 1.0);

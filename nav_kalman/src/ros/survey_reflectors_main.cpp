@@ -7,14 +7,19 @@
 // /initialpose for the start, unless --start gives it, else the world's start. The world
 // gives the robot, the NAV200's mounting and noise and the starting map (rough, partial:
 // the anchors must be exact). Writes the world with the surveyed reflectors (W_surveyed.yaml;
-// each with its sigma in a comment), PREFIX.json and PREFIX.png (default: beside --out,
+// each with its sigma in a comment), PREFIX.json and, where the workstation side is
+// installed, PREFIX.png (nav_sim's render_survey; default PREFIX: beside --out,
 // W_surveyed_report). No ROS master needed. Exit 0 done, 1 an error, 2 a wrong command line.
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_stack_msgs/ReflectorScan.h>
 #include <nav_world/world.h>
+#include <ros/package.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/JointState.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -62,6 +67,31 @@ std::vector<double> numbers(const std::string& text, const std::string& what) {
     }
   }
   return out;
+}
+
+/// The PNG report, drawn by the workstation side (nav_sim's render_survey: the robot side
+/// has no OpenCV). Returns the PNG's path, or "" when nav_sim is not installed (a note
+/// says how to draw it elsewhere); throws when the renderer fails.
+std::string renderPng(const std::string& json, const std::string& png, const std::string& title) {
+  if (ros::package::getPath("nav_sim").empty()) {
+    std::fprintf(stderr,
+                 "survey_reflectors: no PNG report here (the robot side has no OpenCV): on a "
+                 "workstation, rosrun nav_sim render_survey %s %s\n",
+                 json.c_str(), png.c_str());
+    return "";
+  }
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("cannot start render_survey");
+  if (pid == 0) {
+    execlp("rosrun", "rosrun", "nav_sim", "render_survey", json.c_str(), png.c_str(), "--title",
+           title.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("rosrun nav_sim render_survey " + json + " " + png + " failed (exit " +
+                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  return png;
 }
 
 void progress(double done, double total) {
@@ -221,11 +251,11 @@ int main(int argc, char** argv) {
     }
     {
       std::ofstream f(report + ".json");
-      f << nav_kalman::surveyJson(res, bag_path);
+      f << nav_kalman::surveyJson(res, bag_path, world.room, in.start_map);
       if (!f) throw std::runtime_error("cannot write " + report + ".json");
     }
-    nav_kalman::renderSurveyReport(
-        res, world, in.start_map, "survey of " + world_path + " from " + bag_path, report + ".png");
+    const std::string png = renderPng(report + ".json", report + ".png",
+                                      "survey of " + world_path + " from " + bag_path);
     for (const auto& r : res.reflectors) {
       if (r.anchor) {
         std::printf("reflector %3d  (%8.4f, %8.4f)  anchor\n", r.id, r.position.x(),
@@ -239,8 +269,8 @@ int main(int argc, char** argv) {
           r.seen ? "" : "  NOT SEEN");
     }
     for (const auto& n : res.notes) std::fprintf(stderr, "survey_reflectors: %s\n", n.c_str());
-    std::fprintf(stderr, "survey_reflectors: wrote %s, %s.json, %s.png\n", out_path.c_str(),
-                 report.c_str(), report.c_str());
+    std::fprintf(stderr, "survey_reflectors: wrote %s, %s.json%s\n", out_path.c_str(),
+                 report.c_str(), png.empty() ? "" : (", " + png).c_str());
   } catch (const std::exception& e) {
     std::cerr << "survey_reflectors: " << e.what() << "\n";
     return 1;

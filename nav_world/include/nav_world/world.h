@@ -105,7 +105,7 @@ struct LaserConfig {
 Pose2 sonarMount(const SonarConfig& sonar, int i);
 
 struct Disturbance {
-  enum class Kind { kMeasurementOffset, kPoseJump };
+  enum class Kind { kMeasurementOffset, kPoseJump, kReflectorMove, kReflectorRemove };
   double t_s = 0.0;
   Kind kind = Kind::kMeasurementOffset;
   // kMeasurementOffset: NAV200 data offset by offset_m (along map x) for duration_s.
@@ -115,6 +115,9 @@ struct Disturbance {
   double dx_m = 0.0;
   double dy_m = 0.0;
   double dyaw_rad = 0.0;
+  // kReflectorMove: reflector `reflector_id` moves by (dx_m, dy_m) (knocked); the map is
+  // not told. kReflectorRemove: it is gone (covered, taken down).
+  int reflector_id = 0;
 };
 
 /// Sections a tool reads. Combine with |.
