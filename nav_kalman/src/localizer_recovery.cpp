@@ -228,8 +228,11 @@ StateMatrix Localizer::reportedCovariance() const {
 void Localizer::checkMapHealth() {
   // Every scan whose observations are all processed, once, on the estimate now (each
   // observation moved by odometry to now): where the map's reflectors are seen.
-  if (!initialized_ || lost_) {
-    if (!scans_.empty()) last_health_scan_ = std::max(last_health_scan_, scans_.rbegin()->first);
+  if (!initialized_ || lost_) {  // placements would be wrong: the processed scans are skipped
+    for (const auto& [number, outcome] : scans_) {
+      if (outcome.last_t > time_) break;
+      last_health_scan_ = std::max(last_health_scan_, number);
+    }
     return;
   }
   const StateVector& x = ekf_.state();
@@ -247,20 +250,18 @@ void Localizer::checkMapHealth() {
       p.sensor = sensor;
       const Eigen::Vector2d b = o.in_base_r;
       p.position = Eigen::Vector2d(x(kX) + c * b.x() - s * b.y(), x(kY) + s * b.x() + c * b.y());
-      // Along the ray the range's sigma, across it the bearing's; the pose's on top.
+      // Along the ray the range's sigma, across it the bearing's (the pose's: in addScan,
+      // once per reflector, not once per observation).
       const Eigen::Vector2d ray = (p.position - sensor).normalized();
       const double r = o.at_r.range_m;
       const double sr = std::max(options_.range_sigma_fraction * r, options_.range_sigma_min_m);
       const double sa = r * options_.bearing_sigma_rad;
       Eigen::Matrix2d U;
       U << ray.x(), -ray.y(), ray.y(), ray.x();
-      const Eigen::Vector2d dq_dtheta(-s * b.x() - c * b.y(), c * b.x() - s * b.y());
-      p.covariance = U * Eigen::Vector2d(sr * sr, sa * sa).asDiagonal() * U.transpose() +
-                     P.topLeftCorner<2, 2>() +
-                     dq_dtheta * dq_dtheta.transpose() * P(kTheta, kTheta);
+      p.covariance = U * Eigen::Vector2d(sr * sr, sa * sa).asDiagonal() * U.transpose();
       placed.push_back(p);
     }
-    health_.addScan(outcome.last_t, sensor, placed);
+    health_.addScan(outcome.last_t, x.head<3>(), P.topLeftCorner<3, 3>(), sensor, placed);
   }
 }
 

@@ -3,8 +3,10 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <utility>
 
 #include <nav_world/common.h>
@@ -49,8 +51,10 @@ void MapHealth::decay(Cell* c, double t) const {
   c->t = t;
 }
 
-void MapHealth::addScan(double t_s, const Eigen::Vector2d& sensor,
+void MapHealth::addScan(double t_s, const Eigen::Vector3d& robot, const Eigen::Matrix3d& pose_cov,
+                        const Eigen::Vector2d& sensor,
                         const std::vector<PlacedObservation>& observations) {
+  if (first_t_ < 0.0) first_t_ = t_s;
   now_ = t_s;
   const double r2 = options_.near_radius_m * options_.near_radius_m;
   const double cell = options_.near_radius_m / 3.0;
@@ -82,41 +86,70 @@ void MapHealth::addScan(double t_s, const Eigen::Vector2d& sensor,
     s.eta += w * (o.position - map_.at(nearest));
     s.count += 1.0;
   }
-  // Verdicts.
-  for (auto& entry : health_) {
-    const int id = entry.first;
-    ReflectorHealth& h = entry.second;  // (a lambda below uses it: no structured binding)
+  // Cells decayed to nothing go.
+  for (auto it = cells_.begin(); it != cells_.end();) {
+    decay(&it->second, t_s);
+    it = it->second.count < 0.05 ? cells_.erase(it) : std::next(it);
+  }
+  // Verdicts. The offset's sigma: the placements' (which shrinks with their number) and
+  // the pose's, once (every placement of the window shares it).
+  std::map<int, bool> candidate;
+  int with_enough = 0;
+  for (auto& [id, h] : health_) {
     Stats& s = stats_[id];
     decay(&s, t_s);
     if (seen.count(id)) h.last_seen_t = t_s;
     h.observations = s.count;
     if (s.count > 0.5 && std::abs(s.info.determinant()) > 0.0) {
-      h.offset = s.info.inverse() * s.eta;
-      h.offset_chi2 = h.offset.dot(s.info * h.offset);
+      const Eigen::Matrix2d placements = s.info.inverse();
+      h.offset = placements * s.eta;
+      const Eigen::Vector2d arm = map_.at(id) - robot.head<2>();
+      const Eigen::Vector2d lever(-arm.y(), arm.x());  // d(placement)/d(heading)
+      const Eigen::Matrix2d pose =
+          pose_cov.topLeftCorner<2, 2>() + lever * lever.transpose() * pose_cov(2, 2);
+      h.offset_chi2 = h.offset.dot((placements + pose).inverse() * h.offset);
     }
-    const bool expected = (map_.at(id) - sensor).norm() <= options_.max_range_m;
-    const double unseen_s = h.last_seen_t < 0.0 ? HUGE_VAL : t_s - h.last_seen_t;
-    auto set = [&](ReflectorHealth::State state) {
-      if (h.state != state) h.state_since_t = t_s;
-      h.state = state;
-    };
     const bool enough = s.count >= options_.min_observations;
-    if (expected && unseen_s > options_.missing_after_s && h.last_seen_t >= 0.0) {
-      set(ReflectorHealth::State::kMissing);
-    } else if (h.state == ReflectorHealth::State::kMoved) {
-      if (enough && h.offset.norm() < 0.5 * options_.moved_m) set(ReflectorHealth::State::kOk);
-    } else if (enough && h.offset.norm() > options_.moved_m &&
-               h.offset_chi2 > options_.moved_chi2) {
-      set(ReflectorHealth::State::kMoved);
-    } else if (h.state == ReflectorHealth::State::kMissing && seen.count(id)) {
-      set(ReflectorHealth::State::kOk);
+    with_enough += enough;
+    candidate[id] =
+        enough && h.offset.norm() > options_.moved_m && h.offset_chi2 > options_.moved_chi2;
+    if (h.moved && enough && h.offset.norm() < 0.5 * options_.moved_m) h.moved = false;
+  }
+  // One reflector off is the map; most of them off at once is the pose (a bias of the
+  // estimate shared by every placement): then none is marked.
+  int candidates = 0;
+  for (const auto& [id, c] : candidate) candidates += c;
+  const bool the_map = candidates <= std::max(1, with_enough / 3);
+  for (auto& [id, h] : health_) {
+    if (the_map && candidate[id] && !h.moved) {
+      h.moved = true;
+      h.moved_since_t = t_s;
     }
+    // Missing: expected (within range) but unseen for missing_after_s, timed from when it
+    // came into range (or from the first scan).
+    const bool expected = (map_.at(id) - sensor).norm() <= options_.max_range_m;
+    if (!expected)
+      h.expected_since_t = -1.0;
+    else if (h.expected_since_t < 0.0)
+      h.expected_since_t = t_s;
+    const double since = std::max({h.last_seen_t, h.expected_since_t, first_t_});
+    const bool missing = expected && t_s - since > options_.missing_after_s;
+    const ReflectorHealth::State state = missing   ? ReflectorHealth::State::kMissing
+                                         : h.moved ? ReflectorHealth::State::kMoved
+                                                   : ReflectorHealth::State::kOk;
+    if (state != h.state) h.state_since_t = t_s;
+    h.state = state;
   }
 }
 
 bool MapHealth::excluded(int id) const {
+  // Moved (also while out of sight: it is not back until its offset says so), and never
+  // so many that fewer than three reflectors are left.
   const auto it = health_.find(id);
-  return it != health_.end() && it->second.state == ReflectorHealth::State::kMoved;
+  if (it == health_.end() || !it->second.moved) return false;
+  int moved = 0;
+  for (const auto& [other, h] : health_) moved += h.moved;
+  return static_cast<int>(health_.size()) - moved >= 3;
 }
 
 std::vector<UnmappedReflector> MapHealth::unmapped() const {
@@ -155,9 +188,10 @@ std::vector<std::string> MapHealth::problems(double now_s) const {
           h.offset.norm(), h.offset.x(), h.offset.y(), h.state_since_t);
       out.emplace_back(buf);
     } else if (h.state == ReflectorHealth::State::kMissing) {
+      const double since = std::max({h.last_seen_t, h.expected_since_t, first_t_});
       std::snprintf(buf, sizeof buf,
-                    "reflector %d not seen for %.1f s where it should be (covered or gone)", id,
-                    now_s - h.last_seen_t);
+                    "reflector %d not seen for %.1f s where it should be (covered or gone)%s", id,
+                    now_s - since, h.moved ? "; moved before: left out of the fix" : "");
       out.emplace_back(buf);
     }
   }

@@ -12,6 +12,7 @@
 #include <nav_world/world.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -125,6 +126,10 @@ TEST(MapHealth, AReflectorKnockedFiveCentimetresIsFoundAndLeftOut) {
   w.disturbances = {d};
   const Outcome run = drive(w, map, 60.0, 3);
   ASSERT_GT(run.first_moved_t, 0.0) << "never found moved";
+  std::printf(
+      "moved at %.2f s, offset (%.4f, %.4f), %ld observations left out, max error %.2f mm\n",
+      run.first_moved_t, run.moved_offset.x(), run.moved_offset.y(), run.excluded,
+      1000 * run.max_error_m);
   EXPECT_GT(run.first_moved_t, 20.0);
   EXPECT_LT(run.first_moved_t, 30.0) << "within 10 s";
   EXPECT_NEAR(run.moved_offset.x(), 0.03, 0.005);
@@ -148,6 +153,8 @@ TEST(MapHealth, AReflectorTakenAwayIsReportedMissing) {
   w.disturbances = {d};
   const Outcome run = drive(w, map, 40.0, 6);
   ASSERT_GT(run.first_missing_t, 0.0) << "never reported";
+  std::printf("missing at %.2f s, max error %.2f mm\n", run.first_missing_t,
+              1000 * run.max_error_m);
   EXPECT_GT(run.first_missing_t, 23.0);
   EXPECT_LT(run.first_missing_t, 24.5);
   EXPECT_LT(run.max_error_m, 0.01);
@@ -162,6 +169,8 @@ TEST(MapHealth, AReflectorTheMapLacksIsReportedUnmapped) {
   w.reflectors.push_back({9, {3.8, 5.5}});  // on the wall, not in the localizer's map
   const Outcome run = drive(w, map, 20.0, 9);
   ASSERT_GT(run.first_unmapped_t, 0.0);
+  std::printf("unmapped at %.2f s, at (%.3f, %.3f)\n", run.first_unmapped_t, run.unmapped_at.x(),
+              run.unmapped_at.y());
   EXPECT_LT(run.first_unmapped_t, 10.0);
   EXPECT_LT((run.unmapped_at - Eigen::Vector2d(3.8, 5.5)).norm(), 0.1);
   EXPECT_LT(run.max_error_m, 0.01);
