@@ -325,10 +325,15 @@ int Problem::discover() {
       t_min = std::min(t_min, obs_[pool[b]].t);
       t_max = std::max(t_max, obs_[pool[b]].t);
     }
-    for (size_t b : members) taken[b] = true;
+    // Everything the new reflector will take (its range scatter too), so that the tail of
+    // one cluster never becomes a second reflector.
+    const Eigen::Vector2d centre = sum / static_cast<double>(members.size());
+    for (size_t b = 0; b < q.size(); ++b)
+      if ((q[b] - centre).norm() <= o_.association_radius_m + 3.0 * obs_[pool[b]].sigma_range)
+        taken[b] = true;
     if (t_max - t_min < o_.new_min_span_s) continue;  // a passing glint, not a reflector
     Reflector r;
-    r.p = sum / static_cast<double>(members.size());
+    r.p = centre;
     r.found = true;
     r.has_prior = true;  // weak, for the conditioning only
     r.prior = r.p;
@@ -509,12 +514,20 @@ SurveyResult Problem::run(const SurveyProgress& progress) {
   for (size_t i = 1; i < in_.wheels.size(); ++i)
     if (!(in_.wheels[i].t_s > in_.wheels[i - 1].t_s))
       throw std::invalid_argument("SURVEY_NO_DATA: wheel samples not in time order");
+  // The drive from the start pose on, within the odometry's span; one scan per stamp.
+  const double from = std::max(odo_.first(), in_.start_t_s);
   for (const auto& s : in_.scans)
-    if (s.stamp_s >= odo_.first() && s.stamp_s + s.scan_time_s <= odo_.last() &&
-        !s.range_m.empty() && s.range_m.size() == s.bearing_rad.size())
+    if (s.stamp_s >= from && s.stamp_s + s.scan_time_s <= odo_.last() && !s.range_m.empty() &&
+        s.range_m.size() == s.bearing_rad.size())
       scans_.push_back(&s);
-  std::sort(scans_.begin(), scans_.end(),
-            [](const ReflectorScan* a, const ReflectorScan* b) { return a->stamp_s < b->stamp_s; });
+  std::stable_sort(
+      scans_.begin(), scans_.end(),
+      [](const ReflectorScan* a, const ReflectorScan* b) { return a->stamp_s < b->stamp_s; });
+  scans_.erase(std::unique(scans_.begin(), scans_.end(),
+                           [](const ReflectorScan* a, const ReflectorScan* b) {
+                             return !(b->stamp_s > a->stamp_s);
+                           }),
+               scans_.end());
   if (scans_.size() < 10)
     throw std::invalid_argument(
         "SURVEY_NO_DATA: " + std::to_string(scans_.size()) +
@@ -632,6 +645,15 @@ SurveyResult Problem::result() {
         e(base + 2 * r.var + c) = 1.0;
         s.covariance.col(c) = inflate * ldlt.solve(e).segment<2>(base + 2 * r.var);
       }
+    }
+    if (r.found && s.observations < o_.new_min_observations) {
+      // A cluster that the solved trajectory no longer supports: not a reflector.
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "a cluster at (%.3f, %.3f) kept %d observations (want %d): not a reflector",
+                    r.p.x(), r.p.y(), s.observations, o_.new_min_observations);
+      res.notes.emplace_back(buf);
+      continue;
     }
     if (!s.seen && !r.anchor)
       res.notes.push_back("reflector " + std::to_string(id) +

@@ -58,7 +58,10 @@ std::string surveyedWorldText(const std::string& world_text, const SurveyResult&
   {
     std::istringstream in(world_text);
     std::string l;
-    while (std::getline(in, l)) lines.push_back(l);
+    while (std::getline(in, l)) {
+      if (!l.empty() && l.back() == '\r') l.pop_back();  // a file with CRLF line ends
+      lines.push_back(l);
+    }
   }
   size_t begin = lines.size();
   for (size_t i = 0; i < lines.size(); ++i)
@@ -67,13 +70,30 @@ std::string surveyedWorldText(const std::string& world_text, const SurveyResult&
     throw std::invalid_argument("the world file has no top-level 'reflectors:' section");
   size_t end = begin + 1;
   const std::string rest = lines[begin].substr(11);
-  if (rest.find_first_not_of(" \t") == std::string::npos ||
-      rest[rest.find_first_not_of(" \t")] == '#') {
-    // A block: its indented lines and list items.
-    while (end < lines.size() && (lines[end].empty() || lines[end][0] == ' ' ||
-                                  lines[end][0] == '-' || lines[end][0] == '\t'))
-      ++end;
+  const size_t first = rest.find_first_not_of(" \t");
+  auto in_block = [&](const std::string& l) {
+    return l.empty() || l[0] == ' ' || l[0] == '-' || l[0] == '\t';
+  };
+  if (first == std::string::npos || rest[first] == '#') {
+    // A block: its indented lines and list items, and comment lines between them (a
+    // comment at the left margin belongs to it when more of the block follows).
+    for (size_t i = end; i < lines.size(); ++i) {
+      if (in_block(lines[i])) {
+        end = i + 1;
+      } else if (lines[i][0] != '#') {
+        break;
+      }
+    }
     while (end > begin + 1 && lines[end - 1].find_first_not_of(" \t") == std::string::npos) --end;
+  } else if (rest[first] == '[') {
+    // A flow sequence, possibly over several lines: up to its closing bracket.
+    int depth = 0;
+    for (size_t i = begin; i < lines.size(); ++i) {
+      const std::string& l = i == begin ? rest : lines[i];
+      for (char ch : l.substr(0, l.find('#'))) depth += ch == '[' ? 1 : ch == ']' ? -1 : 0;
+      end = i + 1;
+      if (depth <= 0) break;
+    }
   }
   std::ostringstream out;
   for (size_t i = 0; i < begin; ++i) out << lines[i] << "\n";

@@ -199,6 +199,18 @@ TEST(SurveyReport, TheWorldFileKeepsEverythingButTheReflectors) {
             "0.316 m from the starting map\n"
             "\nsensors:\n  nav200: {x: 0.0}\n");
   EXPECT_THROW(surveyedWorldText("room: {}\n", r, "x"), std::invalid_argument);
+  // A comment at the left margin inside the list, CRLF line ends, a flow list over lines.
+  const std::string expected_list =
+      "reflectors:\n  - {id: 1, x: 0.0000, y: 1.0000}  # anchor: fixed, as given\n"
+      "  - {id: 2, x: 0.0001, y: 3.0000}  # sigma 0.30 / 0.20 mm, 700 observations, moved "
+      "0.316 m from the starting map\n";
+  EXPECT_EQ(surveyedWorldText("reflectors:\r\n  - {id: 1, x: 0, y: 1}\r\n# two\r\n  - {id: 2, "
+                              "x: 0, y: 3}\r\nsensors: {}\r\n",
+                              r, "s"),
+            "# s\n" + expected_list + "sensors: {}\n");
+  EXPECT_EQ(surveyedWorldText(
+                "reflectors: [{id: 1, x: 0, y: 1},\n  {id: 2, x: 0, y: 3}]\nsensors: {}\n", r, "s"),
+            "# s\n" + expected_list + "sensors: {}\n");
   const std::string json = surveyJson(r, "run.bag", nav_world::Room{0.0, 0.0, 5.0, 5.5},
                                       {{1, {0.0, 1.0}}, {2, {0.3, 3.1}}});
   EXPECT_NE(json.find("\"id\": 2, \"x\": 0.00012, \"y\": 3, \"covariance\": [9e-08, 0, 4e-08], "

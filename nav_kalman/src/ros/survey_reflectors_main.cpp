@@ -254,8 +254,7 @@ int main(int argc, char** argv) {
       f << nav_kalman::surveyJson(res, bag_path, world.room, in.start_map);
       if (!f) throw std::runtime_error("cannot write " + report + ".json");
     }
-    const std::string png = renderPng(report + ".json", report + ".png",
-                                      "survey of " + world_path + " from " + bag_path);
+
     for (const auto& r : res.reflectors) {
       if (r.anchor) {
         std::printf("reflector %3d  (%8.4f, %8.4f)  anchor\n", r.id, r.position.x(),
@@ -269,6 +268,16 @@ int main(int argc, char** argv) {
           r.seen ? "" : "  NOT SEEN");
     }
     for (const auto& n : res.notes) std::fprintf(stderr, "survey_reflectors: %s\n", n.c_str());
+    // Last: the world and the JSON are written, whatever the drawing does.
+    std::string png;
+    try {
+      png = renderPng(report + ".json", report + ".png",
+                      "survey of " + world_path + " from " + bag_path);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "survey_reflectors: wrote %s and %s.json, but the PNG: %s\n",
+                   out_path.c_str(), report.c_str(), e.what());
+      return 1;
+    }
     std::fprintf(stderr, "survey_reflectors: wrote %s, %s.json%s\n", out_path.c_str(),
                  report.c_str(), png.empty() ? "" : (", " + png).c_str());
   } catch (const std::exception& e) {
