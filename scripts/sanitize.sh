@@ -32,8 +32,9 @@ case "${mode}" in
     export NAV_SCENARIO_SEEDS="${NAV_SCENARIO_SEEDS:-1}"
     # The tests of tooling around the stack skip here what only the plain build needs to
     # check: nav_sim's test_two_hosts (rviz, rosbag and the network, on the Fig. 9 stack
-    # that test_scenarios runs here anyway) and test_replay_run's second replay (the
-    # comparison on a wrong map, Python). This stage checks the nodelets' memory.
+    # that test_scenarios runs here anyway), test_replay_run's second replay (the
+    # comparison on a wrong map, Python) and the first replay's tolerances (the nodelets'
+    # timing under ASan is not the live run's). This stage checks the nodelets' memory.
     export NAV_TOOLING_ONCE="${NAV_TOOLING_ONCE:-1}"
     ;;
   thread)

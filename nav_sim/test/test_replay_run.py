@@ -59,6 +59,15 @@ class ReplayRun(unittest.TestCase):
     def test_the_replay_gives_the_recorded_run_back(self):
         self.assertEqual(self.recorded.returncode, 0, self.recorded.stderr[-3000:])
         r, m = self.replay(self.rec, 'replay')
+        if os.environ.get('NAV_TOOLING_ONCE') and r.returncode == 2:
+            # Under ASan (scripts/sanitize.sh) the nodelets run several times slower than
+            # live, so the detector meets the scans' transforms at other instants (a CI run
+            # at 7413af5: an obstacle 5.6 mm off, against the 5 mm the plain build holds).
+            # This stage checks that every nodelet runs the replay through without a memory
+            # error; the tolerances are the plain build's to check.
+            self.assertIn('REPLAY_DIFFERS', r.stderr)
+            self.assertTrue(m and m['commands']['recorded'] > 500, m)
+            return
         self.assertEqual(r.returncode, 0, r.stderr[-3000:])
         print(json.dumps({k: m[k] for k in ('commands', 'poses', 'plans', 'obstacles')}))
         self.assertEqual(m['failed'], [])
