@@ -24,6 +24,7 @@ add_library(${PROJECT_NAME}
   src/localizer_recovery.cpp
   src/map_health.cpp
   src/survey.cpp
+  src/survey_model.cpp
   src/triangulation.cpp
   src/world_options.cpp
 )
