@@ -203,11 +203,14 @@ void Localizer::replayFrom(double t) {
       static_cast<size_t>(std::upper_bound(events_.begin(), events_.end(), s.t,
                                            [](double v, const Event& x) { return v < x.t; }) -
                           events_.begin());
+  // The replayed observations' outcomes are taken back from their scans (only theirs: a
+  // scan may be partly before the snapshot).
   for (size_t i = next_event_; i < events_.size(); ++i) {
-    if (events_[i].kind == Event::Kind::kReflector) {
-      auto it = scans_.find(events_[i].scan);
-      if (it != scans_.end()) it->second.accepted = it->second.failed = 0;
-    }
+    Event& e = events_[i];
+    if (e.kind != Event::Kind::kReflector || e.counted == 0) continue;
+    auto it = scans_.find(e.scan);
+    if (it != scans_.end()) --(e.counted > 0 ? it->second.accepted : it->second.failed);
+    e.counted = 0;
   }
   // ... and replay from there up to the newest wheel sample.
   process(wheels_.back().t_s);
@@ -370,6 +373,11 @@ std::optional<int> Localizer::associate(double range_m, double bearing_rad) cons
 void Localizer::applyReflector(Event& e) {
   if (!initialized_) return;
   auto outcome = scans_.find(e.scan);
+  auto count = [&](int sign) {  // into the scan's outcome, once per application
+    if (outcome == scans_.end()) return;
+    ++(sign > 0 ? outcome->second.accepted : outcome->second.failed);
+    e.counted = sign;
+  };
   const bool first = !e.seen;
   e.seen = true;
   if (first) ++stats_.observations;
@@ -379,7 +387,7 @@ void Localizer::applyReflector(Event& e) {
     if (!match) {
       if (first)
         problem(&stats_.unassociated, "KALMAN_ASSOCIATION: no map reflector within the gate");
-      if (outcome != scans_.end()) ++outcome->second.failed;
+      count(-1);
       return;
     }
     if (*match == kAmbiguousMatch) {
@@ -410,11 +418,11 @@ void Localizer::applyReflector(Event& e) {
   stats_.last_innovation_bearing_rad = c.innovation(1);
   if (c.applied) {
     if (first) ++stats_.accepted;
-    if (outcome != scans_.end()) ++outcome->second.accepted;
+    count(+1);
   } else {
     if (first)
       problem(&stats_.rejected_gate, "KALMAN_GATE: reflector observation outside the gate");
-    if (outcome != scans_.end()) ++outcome->second.failed;
+    count(-1);
   }
 }
 

@@ -425,6 +425,53 @@ std::function<void(SmallSim&)> fig7aOffset(double t0) {
   };
 }
 
+TEST(Localizer, ScansThatMeetAtTheRevolutionsEndKeepTheirOutcomeForTheRecovery) {
+  // A standing robot 0.3 m / 10 deg from the estimate, noise-free labelled reflectors; two
+  // of them just either side of straight ahead, so that each scan's last observation comes
+  // 2 ms before the next scan's first, after the wheel sample that the next scan rewinds
+  // to. Replaying that observation must not take back the rest of its scan's outcome: the
+  // third failing scan re-initialises (before, every other scan looked half failed and the
+  // recovery waited, in the 24-obstacle room up to 1.6 s).
+  LocalizerOptions o;
+  o.wheel_radius_m = 0.075;
+  o.wheel_base_m = 0.40;
+  o.reflectors = {{1, {6.0, 2.0 + 4.0 * std::tan(0.05)}},
+                  {2, {6.0, 2.0 - 4.0 * std::tan(0.05)}},
+                  {3, {2.0, 6.0}},
+                  {4, {-1.0, 2.5}}};
+  Localizer loc(o);
+  const Eigen::Vector3d truth(2.0, 2.0, 0.0);
+  loc.setPose(0.0, truth + Eigen::Vector3d(0.3, 0.0, 10.0 * M_PI / 180.0),
+              Eigen::Vector3d(1e-6, 1e-6, 1e-6).asDiagonal());
+  constexpr double kScan = 0.125, kWheelDt = 0.01;
+  auto scan_at = [&](double stamp) {
+    ReflectorScan s;
+    s.stamp_s = stamp;
+    s.scan_time_s = kScan;
+    for (const auto& [id, p] : o.reflectors) {
+      const Eigen::Vector2d d = p - truth.head<2>();
+      s.range_m.push_back(d.norm());
+      s.bearing_rad.push_back(wrapPi(std::atan2(d.y(), d.x()) - truth.z()));
+      s.id.push_back(id);
+    }
+    return s;
+  };
+  double t = 0.0;
+  int scans = 0;
+  while (scans < 3) {
+    ASSERT_TRUE(loc.addWheels({t, 0.0, 0.0, 0.0, 0.0}));
+    t += kWheelDt;
+    if (t >= (scans + 1) * kScan + 0.003) {  // a revolution ended: its scan arrives
+      loc.addScan(scan_at(scans * kScan));
+      ++scans;
+    }
+  }
+  for (int k = 0; k < 3; ++k, t += kWheelDt) ASSERT_TRUE(loc.addWheels({t, 0.0, 0.0, 0.0, 0.0}));
+  EXPECT_EQ(loc.stats().recoveries, 1) << loc.stats().last_problem;
+  EXPECT_LT((loc.ekf().state().head<2>() - truth.head<2>()).norm(), 0.005);
+  EXPECT_LT(std::abs(wrapPi(loc.ekf().state()(kTheta) - truth.z())), 0.005);
+}
+
 TEST(Localizer, BridgesAShortGlitchOfTheNavigatorWithOdometry) {
   // Fig. 7 (a): 0.5 s of NAV200 data as if from 0.3 m away (same heading): the filter keeps
   // to odometry and never leaves 2 cm.

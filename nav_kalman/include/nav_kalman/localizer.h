@@ -154,6 +154,9 @@ class Localizer {
     double range = 0.0, bearing = 0.0;
     int id = -1;
     bool seen = false;  ///< applied at least once (for the statistics)
+    /// Counted in its scan's outcome as accepted (+1) or failed (-1) when last applied;
+    /// taken back when it is replayed.
+    int counted = 0;
     Eigen::Vector3d pose = Eigen::Vector3d::Zero();
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
   };
