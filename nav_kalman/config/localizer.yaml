@@ -34,6 +34,12 @@ reset_sigma_theta_rad: 0.035
 # wrong pose never claims to be right. Sigma of x and y (m) and of the heading (rad).
 lost_sigma_xy_m: 0.5
 lost_sigma_theta_rad: 0.35
+# Unlabelled reflectors, lost after a jump: when several poses explain a scan equally well
+# (a near-symmetric layout) and only one is within recovery_prior_m (m) and
+# recovery_prior_rad (rad) of the estimate, that one is taken, its published covariance
+# widened by the lost sigmas until a scan's reflectors single it out. 0: wait instead.
+recovery_prior_m: 1.0
+recovery_prior_rad: 0.5
 # Smallest range sigma (m); otherwise sigma = range * range_noise_pct / 100 / sqrt(3).
 range_sigma_min_m: 0.002
 # The reflector map's health (/diagnostics "reflector map"; nav_kalman/README.md): a

@@ -42,6 +42,9 @@ void LocalizerOptions::validate() const {
   check(finite(lost_sigma_xy_m) && lost_sigma_xy_m >= 0.0 && finite(lost_sigma_theta_rad) &&
             lost_sigma_theta_rad >= 0.0,
         "lost sigmas must be >= 0");
+  check(finite(recovery_prior_m) && recovery_prior_m >= 0.0 && finite(recovery_prior_rad) &&
+            recovery_prior_rad >= 0.0,
+        "recovery_prior_m and recovery_prior_rad must be >= 0");
   for (const auto& [id, p] : reflectors) {
     check(id >= 0 && p.allFinite(),
           "reflector " + std::to_string(id) + " needs id >= 0 and a finite position");
@@ -81,6 +84,7 @@ void Localizer::setPose(double t_s, const Eigen::Vector3d& pose,
     return;
   }
   user_pose_t_ = t_s;
+  unconfirmed_ = false;  // the user's word; the scans still overrule it (checkRecovery)
   Event e;
   e.kind = Event::Kind::kReset;
   e.t = wheels_.empty() ? t_s

@@ -110,7 +110,8 @@ void Localizer::checkRecovery() {
   // (4) Scans whose every observation has been processed, in order: a run of
   //     recovery_scans failing ones (most observations rejected), or no pose at all,
   //     re-initialises by triangulation from the newest, so that a large disturbance
-  //     can never lock the filter out.
+  //     can never lock the filter out. While the pose is unconfirmed, every new scan is
+  //     matched too, to confirm it or to follow a better one.
   int streak = 0, candidate_streak = 0;
   long candidate = -1;
   double newest_t = -1e18;
@@ -119,7 +120,8 @@ void Localizer::checkRecovery() {
     const bool failing = outcome.failed >= 2 && outcome.failed > outcome.accepted;
     streak = failing ? streak + 1 : 0;
     newest_t = outcome.last_t;
-    if (number > last_checked_scan_ && (!initialized_ || streak >= options_.recovery_scans)) {
+    if (number > last_checked_scan_ &&
+        (!initialized_ || streak >= options_.recovery_scans || unconfirmed_)) {
       candidate = number;
       candidate_streak = streak;
     }
@@ -129,23 +131,58 @@ void Localizer::checkRecovery() {
   if (candidate < 0) return;
   last_checked_scan_ = candidate;
   const ScanOutcome outcome = scans_[candidate];
+  const bool recovering = !initialized_ || candidate_streak >= options_.recovery_scans;
+  const double t_r = outcome.last_t;
+  // The estimate at t_r (before any re-initialisation there).
+  std::optional<Eigen::Vector3d> estimate;
+  if (initialized_) {
+    auto before = std::upper_bound(snapshots_.begin(), snapshots_.end(), t_r,
+                                   [](double t, const Snapshot& s) { return t < s.t; });
+    if (before != snapshots_.begin()) --before;
+    estimate = before->x.head<3>();
+  }
+  auto near = [&](const Eigen::Vector3d& pose, double m, double rad) {
+    return estimate && (pose.head<2>() - estimate->head<2>()).norm() <= m &&
+           std::abs(wrapPi(pose(2) - (*estimate)(2))) <= rad;
+  };
 
   // (5) The scan's observations, each moved by odometry to the scan's last instant t_r.
   //     Labelled: triangulation. Unlabelled: the constellation matched against the map,
   //     without the estimate (which may be the thing that is wrong); several poses that
-  //     explain it equally are reported, and the filter waits for more scans.
-  const double t_r = outcome.last_t;
+  //     explain it equally are reported, and the filter waits for more scans, unless it
+  //     lost track and exactly one of them is near the estimate (recovery_prior_m).
   std::optional<TriangulationResult> result;
   size_t used = 0;
+  bool prior_resolved = false;
   if (hasUnlabelled(candidate)) {
     ++stats_.global_matches;
     const GlobalMatch g = matcher_.match(constellationAt(candidate, t_r));
+    if (!recovering) {
+      // Unconfirmed and tracking: a unique match near the estimate confirms it; a unique
+      // match elsewhere explains the reflectors better and is followed (below).
+      if (!g.unique()) return;
+      const auto& best = g.candidates.front();
+      if (near(best.pose, matcher_.options().distinct_m, matcher_.options().distinct_rad)) {
+        unconfirmed_ = false;
+        ambiguous_since_scan_ = -1;
+        stats_.ambiguous_candidates.clear();
+        ++stats_.confirmed;
+        return;
+      }
+    }
+    std::optional<PoseCandidate> chosen;
     if (g.ambiguous) {
       if (ambiguous_since_scan_ < 0) ambiguous_since_scan_ = candidate;
       stats_.ambiguous_candidates.clear();
       const int best = g.candidates.front().explained;
       const auto equal = std::count_if(g.candidates.begin(), g.candidates.end(),
                                        [&](const PoseCandidate& c) { return c.explained == best; });
+      std::vector<const PoseCandidate*> close;
+      for (const auto& c : g.candidates) {
+        if (c.explained == best &&
+            near(c.pose, options_.recovery_prior_m, options_.recovery_prior_rad))
+          close.push_back(&c);
+      }
       std::ostringstream text;
       text << "KALMAN_AMBIGUOUS_POSE: " << equal << " poses explain the reflectors equally well ("
            << best << " each):";
@@ -155,36 +192,49 @@ void Localizer::checkRecovery() {
         stats_.ambiguous_candidates.push_back(p.pose);
         text << " (" << p.pose.x() << ", " << p.pose.y() << ", " << p.pose(2) << ")";
       }
-      text << "; waiting for more scans";
-      problem(&stats_.ambiguous_poses, text.str());
-      return;
+      if (close.size() == 1 && estimate) {
+        chosen = *close.front();
+        text << "; took the one " << (chosen->pose.head<2>() - estimate->head<2>()).norm()
+             << " m from the estimate, unconfirmed until a scan singles it out";
+        problem(&stats_.ambiguous_poses, text.str());
+        ++stats_.prior_resolved;
+        prior_resolved = true;
+      } else {
+        text << "; waiting for more scans";
+        problem(&stats_.ambiguous_poses, text.str());
+        return;
+      }
+    } else if (g.unique()) {
+      chosen = g.candidates.front();
     }
-    if (!g.unique()) return;
-    result = TriangulationResult{g.candidates.front().pose, g.candidates.front().rms_normalized};
-    used = static_cast<size_t>(g.candidates.front().explained);
+    if (!chosen) return;
+    result = TriangulationResult{chosen->pose, chosen->rms_normalized};
+    used = static_cast<size_t>(chosen->explained);
   } else {
+    if (!recovering) return;
     const std::vector<MatchedObservation> matched = labelledAt(candidate, t_r);
     result = triangulate(matched, options_.mount, options_.range_sigma_fraction,
                          options_.range_sigma_min_m, options_.bearing_sigma_rad);
     used = matched.size();
   }
   if (!result || result->rms_normalized > options_.triangulation_max_rms) return;
-  ambiguous_since_scan_ = -1;
-  stats_.ambiguous_candidates.clear();
+  if (!prior_resolved) {
+    ambiguous_since_scan_ = -1;
+    stats_.ambiguous_candidates.clear();
+  }
   // (6) Slip or a kidnapped robot turns the heading too; a glitch of the NAV200 data (a
   //     reflection, an offset) moves only the position. A recovery that keeps the heading
   //     waits for recovery_scans_translation failing scans, so that a short glitch is
   //     bridged by odometry instead of followed.
   double disagreement_m = 0.0;
-  if (initialized_) {
-    auto before = std::upper_bound(snapshots_.begin(), snapshots_.end(), t_r,
-                                   [](double t, const Snapshot& s) { return t < s.t; });
-    if (before != snapshots_.begin()) --before;
+  if (estimate) {
     const bool heading_kept =
-        std::abs(wrapPi(result->pose(2) - before->x(kTheta))) < options_.recovery_heading_rad;
-    if (heading_kept && candidate_streak < options_.recovery_scans_translation) return;
-    disagreement_m = (result->pose.head<2>() - before->x.head<2>()).norm();
+        std::abs(wrapPi(result->pose(2) - (*estimate)(2))) < options_.recovery_heading_rad;
+    if (recovering && heading_kept && candidate_streak < options_.recovery_scans_translation)
+      return;
+    disagreement_m = (result->pose.head<2>() - estimate->head<2>()).norm();
   }
+  unconfirmed_ = prior_resolved;
   Event reset;
   reset.kind = Event::Kind::kReset;
   reset.t = t_r;
@@ -206,6 +256,9 @@ void Localizer::checkRecovery() {
       text << "KALMAN_RECOVERY: re-initialised by triangulation from " << used << " reflectors, "
            << disagreement_m << " m from the estimate";
     }
+    if (prior_resolved)
+      text << "; of the poses that explain them equally, the one nearest the estimate, "
+              "unconfirmed";
     problem(&stats_.recoveries, text.str());
   }
   reinitialised_t_ = t_r;
@@ -216,7 +269,7 @@ void Localizer::checkRecovery() {
 
 StateMatrix Localizer::reportedCovariance() const {
   StateMatrix P = ekf_.covariance();
-  if (lost_) {
+  if (lost_ || unconfirmed_) {
     const double sxy = options_.lost_sigma_xy_m, st = options_.lost_sigma_theta_rad;
     P(kX, kX) += sxy * sxy;
     P(kY, kY) += sxy * sxy;
@@ -228,7 +281,7 @@ StateMatrix Localizer::reportedCovariance() const {
 void Localizer::checkMapHealth() {
   // Every scan whose observations are all processed, once, on the estimate now (each
   // observation moved by odometry to now): where the map's reflectors are seen.
-  if (!initialized_ || lost_) {  // placements would be wrong: the processed scans are skipped
+  if (!initialized_ || lost_ || unconfirmed_) {  // placements may be wrong: scans skipped
     for (const auto& [number, outcome] : scans_) {
       if (outcome.last_t > time_) break;
       last_health_scan_ = std::max(last_health_scan_, number);

@@ -52,6 +52,8 @@ TEST(LoadOptions, TheShippedConfigStatesTheDefaults) {
   EXPECT_DOUBLE_EQ(l.reset_sigma_theta_rad, d.localizer.reset_sigma_theta_rad);
   EXPECT_DOUBLE_EQ(l.lost_sigma_xy_m, d.localizer.lost_sigma_xy_m);
   EXPECT_DOUBLE_EQ(l.lost_sigma_theta_rad, d.localizer.lost_sigma_theta_rad);
+  EXPECT_DOUBLE_EQ(l.recovery_prior_m, d.localizer.recovery_prior_m);
+  EXPECT_DOUBLE_EQ(l.recovery_prior_rad, d.localizer.recovery_prior_rad);
   EXPECT_DOUBLE_EQ(l.range_sigma_min_m, d.localizer.range_sigma_min_m);
   EXPECT_EQ(l.exclude_moved, d.localizer.exclude_moved);
   EXPECT_DOUBLE_EQ(l.health.moved_m, d.localizer.health.moved_m);

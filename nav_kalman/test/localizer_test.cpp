@@ -243,6 +243,46 @@ TEST(Localizer, MatchesEachUnlabelledObservationToTheRightReflector) {
   EXPECT_EQ(loc.stats().unknown_id, 0);
 }
 
+/// Runs scans until `sim.t` reaches `end`: `before_scan` before each scan, the scan's
+/// wheel samples into `loc` with `on_tick` after each, then the scan itself.
+void runTicks(SmallSim& sim, Localizer& loc, double end,
+              const std::function<void(const SmallSim::Tick&)>& on_tick,
+              const std::function<void(SmallSim&)>& before_scan = {}) {
+  std::vector<SmallSim::Tick> ticks;
+  while (sim.t < end) {
+    if (before_scan) before_scan(sim);
+    ticks.clear();
+    const auto scan = sim.scan(&ticks);
+    for (const auto& tick : ticks) {
+      loc.addWheels(tick.wheels);
+      on_tick(tick);
+    }
+    loc.addScan(scan);
+  }
+}
+
+/// The localizer's position error at `tick` (m).
+double positionError(const Localizer& loc, const SmallSim::Tick& tick) {
+  return (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
+}
+
+/// Runs `seconds`; returns the time of the last tick >= 2 cm off after `from` (-1: none),
+/// and counts ticks whose pose was > 10 cm off while the reported 3 sigma was < 10 cm
+/// (from the second scan after `from`: before it, nothing can know).
+double lastBadCountingOverconfident(SmallSim& sim, Localizer& loc, double seconds, double from,
+                                    int* overconfident) {
+  double last_bad = -1.0;
+  runTicks(sim, loc, sim.t + seconds, [&](const SmallSim::Tick& tick) {
+    const double d = positionError(loc, tick);
+    if (tick.wheels.t_s >= from && d >= 0.02) last_bad = tick.wheels.t_s;
+    const StateMatrix P = loc.reportedCovariance();
+    const double three_sigma = 3.0 * std::sqrt(std::max(P(0, 0), P(1, 1)));
+    if (tick.wheels.t_s > from + 2.0 * sim.scan_period && d > 0.1 && three_sigma < 0.1)
+      ++*overconfident;
+  });
+  return last_bad;
+}
+
 TEST(Localizer, RecoversFromAPoseJumpByTriangulation) {
   SmallSim sim;
   Localizer loc(optionsFor(sim));
@@ -251,18 +291,11 @@ TEST(Localizer, RecoversFromAPoseJumpByTriangulation) {
   sim.pose += Eigen::Vector3d(0.3, 0.0, 10.0 * M_PI / 180.0);
   const double jump_t = sim.t;
   double recovered_at = -1.0;
-  std::vector<SmallSim::Tick> ticks;
-  while (sim.t < jump_t + 3.0) {
-    ticks.clear();
-    const auto scan = sim.scan(&ticks);
-    for (const auto& tick : ticks) {
-      loc.addWheels(tick.wheels);
-      const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
-      if (recovered_at < 0 && d < 0.02) recovered_at = tick.wheels.t_s;
-      if (d >= 0.02) recovered_at = -1.0;
-    }
-    loc.addScan(scan);
-  }
+  runTicks(sim, loc, jump_t + 3.0, [&](const SmallSim::Tick& tick) {
+    const double d = positionError(loc, tick);
+    if (recovered_at < 0 && d < 0.02) recovered_at = tick.wheels.t_s;
+    if (d >= 0.02) recovered_at = -1.0;
+  });
   ASSERT_GT(recovered_at, 0.0) << "never back under 2 cm";
   std::cout << "back under 2 cm " << recovered_at - jump_t << " s after the jump" << std::endl;
   // The target (../shared/SPEC.md) and the README's claim: back within 0.5 s (measured
@@ -276,19 +309,12 @@ TEST(Localizer, RecoversFromAPoseJumpByTriangulation) {
 double lastBadAfter(SmallSim& sim, Localizer& loc, double seconds, double from,
                     const std::function<void(SmallSim&)>& disturb) {
   double last_bad = -1.0;
-  const double end = sim.t + seconds;
-  std::vector<SmallSim::Tick> ticks;
-  while (sim.t < end) {
-    disturb(sim);
-    ticks.clear();
-    const auto scan = sim.scan(&ticks);
-    for (const auto& tick : ticks) {
-      loc.addWheels(tick.wheels);
-      const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
-      if (tick.wheels.t_s >= from && d >= 0.02) last_bad = tick.wheels.t_s;
-    }
-    loc.addScan(scan);
-  }
+  runTicks(
+      sim, loc, sim.t + seconds,
+      [&](const SmallSim::Tick& tick) {
+        if (tick.wheels.t_s >= from && positionError(loc, tick) >= 0.02) last_bad = tick.wheels.t_s;
+      },
+      disturb);
   return last_bad;
 }
 
@@ -297,16 +323,9 @@ double lastBadAfter(SmallSim& sim, Localizer& loc, double seconds, double from,
 double firstPoseAt(SmallSim& sim, Localizer& loc, double seconds) {
   EXPECT_TRUE(loc.addWheels(sim.wheels()));
   double first = -1.0;
-  std::vector<SmallSim::Tick> ticks;
-  while (sim.t < seconds) {
-    ticks.clear();
-    const auto scan = sim.scan(&ticks);
-    for (const auto& tick : ticks) {
-      loc.addWheels(tick.wheels);
-      if (first < 0.0 && loc.initialized()) first = tick.wheels.t_s;
-    }
-    loc.addScan(scan);
-  }
+  runTicks(sim, loc, seconds, [&](const SmallSim::Tick& tick) {
+    if (first < 0.0 && loc.initialized()) first = tick.wheels.t_s;
+  });
   return first;
 }
 
@@ -370,23 +389,8 @@ TEST(Localizer, AKidnappedRobotIsFoundAgainAndNeverClaimsAWrongPose) {
     ASSERT_TRUE(loc.initialized());
     sim.pose = Eigen::Vector3d(x(where), y(where), yaw(where));
     const double kidnap_t = sim.t;
-    double last_bad = -1.0;
     int overconfident = 0;
-    std::vector<SmallSim::Tick> ticks;
-    while (sim.t < kidnap_t + 4.0) {
-      ticks.clear();
-      const auto scan = sim.scan(&ticks);
-      for (const auto& tick : ticks) {
-        loc.addWheels(tick.wheels);
-        const double d = (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
-        if (d >= 0.02) last_bad = tick.wheels.t_s;
-        const StateMatrix P = loc.reportedCovariance();
-        const double three_sigma = 3.0 * std::sqrt(std::max(P(0, 0), P(1, 1)));
-        if (tick.wheels.t_s > kidnap_t + 2.0 * sim.scan_period && d > 0.1 && three_sigma < 0.1)
-          ++overconfident;
-      }
-      loc.addScan(scan);
-    }
+    const double last_bad = lastBadCountingOverconfident(sim, loc, 4.0, kidnap_t, &overconfident);
     std::cout << "kidnap " << kidnap << ": back under 2 cm after " << last_bad - kidnap_t << " s"
               << std::endl;
     EXPECT_LE(last_bad - kidnap_t, 2.0) << "kidnap " << kidnap;
@@ -414,6 +418,90 @@ TEST(Localizer, ASymmetricRoomIsReportedAmbiguousAndNeverLocksOnAGuess) {
   const double to_twin = std::min((c[0].head<2>() - twin).norm(), (c[1].head<2>() - twin).norm());
   EXPECT_LT(to_truth, 0.1);
   EXPECT_LT(to_twin, 0.1);
+}
+
+/// SmallSim's eight reflectors mirrored through the centre of a 6 x 4 m room (every pose
+/// has a twin 180 deg about (3, 2) that sees the same) and reflector 9, which breaks the
+/// symmetry, in the map; the sim sees 9 only once `show_nine` (until then, say, hidden).
+struct NearSymmetric {
+  SmallSim sim;
+  LocalizerOptions options;
+  NearSymmetric() {
+    sim.labelled = false;
+    sim.reflectors = {{1, {0.0, 1.0}}, {2, {6.0, 3.0}}, {3, {2.0, 0.0}}, {4, {4.0, 4.0}},
+                      {5, {0.0, 3.5}}, {6, {6.0, 0.5}}, {7, {5.0, 0.0}}, {8, {1.0, 4.0}}};
+    options = optionsFor(sim);
+    options.reflectors[9] = Eigen::Vector2d(3.0, 4.0);
+  }
+  void showNine() { sim.reflectors[9] = options.reflectors[9]; }
+};
+
+TEST(Localizer, AfterAJumpTwinPosesAreDecidedByTheEstimateUntilTheReflectorsConfirm) {
+  NearSymmetric room;
+  Localizer loc(room.options);
+  loc.setPose(0.0, room.sim.pose, Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal());
+  run(room.sim, loc, 3.0, 2.0);
+  ASSERT_FALSE(loc.unconfirmed());
+  room.sim.pose += Eigen::Vector3d(0.3, 0.0, 10.0 * M_PI / 180.0);
+  const double jump_t = room.sim.t;
+  int overconfident = 0;
+  const double last_bad = lastBadCountingOverconfident(room.sim, loc, 1.5, jump_t, &overconfident);
+  std::cout << "twins: back under 2 cm " << last_bad - jump_t << " s after the jump" << std::endl;
+  EXPECT_LE(last_bad - jump_t, 0.5) << loc.stats().last_problem;
+  EXPECT_GE(loc.stats().prior_resolved, 1);
+  EXPECT_NE(loc.stats().last_problem.find("nearest the estimate, unconfirmed"), std::string::npos)
+      << loc.stats().last_problem;
+  // Right, but not claimed certain: the twin explains the scans as well.
+  EXPECT_TRUE(loc.unconfirmed());
+  EXPECT_GT(loc.reportedCovariance()(0, 0), 0.1 * 0.1);
+  EXPECT_EQ(overconfident, 0);
+  // Reflector 9 comes into view: only the pose taken explains it, so it is confirmed.
+  room.showNine();
+  run(room.sim, loc, 1.0, room.sim.t);
+  EXPECT_FALSE(loc.unconfirmed());
+  EXPECT_GE(loc.stats().confirmed, 1);
+  EXPECT_LT(loc.reportedCovariance()(0, 0), 0.01 * 0.01);
+  EXPECT_LT((loc.ekf().state().head<2>() - room.sim.pose.head<2>()).norm(), 0.02);
+}
+
+TEST(Localizer, ATwinTakenWronglyIsLeftWhenTheReflectorsSingleOutTheOther) {
+  // Kidnapped to the twin of a pose near the estimate: the estimate picks the wrong one of
+  // the two; the covariance says so, and reflector 9 then shows the right one.
+  NearSymmetric room;
+  Localizer loc(room.options);
+  loc.setPose(0.0, room.sim.pose, Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal());
+  run(room.sim, loc, 3.0, 2.0);
+  const Eigen::Vector3d near = room.sim.pose + Eigen::Vector3d(0.2, 0.0, 0.1);
+  room.sim.pose = Eigen::Vector3d(6.0 - near.x(), 4.0 - near.y(), wrapPi(near.z() + M_PI));
+  const double kidnap_t = room.sim.t;
+  int overconfident = 0;
+  lastBadCountingOverconfident(room.sim, loc, 1.5, kidnap_t, &overconfident);
+  EXPECT_GE(loc.stats().prior_resolved, 1);
+  EXPECT_TRUE(loc.unconfirmed());
+  EXPECT_EQ(overconfident, 0) << "the wrong twin was published as certain";
+  room.showNine();
+  const double shown_t = room.sim.t;
+  const double last_bad = lastBadCountingOverconfident(room.sim, loc, 2.0, shown_t, &overconfident);
+  EXPECT_LE(last_bad - shown_t, 0.5) << loc.stats().last_problem;
+  EXPECT_FALSE(loc.unconfirmed());
+  EXPECT_EQ(overconfident, 0);
+}
+
+TEST(Localizer, WithoutTheEstimatesHelpTwinPosesWaitForTheReflectors) {
+  NearSymmetric room;
+  room.options.recovery_prior_m = 0.0;
+  Localizer loc(room.options);
+  loc.setPose(0.0, room.sim.pose, Eigen::Vector3d(1e-4, 1e-4, 1e-4).asDiagonal());
+  run(room.sim, loc, 3.0, 2.0);
+  room.sim.pose += Eigen::Vector3d(0.3, 0.0, 10.0 * M_PI / 180.0);
+  const double jump_t = room.sim.t;
+  int overconfident = 0;
+  const double last_bad = lastBadCountingOverconfident(room.sim, loc, 1.5, jump_t, &overconfident);
+  EXPECT_GT(last_bad - jump_t, 1.4) << "took one of two equal poses";
+  EXPECT_EQ(loc.stats().prior_resolved, 0);
+  EXPECT_GE(loc.stats().ambiguous_poses, 5);
+  EXPECT_TRUE(loc.lost());
+  EXPECT_EQ(overconfident, 0);
 }
 
 /// Fig. 7 (a) from t0: 0.5 s of NAV200 data as if from 0.3 m away along x (four revolutions
@@ -626,6 +714,12 @@ TEST(Localizer, OptionsAreValidated) {
   EXPECT_THROW(Localizer{LocalizerOptions{}}, ConfigError);  // no geometry: the world's
   o = optionsFor(sim);
   o.reflectors[-3] = Eigen::Vector2d(1, 1);
+  EXPECT_THROW(Localizer{o}, ConfigError);
+  o = optionsFor(sim);
+  o.recovery_prior_m = -1.0;
+  EXPECT_THROW(Localizer{o}, ConfigError);
+  o = optionsFor(sim);
+  o.recovery_prior_rad = std::nan("");
   EXPECT_THROW(Localizer{o}, ConfigError);
 }
 

@@ -74,6 +74,7 @@ class ConstellationMatcher {
   GlobalMatch match(const std::vector<RangeBearing>& observations) const;
 
   size_t reflectors() const { return points_.size(); }
+  const ConstellationOptions& options() const { return options_; }
 
  private:
   struct MapPair {

@@ -58,6 +58,14 @@ struct LocalizerOptions {
   /// (a kidnap, slip: until the recovery), so that a wrong pose never claims to be right.
   double lost_sigma_xy_m = 0.5;
   double lost_sigma_theta_rad = 0.35;
+  /// Unlabelled reflectors, after the filter lost track: when several poses explain the
+  /// scan equally well (a near-symmetric layout) and exactly one of them is within this
+  /// distance and heading of the estimate, that one is taken (slip or a pushed robot move
+  /// it less than that; a kidnap is what may be elsewhere). It stays unconfirmed(), its
+  /// covariance widened by the lost sigmas, until a scan's reflectors single it out
+  /// (a unique match: kept if it agrees, followed if not). 0: never (wait, as at start-up).
+  double recovery_prior_m = 1.0;
+  double recovery_prior_rad = 0.5;
   /// The map's health (map_health.h): per-reflector residual statistics, and a reflector
   /// found moved left out of the fix (exclude_moved) until it is back.
   MapHealthOptions health;
@@ -105,6 +113,8 @@ struct LocalizerStats {
   long pose_recoveries = 0;  ///< re-initialisations on the NAV200's pose (positioning mode)
   long global_matches = 0;   ///< constellation matches of unlabelled reflectors tried
   long ambiguous_poses = 0;  ///< ... that found several poses explaining the data equally
+  long prior_resolved = 0;   ///< ... of them decided by the estimate (recovery_prior_m)
+  long confirmed = 0;        ///< unconfirmed poses that a unique match then confirmed
   long excluded_moved = 0;   ///< observations of a reflector found moved, left out
   /// The candidate poses of the last ambiguous match (base_link in map), until a pose is
   /// found.
@@ -130,10 +140,14 @@ class Localizer {
   double time() const { return time_; }  ///< time of the current estimate
   const Ekf& ekf() const { return ekf_; }
   StateVector predictAhead(double dt_s) const { return ekf_.predictAhead(dt_s); }
-  /// The filter's covariance, widened by the lost sigmas while lost() (what to publish).
+  /// The filter's covariance, widened by the lost sigmas while lost() or unconfirmed()
+  /// (what to publish).
   StateMatrix reportedCovariance() const;
   /// The newest scan's observations mostly disagree with the estimate.
   bool lost() const { return lost_; }
+  /// The pose was taken among equally good ones because it was nearest the estimate
+  /// (recovery_prior_m), and no scan has singled it out since.
+  bool unconfirmed() const { return unconfirmed_; }
   const LocalizerStats& stats() const { return stats_; }
   /// The reflector map's health, from every scan since the start (map_health.h).
   const MapHealth& mapHealth() const { return health_; }
@@ -216,6 +230,7 @@ class Localizer {
   bool lost_ = false;
   double reinitialised_t_ = -1e18;  ///< instant of the last re-initialisation by recovery
   long ambiguous_since_scan_ = -1;  ///< first scan of an unresolved ambiguity (-1: none)
+  bool unconfirmed_ = false;        ///< see unconfirmed()
   double user_pose_t_ = -1e18;      ///< stamp of the last setPose
   /// Positioning mode: NAV200 poses outside the gate in a row (as first applied), and how
   /// many of them disagreed in position only.

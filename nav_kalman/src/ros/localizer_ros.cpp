@@ -119,9 +119,11 @@ void LocalizerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
     const double sigma = std::sqrt(std::max(P(0, 0), P(1, 1)));
     status.summary(sigma < 0.05 ? diagnostic_msgs::DiagnosticStatus::OK
                                 : diagnostic_msgs::DiagnosticStatus::WARN,
-                   loc.lost()     ? "lost: the reflectors disagree with the estimate"
-                   : sigma < 0.05 ? "localized"
-                                  : "position uncertain");
+                   loc.lost()          ? "lost: the reflectors disagree with the estimate"
+                   : loc.unconfirmed() ? "unconfirmed: another pose explains the reflectors as "
+                                         "well (taken the one nearest the estimate)"
+                   : sigma < 0.05      ? "localized"
+                                       : "position uncertain");
     status.add("sigma_xy_m", sigma);
     status.add("sigma_theta_deg", std::sqrt(P(2, 2)) * 180.0 / M_PI);
   }
@@ -141,6 +143,8 @@ void LocalizerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   status.add("nav200_pose_recoveries", s.pose_recoveries);
   status.add("global_matches", s.global_matches);
   status.add("ambiguous_poses", s.ambiguous_poses);
+  status.add("ambiguous_poses_decided_by_estimate", s.prior_resolved);
+  status.add("unconfirmed_poses_confirmed", s.confirmed);
   for (size_t k = 0; k < s.ambiguous_candidates.size(); ++k) {
     const auto& c = s.ambiguous_candidates[k];
     char text[96];

@@ -40,6 +40,8 @@ PipelineOptions loadOptions(nav_ros_util::ParamLoader& p) {
   l.reset_sigma_xy_m = p.number("reset_sigma_xy_m", l.reset_sigma_xy_m, 1e-4, 10.0);
   l.lost_sigma_xy_m = p.number("lost_sigma_xy_m", l.lost_sigma_xy_m, 0.0, 100.0);
   l.lost_sigma_theta_rad = p.number("lost_sigma_theta_rad", l.lost_sigma_theta_rad, 0.0, 10.0);
+  l.recovery_prior_m = p.number("recovery_prior_m", l.recovery_prior_m, 0.0, 100.0);
+  l.recovery_prior_rad = p.number("recovery_prior_rad", l.recovery_prior_rad, 0.0, 3.2);
   l.reset_sigma_theta_rad = p.number("reset_sigma_theta_rad", l.reset_sigma_theta_rad, 1e-5, 3.2);
   l.range_sigma_min_m = p.number("range_sigma_min_m", l.range_sigma_min_m, 1e-5, 1.0);
   l.exclude_moved = p.boolean("exclude_moved_reflectors", l.exclude_moved);
