@@ -161,11 +161,12 @@ int runGlobal(const nav_world::World& world, const std::string& path, int seeds,
       "world %s, %d seeds, unlabelled reflectors, no initial pose; per seed the start, "
       "then %d x (0.3 m / 10 deg jump, kidnap), 4 s each\n",
       path.c_str(), seeds, rounds);
-  std::printf("%-5s %-7s %8s | %8s %8s %10s | %12s %8s\n", "seed", "event", "t s", "view s",
-              "pose s", "right s", "overconf. s", "max m");
+  std::printf("%-5s %-7s %8s | %8s %8s %10s | %12s %8s | %s\n", "seed", "event", "t s", "view s",
+              "pose s", "right s", "overconf. s", "max m", "fewest in view");
   double worst_start = 0, worst_jump = 0, worst_kidnap = 0, worst_overconfident = -1;
   int never = 0;
-  long ambiguous = 0;
+  long ambiguous = 0, prior_resolved = 0;
+  int jumps = 0, jumps_missed = 0, jumps_missed_unseen = 0, kidnaps = 0, kidnaps_missed = 0;
   double grace = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     nav_sim::GlobalEvalOptions o;
@@ -175,10 +176,11 @@ int runGlobal(const nav_world::World& world, const std::string& path, int seeds,
     const auto r = nav_sim::evaluateGlobalLocalization(world, o);
     grace = 2.0 * r.scan_period_s;
     ambiguous += r.ambiguous_reports;
+    prior_resolved += r.prior_resolved;
     for (const auto& e : r.episodes) {
-      std::printf("%-5d %-7s %8.2f | %8.3f %8.3f %10.3f | %12.3f %8.3f\n", seed,
+      std::printf("%-5d %-7s %8.2f | %8.3f %8.3f %10.3f | %12.3f %8.3f | %d\n", seed,
                   nav_sim::toString(e.kind), e.t_s, e.view_s, e.first_pose_s, e.correct_s,
-                  e.overconfident_s, e.max_error_m);
+                  e.overconfident_s, e.max_error_m, e.fewest_in_view);
       if (e.correct_s < 0) ++never;
       switch (e.kind) {
         case nav_sim::EpisodeResult::Kind::kStart:
@@ -186,9 +188,16 @@ int runGlobal(const nav_world::World& world, const std::string& path, int seeds,
           break;
         case nav_sim::EpisodeResult::Kind::kJump:
           worst_jump = std::max(worst_jump, e.correct_s);
+          ++jumps;
+          if (e.correct_s < 0 || e.correct_s > 0.5) {
+            ++jumps_missed;
+            if (e.fewest_in_view < 3) ++jumps_missed_unseen;
+          }
           break;
         case nav_sim::EpisodeResult::Kind::kKidnap:
           worst_kidnap = std::max(worst_kidnap, e.correct_s);
+          ++kidnaps;
+          if (e.correct_s < 0 || e.correct_s > 2.0) ++kidnaps_missed;
           break;
       }
       worst_overconfident = std::max(worst_overconfident, e.overconfident_s);
@@ -202,8 +211,12 @@ int runGlobal(const nav_world::World& world, const std::string& path, int seeds,
   std::printf(
       "overconfident (error > 10 cm, 3 sigma < 10 cm): last %.3f s after an event "
       "(negative: never; allowed: %.3f s, two scans); KALMAN_AMBIGUOUS_POSE %ld "
-      "times\n",
-      worst_overconfident, grace, ambiguous);
+      "times (%ld decided by the estimate)\n",
+      worst_overconfident, grace, ambiguous, prior_resolved);
+  std::printf(
+      "jumps over 0.5 s: %d of %d (%d of them with fewer than 3 reflectors in a scan of those "
+      "0.5 s); kidnaps over 2 s: %d of %d\n",
+      jumps_missed, jumps, jumps_missed_unseen, kidnaps_missed, kidnaps);
   return 0;
 }
 

@@ -59,6 +59,36 @@ Pose2 randomPose(const nav_world::World& world, const GlobalEvalOptions& o, std:
                            world.source + " is clear of obstacles");
 }
 
+/// The robot at (x, y) is inside the walls and clear of every obstacle, by 5 cm.
+bool clearAt(const nav_world::World& world, double x, double y) {
+  constexpr double kMarginM = 0.05;
+  const double r = world.robot.radius_m + kMarginM;
+  const auto& room = world.room;
+  if (x < room.x_min_m + r || x > room.x_max_m - r || y < room.y_min_m + r || y > room.y_max_m - r)
+    return false;
+  return std::all_of(world.obstacles.begin(), world.obstacles.end(), [&](const auto& ob) {
+    return std::hypot(x - ob.center_m.x(), y - ob.center_m.y()) > ob.radius_m + r;
+  });
+}
+
+/// The arc from `from` at speed v and turn rate omega for `seconds` stays clear.
+bool arcClear(const nav_world::World& world, const Pose2& from, double v, double omega,
+              double seconds) {
+  constexpr int kSamples = 20;
+  for (int k = 1; k <= kSamples; ++k) {
+    const double t = seconds * k / kSamples;
+    const double th = from.yaw + omega * t;
+    const double x = std::abs(omega) > 1e-9
+                         ? from.x + v / omega * (std::sin(th) - std::sin(from.yaw))
+                         : from.x + v * t * std::cos(from.yaw);
+    const double y = std::abs(omega) > 1e-9
+                         ? from.y - v / omega * (std::cos(th) - std::cos(from.yaw))
+                         : from.y + v * t * std::sin(from.yaw);
+    if (!clearAt(world, x, y)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 const char* toString(EpisodeResult::Kind kind) {
@@ -111,27 +141,51 @@ GlobalEvalResult evaluateGlobalLocalization(const nav_world::World& world_in,
   for (const auto kind : kinds) {
     EpisodeResult ep;
     ep.kind = kind;
+    ep.fewest_in_view = static_cast<int>(world.reflectors.size());
     ep.t_s = sim.time();
     const Pose2 truth = sim.truth();
     nav_world::Disturbance d;
     d.t_s = sim.time();
     d.kind = nav_world::Disturbance::Kind::kPoseJump;
+    Pose2 after = truth;
     if (kind == EpisodeResult::Kind::kJump) {
+      // Toward the room's centre, or the nearest direction from it that does not push the
+      // robot into an obstacle or a wall (slip cannot).
       const double toward = std::atan2(cy - truth.y, cx - truth.x);
-      d.dx_m = o.jump_m * std::cos(toward);
-      d.dy_m = o.jump_m * std::sin(toward);
+      double dir = toward;
+      for (int k = 0; k < 12; ++k) {
+        const int step = (k + 1) / 2;  // 0, 1, 1, 2, 2, ...: 30 deg each, either side
+        const double a = toward + (k % 2 == 0 ? 1.0 : -1.0) * static_cast<double>(step) * kPi / 6.0;
+        if (clearAt(world, truth.x + o.jump_m * std::cos(a), truth.y + o.jump_m * std::sin(a))) {
+          dir = a;
+          break;
+        }
+      }
+      d.dx_m = o.jump_m * std::cos(dir);
+      d.dy_m = o.jump_m * std::sin(dir);
       d.dyaw_rad = (left_turn(rng) ? 1.0 : -1.0) * o.jump_deg / kDegPerRad;
       sim.addDisturbance(d);
+      after = {truth.x + d.dx_m, truth.y + d.dy_m, wrapPi(truth.yaw + d.dyaw_rad)};
     } else if (kind == EpisodeResult::Kind::kKidnap) {
       const Pose2 to = randomPose(world, o, rng);
       d.dx_m = to.x - truth.x;
       d.dy_m = to.y - truth.y;
       d.dyaw_rad = wrapPi(to.yaw - truth.yaw);
       sim.addDisturbance(d);
+      after = to;
     }
-    // A gentle arc (it stays within speed x episode_s of where it began).
-    const double omega = (left_turn(rng) ? 1.0 : -1.0) * o.speed_mps / radius(rng);
-    sim.command(o.speed_mps - 0.5 * b * omega, o.speed_mps + 0.5 * b * omega);
+    // A gentle arc (it stays within speed x episode_s of where it began) that keeps clear
+    // of the obstacles and the walls; where none does, a turn on the spot.
+    double v = 0.0, omega = o.speed_mps / 0.5;
+    for (int attempt = 0; attempt < 20; ++attempt) {
+      const double w = (left_turn(rng) ? 1.0 : -1.0) * o.speed_mps / radius(rng);
+      if (arcClear(world, after, o.speed_mps, w, o.episode_s)) {
+        v = o.speed_mps;
+        omega = w;
+        break;
+      }
+    }
+    sim.command(v - 0.5 * b * omega, v + 0.5 * b * omega);
 
     double right_since = -1.0;  // right from then on (negative: not right now)
     const double end_t = ep.t_s + o.episode_s;
@@ -168,6 +222,9 @@ GlobalEvalResult evaluateGlobalLocalization(const nav_world::World& world_in,
         // A whole scan after the event (one in progress then saw partly the old pose).
         if (ep.view_s < 0.0 && scan.stamp_s >= ep.t_s - 1e-9 && scan.range_m.size() >= 3)
           ep.view_s = scan.stamp_s + scan.scan_time_s - ep.t_s;
+        if (scan.stamp_s >= ep.t_s - 1e-9 && scan.stamp_s + scan.scan_time_s <= ep.t_s + 0.5) {
+          ep.fewest_in_view = std::min(ep.fewest_in_view, static_cast<int>(scan.range_m.size()));
+        }
       }
       sim.takePoses();
       sim.takeSonar();
@@ -177,6 +234,7 @@ GlobalEvalResult evaluateGlobalLocalization(const nav_world::World& world_in,
   }
   const auto& stats = loc.stats();
   result.ambiguous_reports = stats.ambiguous_poses;
+  result.prior_resolved = stats.prior_resolved;
   result.recoveries = stats.recoveries;
   result.global_matches = stats.global_matches;
   return result;

@@ -87,6 +87,23 @@ INSTANTIATE_TEST_SUITE_P(Rooms, GlobalLocalizationTest,
                            return param_info.param.substr(0, param_info.param.find('.'));
                          });
 
+TEST(GlobalLocalizationNearSymmetricRoom, AJumpsTwinPosesAreDecidedByTheEstimate) {
+  // The 24-obstacle room's reflectors are symmetric under a half turn but for four: from
+  // some places the reflectors in view fit two poses. Seeds 4 and 17 (rounds of 3) meet
+  // that after a jump: the estimate, 0.3 m off, decides, and the targets still hold.
+  const auto world = load("large_room.yaml");
+  long decided = 0;
+  for (unsigned seed : {4u, 17u}) {
+    nav_sim::GlobalEvalOptions o;
+    o.seed = seed;
+    o.rounds = 3;
+    const auto r = nav_sim::evaluateGlobalLocalization(world, o);
+    decided += r.prior_resolved;
+    expectTargets(r, "large_room.yaml seed " + std::to_string(seed));
+  }
+  EXPECT_GE(decided, 2) << "the twin poses did not come up: the test no longer tests them";
+}
+
 TEST(GlobalLocalizationSymmetricRoom, ReportsTheAmbiguityAndNeverLocksOnWrongly) {
   // Half-turn symmetric: every pose has a twin that sees the same, wherever it drives.
   const auto world = load("symmetric_room.yaml");

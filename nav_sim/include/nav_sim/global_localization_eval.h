@@ -57,6 +57,9 @@ struct EpisodeResult {
   double overconfident_s = -1.0;
   double overconfident_error_m = 0.0;
   double max_error_m = 0.0;  ///< over the episode, while a pose was published
+  /// The fewest reflectors in a whole scan within the jump target's 0.5 s after the event
+  /// (fewer than 3: no localizer can find the pose from unlabelled reflectors by then).
+  int fewest_in_view = 0;
 };
 
 const char* toString(EpisodeResult::Kind kind);
@@ -64,6 +67,7 @@ const char* toString(EpisodeResult::Kind kind);
 struct GlobalEvalResult {
   std::vector<EpisodeResult> episodes;
   long ambiguous_reports = 0;  ///< KALMAN_AMBIGUOUS_POSE
+  long prior_resolved = 0;     ///< ... of them decided by the estimate (a jump's twins)
   long recoveries = 0;
   long global_matches = 0;
   double scan_period_s = 0.125;  ///< the NAV200's, for the overconfidence grace
