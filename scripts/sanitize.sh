@@ -59,7 +59,9 @@ mkdir -p "${reports}"
 supp="${repo}/scripts/sanitizers"
 
 export BUILD_DIR="${build_dir}"
-export NAV_CMAKE_ARGS="-DNAV_SANITIZE=${sanitize} -DNAV_WERROR=ON ${NAV_CMAKE_ARGS:-}"
+# The Google Benchmarks are not built here: nothing runs them under a sanitizer (the plain
+# build compiles and lints them; their figures come from optimised builds).
+export NAV_CMAKE_ARGS="-DNAV_SANITIZE=${sanitize} -DNAV_WERROR=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON ${NAV_CMAKE_ARGS:-}"
 export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:log_path=${reports}/asan"
 export LSAN_OPTIONS="suppressions=${supp}/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=${reports}/ubsan"
