@@ -243,24 +243,6 @@ TEST(Localizer, MatchesEachUnlabelledObservationToTheRightReflector) {
   EXPECT_EQ(loc.stats().unknown_id, 0);
 }
 
-/// Runs scans until `sim.t` reaches `end`: `before_scan` before each scan, the scan's
-/// wheel samples into `loc` with `on_tick` after each, then the scan itself.
-void runTicks(SmallSim& sim, Localizer& loc, double end,
-              const std::function<void(const SmallSim::Tick&)>& on_tick,
-              const std::function<void(SmallSim&)>& before_scan = {}) {
-  std::vector<SmallSim::Tick> ticks;
-  while (sim.t < end) {
-    if (before_scan) before_scan(sim);
-    ticks.clear();
-    const auto scan = sim.scan(&ticks);
-    for (const auto& tick : ticks) {
-      loc.addWheels(tick.wheels);
-      on_tick(tick);
-    }
-    loc.addScan(scan);
-  }
-}
-
 /// The localizer's position error at `tick` (m).
 double positionError(const Localizer& loc, const SmallSim::Tick& tick) {
   return (loc.ekf().state().head<2>() - tick.truth.head<2>()).norm();
@@ -272,7 +254,7 @@ double positionError(const Localizer& loc, const SmallSim::Tick& tick) {
 double lastBadCountingOverconfident(SmallSim& sim, Localizer& loc, double seconds, double from,
                                     int* overconfident) {
   double last_bad = -1.0;
-  runTicks(sim, loc, sim.t + seconds, [&](const SmallSim::Tick& tick) {
+  run(sim, loc, seconds, 0.0, 0, {}, [&](const SmallSim::Tick& tick) {
     const double d = positionError(loc, tick);
     if (tick.wheels.t_s >= from && d >= 0.02) last_bad = tick.wheels.t_s;
     const StateMatrix P = loc.reportedCovariance();
@@ -291,7 +273,7 @@ TEST(Localizer, RecoversFromAPoseJumpByTriangulation) {
   sim.pose += Eigen::Vector3d(0.3, 0.0, 10.0 * M_PI / 180.0);
   const double jump_t = sim.t;
   double recovered_at = -1.0;
-  runTicks(sim, loc, jump_t + 3.0, [&](const SmallSim::Tick& tick) {
+  run(sim, loc, 3.0, 0.0, 0, {}, [&](const SmallSim::Tick& tick) {
     const double d = positionError(loc, tick);
     if (recovered_at < 0 && d < 0.02) recovered_at = tick.wheels.t_s;
     if (d >= 0.02) recovered_at = -1.0;
@@ -309,21 +291,17 @@ TEST(Localizer, RecoversFromAPoseJumpByTriangulation) {
 double lastBadAfter(SmallSim& sim, Localizer& loc, double seconds, double from,
                     const std::function<void(SmallSim&)>& disturb) {
   double last_bad = -1.0;
-  runTicks(
-      sim, loc, sim.t + seconds,
-      [&](const SmallSim::Tick& tick) {
-        if (tick.wheels.t_s >= from && positionError(loc, tick) >= 0.02) last_bad = tick.wheels.t_s;
-      },
-      disturb);
+  run(sim, loc, seconds, 0.0, 0, disturb, [&](const SmallSim::Tick& tick) {
+    if (tick.wheels.t_s >= from && positionError(loc, tick) >= 0.02) last_bad = tick.wheels.t_s;
+  });
   return last_bad;
 }
 
 /// The first wheel-sample time at which the localizer has a pose (-1: never), running
 /// `seconds` of scans from the start.
 double firstPoseAt(SmallSim& sim, Localizer& loc, double seconds) {
-  EXPECT_TRUE(loc.addWheels(sim.wheels()));
   double first = -1.0;
-  runTicks(sim, loc, seconds, [&](const SmallSim::Tick& tick) {
+  run(sim, loc, seconds - sim.t, 0.0, 0, {}, [&](const SmallSim::Tick& tick) {
     if (first < 0.0 && loc.initialized()) first = tick.wheels.t_s;
   });
   return first;
