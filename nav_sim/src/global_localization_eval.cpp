@@ -31,6 +31,13 @@ void check(const GlobalEvalOptions& o) {
   }
 }
 
+/// The robot at p keeps more than margin_m from every obstacle.
+bool clearOfObstacles(const nav_world::World& world, const Eigen::Vector2d& p, double margin_m) {
+  return std::all_of(world.obstacles.begin(), world.obstacles.end(), [&](const auto& ob) {
+    return (p - ob.center_m).norm() > ob.radius_m + world.robot.radius_m + margin_m;
+  });
+}
+
 /// A pose at least wall_margin_m inside the walls, clear of every obstacle by the robot's
 /// radius and 0.3 m, heading anywhere.
 Pose2 randomPose(const nav_world::World& world, const GlobalEvalOptions& o, std::mt19937& rng) {
@@ -48,11 +55,7 @@ Pose2 randomPose(const nav_world::World& world, const GlobalEvalOptions& o, std:
   std::uniform_real_distribution<double> uyaw(-kPi, kPi);
   for (int attempt = 0; attempt < 10000; ++attempt) {
     const Eigen::Vector2d p(ux(rng), uy(rng));
-    const bool clear =
-        std::all_of(world.obstacles.begin(), world.obstacles.end(), [&](const auto& ob) {
-          return (p - ob.center_m).norm() > ob.radius_m + world.robot.radius_m + 0.3;
-        });
-    if (clear) return {p.x(), p.y(), uyaw(rng)};
+    if (clearOfObstacles(world, p, 0.3)) return {p.x(), p.y(), uyaw(rng)};
   }
   throw std::runtime_error("global localization evaluation: no pose " +
                            std::to_string(o.wall_margin_m) + " m inside the walls of " +
@@ -66,9 +69,7 @@ bool clearAt(const nav_world::World& world, double x, double y) {
   const auto& room = world.room;
   if (x < room.x_min_m + r || x > room.x_max_m - r || y < room.y_min_m + r || y > room.y_max_m - r)
     return false;
-  return std::all_of(world.obstacles.begin(), world.obstacles.end(), [&](const auto& ob) {
-    return std::hypot(x - ob.center_m.x(), y - ob.center_m.y()) > ob.radius_m + r;
-  });
+  return clearOfObstacles(world, Eigen::Vector2d(x, y), kMarginM);
 }
 
 /// The arc from `from` at speed v and turn rate omega for `seconds` stays clear.
