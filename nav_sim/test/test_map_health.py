@@ -21,14 +21,31 @@ def run(*cmd, timeout=600):
 
 def map_statuses(bag_path):
     """Every "reflector map" status recorded, in order: (level, message, values)."""
+    return [s[1:] for s in timed_map_statuses(bag_path)]
+
+
+def timed_map_statuses(bag_path):
+    """Every "reflector map" status recorded, in order: (t, level, message, values)."""
     import rosbag
     out = []
     with rosbag.Bag(bag_path) as bag:
-        for _, msg, _ in bag.read_messages(topics=['/diagnostics']):
+        for _, msg, t in bag.read_messages(topics=['/diagnostics']):
             for s in msg.status:
                 if s.name.endswith('reflector map'):
-                    out.append((s.level, s.message, {kv.key: kv.value for kv in s.values}))
+                    out.append((t.to_sec(), s.level, s.message,
+                                {kv.key: kv.value for kv in s.values}))
     return out
+
+
+def arrival_time(bag_path, goal, within_m=0.02):
+    """The first instant the true position is within within_m of goal (None: never)."""
+    import rosbag
+    with rosbag.Bag(bag_path) as bag:
+        for _, msg, t in bag.read_messages(topics=['/ground_truth']):
+            p = msg.pose.pose.position
+            if ((p.x - goal[0]) ** 2 + (p.y - goal[1]) ** 2) ** 0.5 <= within_m:
+                return t.to_sec()
+    return None
 
 
 class MapHealth(unittest.TestCase):
@@ -87,12 +104,32 @@ class MapHealth(unittest.TestCase):
         self.assertLessEqual(first, 12, 'the statuses come at 1 Hz of sim time, the move at 2 s')
 
     def test_an_untouched_map_is_reported_as_such(self):
-        r, m, statuses = self.scenario('untouched')
+        r, m, _ = self.scenario('untouched')
         self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+        bag = os.path.join(self.tmp, 'untouched', 'run.bag')
+        statuses = timed_map_statuses(bag)
         self.assertTrue(statuses)
-        for level, message, values in statuses:
-            self.assertEqual(level, 0, (message, values))
-        self.assertEqual(statuses[-1][1], 'every reflector where the map has it')
+        # Fig. 9's goal (2.30, 4.40) sees reflector 8 (2.0, 0.0) only through obstacle 1
+        # (2.10, 3.45, radius 0.2: the line passes 0.135 m from its centre). Standing
+        # there, the robot cannot see 8, and the health rightly says so once the time
+        # for "not seen" has passed (how long the run records after its arrival varies
+        # with the machine's load). Until then, every status is OK and every reflector is
+        # where the map has it; afterwards, reflector 8 being covered is the only problem.
+        arrived = arrival_time(bag, (2.30, 4.40))
+        self.assertIsNotNone(arrived, 'the robot never came within 2 cm of the goal')
+        before = [s for s in statuses if s[0] <= arrived]
+        self.assertTrue(before, 'no "reflector map" status before the arrival')
+        for t, level, message, values in before:
+            self.assertEqual(level, 0, (t, message, values))
+        self.assertEqual(before[-1][2], 'every reflector where the map has it')
+        for t, level, message, values in statuses:
+            problems = [v for k, v in values.items() if k.startswith('problem_')]
+            if level == 0:
+                continue
+            self.assertEqual(level, 1, (t, message, values))
+            self.assertEqual(len(problems), 1, (t, problems))
+            self.assertTrue(problems[0].startswith('reflector 8 not seen'), (t, problems))
+            self.assertGreater(t, arrived, (t, problems))
 
 
 if __name__ == '__main__':
