@@ -76,6 +76,7 @@ Simulator::Simulator(const nav_world::World& world, SimOptions options)
   }
   nav200_ = *world_.nav200;
   truth_ = Pose2{world_.start.x_m, world_.start.y_m, world_.start.yaw_rad};
+  truth_before_ = truth_;
   // Known obstacles are in the map (the planner reads them from the world file); the
   // others are reported once sighted.
   is_sighted_.assign(world_.obstacles.size(), false);
@@ -126,6 +127,7 @@ void Simulator::step(double dt_s) {
   const double dt = dt_s / n;
   for (int i = 0; i < n; ++i) {
     const double t0 = t_;
+    truth_before_ = truth_;
     physics(dt);
     t_ = t0 + dt;
     sensors(t0, t_);
@@ -166,6 +168,7 @@ void Simulator::physics(double dt) {
       truth_.x += d.dx_m;
       truth_.y += d.dy_m;
       truth_.yaw = wrapPi(truth_.yaw + d.dyaw_rad);
+      truth_before_ = truth_;  // the head sees the robot where it landed, not on the way
     }
     // The map's troubles (issue 22): a reflector knocked or taken away.
     auto& refl = world_.reflectors;
@@ -229,32 +232,60 @@ Pose2 Simulator::sonarMount(int i) const { return nav_sim::sonarMount(world_.son
 
 void Simulator::nav200Head(double t0, double t1) {
   const double period = 1.0 / nav200_.rate_hz;
-  // The head turns counter-clockwise once per period; a reflector is seen when the head
-  // passes its bearing (from where the sensor is at that instant).
-  const double a0 = 2.0 * kPi * (t0 - scan_start_t_) / period;
-  const double a1 = 2.0 * kPi * (t1 - scan_start_t_) / period;
-  Eigen::Vector2d ps = sensorPosition(truth_);
+  // The head turns counter-clockwise once per period; a reflector is seen at the instant
+  // the head passes its bearing, from where the sensor is at that instant: the robot's pose
+  // is interpolated over the step (a robot spinning at 2.5 rad/s turns 2.5 mrad in a 1 ms
+  // step, more than the bearing noise), and a step that crosses the end of a revolution is
+  // split there (what the head sees after it belongs to the next scan, at its bearing).
+  const Pose2& p0 = truth_before_;
+  const Pose2& p1 = truth_;
+  const double dyaw = wrapPi(p1.yaw - p0.yaw);
+  const auto pose_at = [&](double t) {
+    const double s = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+    return Pose2{p0.x + s * (p1.x - p0.x), p0.y + s * (p1.y - p0.y), wrapPi(p0.yaw + s * dyaw)};
+  };
   const double offset = measurementOffset(t1);  // Fig. 7 (a): the data as if from elsewhere
-  const Eigen::Vector2d apparent = ps + Eigen::Vector2d(offset, 0.0);
-  const double heading = truth_.yaw + nav200_.yaw_rad;
+  const auto bearing_from = [&](const Pose2& p, const Eigen::Vector2d& r) {
+    const Eigen::Vector2d d = r - (sensorPosition(p) + Eigen::Vector2d(offset, 0.0));
+    return wrapTwoPi(std::atan2(d.y(), d.x()) - p.yaw - nav200_.yaw_rad);
+  };
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  for (const auto& r : world_.reflectors) {
-    const Eigen::Vector2d d = r.position_m - apparent;
-    const double bearing = wrapTwoPi(std::atan2(d.y(), d.x()) - heading);
-    if (bearing < a0 || bearing >= a1) continue;
-    const double range = d.norm();
-    if (range > nav200_.max_range_m || occluded(ps, r.position_m)) continue;
-    scan_.range_m.push_back(range * (1.0 + nav200_.range_noise_pct / 100.0 * unit(rng_)));
-    scan_.bearing_rad.push_back(
-        wrapTwoPi(bearing + nav200_.bearing_noise_deg * kPi / 180.0 * unit(rng_)));
-    scan_.id.push_back(options_.nav200_report_ids ? r.id : -1);
-  }
-  if (t1 >= scan_start_t_ + period - 1e-12) {
+  for (double ta = t0;;) {
+    const double end = scan_start_t_ + period;
+    const double tb = std::min(t1, end);
+    const double aa = 2.0 * kPi * (ta - scan_start_t_) / period;
+    const double ab = 2.0 * kPi * (tb - scan_start_t_) / period;
+    const Pose2 pa = pose_at(ta), pb = pose_at(tb);
+    for (const auto& r : world_.reflectors) {
+      // The bearing ahead of the head at both ends (within half a turn): seen when it
+      // changes sign from >= 0 to < 0. The head turns 50 rad/s, the robot far slower.
+      const double da = wrapPi(bearing_from(pa, r.position_m) - aa);
+      const double db = wrapPi(bearing_from(pb, r.position_m) - ab);
+      if (!(da >= 0.0 && db < 0.0)) continue;
+      const double frac = da / (da - db);
+      const Pose2 p = pose_at(ta + frac * (tb - ta));
+      const Eigen::Vector2d ps = sensorPosition(p);
+      const double range = (r.position_m - (ps + Eigen::Vector2d(offset, 0.0))).norm();
+      if (range > nav200_.max_range_m || occluded(ps, r.position_m)) continue;
+      scan_.range_m.push_back(range * (1.0 + nav200_.range_noise_pct / 100.0 * unit(rng_)));
+      // The bearing is the head's angle when it saw the reflector, counted from the start
+      // of the revolution: the noise does not wrap it (a 2*pi - 0.001 near the start would
+      // put the observation at the revolution's end, 125 ms later), and it stays 1 urad
+      // below 2*pi, more than float32's rounding in the message.
+      const double head = aa + frac * (ab - aa);
+      const double bearing = head + wrapPi(bearing_from(p, r.position_m) - head) +
+                             nav200_.bearing_noise_deg * kPi / 180.0 * unit(rng_);
+      scan_.bearing_rad.push_back(std::clamp(bearing, 0.0, 2.0 * kPi - 1e-6));
+      scan_.id.push_back(options_.nav200_report_ids ? r.id : -1);
+    }
+    if (t1 < end - 1e-12) break;
     scans_out_.push_back(scan_);
-    scan_start_t_ += period;
+    scan_start_t_ = end;
     scan_ = Nav200Scan{};
     scan_.stamp_s = scan_start_t_;
     scan_.scan_time_s = period;
+    ta = end;
+    if (!(t1 > ta + 1e-12)) break;
   }
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 namespace nav_sim {
 namespace {
@@ -76,6 +77,57 @@ TEST(Simulator, Nav200SeesEachReflectorAtItsInstantOncePerRevolution) {
   plain.step(0.2);
   for (const auto& s : plain.takeScans()) {
     for (int id : s.id) EXPECT_EQ(id, -1);
+  }
+}
+
+TEST(Simulator, Nav200SensesFromThePoseAtTheHeadsInstantWhileSpinning) {
+  // Spinning on the spot at 2.5 rad/s the robot turns 2.5 mrad per 1 ms physics step: each
+  // reflector must be sensed from the pose at the instant the head passed it (the localizer
+  // and the survey put it there: stamp + bearing / 2 pi of the revolution), seen once per
+  // pass of the head over it, in the scan of the revolution it was passed in.
+  auto world = fig9();
+  world.obstacles.clear();
+  world.nav200->x_m = 0.1;  // off the centre of rotation, so the sensor moves too
+  world.nav200->range_noise_pct = 0.0;
+  world.nav200->bearing_noise_deg = 0.0;
+  for (const double turn : {1.0, -1.0}) {  // counter-clockwise, clockwise
+    SimOptions o;
+    o.nav200_report_ids = true;
+    o.wheels_follow_command = true;
+    Simulator sim(world, o);
+    const Pose2 start = sim.truth();
+    const double omega = turn * 2.0 * 0.5 / world.robot.wheel_base_m;  // 2.5 rad/s
+    sim.command(-turn * 0.5, turn * 0.5);
+    const double duration = 2.0;
+    sim.step(duration);
+    std::map<int, int> seen;
+    double worst = 0.0;
+    for (const auto& s : sim.takeScans()) {
+      for (size_t i = 0; i < s.range_m.size(); ++i) {
+        ASSERT_GE(s.bearing_rad[i], 0.0);
+        ASSERT_LT(s.bearing_rad[i], 2 * M_PI);
+        const double t = s.stamp_s + s.scan_time_s * s.bearing_rad[i] / (2 * M_PI);
+        const double yaw = start.yaw + omega * t;
+        const Eigen::Vector2d sensor(start.x + 0.1 * std::cos(yaw), start.y + 0.1 * std::sin(yaw));
+        Eigen::Vector2d r = Eigen::Vector2d::Zero();
+        for (const auto& ref : world.reflectors)
+          if (ref.id == s.id[i]) r = ref.position_m;
+        const Eigen::Vector2d d = r - sensor;
+        worst = std::max(worst, std::abs(std::remainder(
+                                    std::atan2(d.y(), d.x()) - yaw - s.bearing_rad[i], 2 * M_PI)));
+        EXPECT_NEAR(s.range_m[i], d.norm(), 1e-4);
+        ++seen[s.id[i]];
+      }
+    }
+    SCOPED_TRACE(turn > 0 ? "counter-clockwise" : "clockwise");
+    EXPECT_LT(worst, 2e-5) << "rad";
+    // The head sweeps past a fixed direction at 2 pi 8 Hz + omega.
+    const double passes = duration * (2 * M_PI * 8.0 + omega) / (2 * M_PI);
+    ASSERT_EQ(seen.size(), world.reflectors.size());
+    for (const auto& [id, n] : seen) {
+      EXPECT_GE(n, std::floor(passes) - 1) << "reflector " << id << " missed";
+      EXPECT_LE(n, std::ceil(passes)) << "reflector " << id << " seen twice in a pass";
+    }
   }
 }
 

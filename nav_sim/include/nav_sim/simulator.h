@@ -145,6 +145,7 @@ class Simulator {
   std::mt19937_64 rng_;
   double t_ = 0.0;
   Pose2 truth_;
+  Pose2 truth_before_;           ///< at the start of the physics step now being sensed
   double left_ = 0, right_ = 0;  ///< wheel rim speeds now
   double target_left_ = 0, target_right_ = 0;
   double left_angle_ = 0, right_angle_ = 0;  ///< true wheel angles
