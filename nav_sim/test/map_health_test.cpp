@@ -124,23 +124,35 @@ TEST(MapHealth, AReflectorKnockedFiveCentimetresIsFoundAndLeftOut) {
   d.dx_m = 0.03;
   d.dy_m = -0.04;
   w.disturbances = {d};
-  const Outcome run = drive(w, map, 60.0, 3);
-  ASSERT_GT(run.first_moved_t, 0.0) << "never found moved";
-  std::printf(
-      "moved at %.2f s, offset (%.4f, %.4f), %ld observations left out, max error %.2f mm\n",
-      run.first_moved_t, run.moved_offset.x(), run.moved_offset.y(), run.excluded,
-      1000 * run.max_error_m);
-  EXPECT_GT(run.first_moved_t, 20.0);
-  EXPECT_LT(run.first_moved_t, 30.0) << "within 10 s";
-  EXPECT_NEAR(run.moved_offset.x(), 0.03, 0.005);
-  EXPECT_NEAR(run.moved_offset.y(), -0.04, 0.005);
-  EXPECT_GT(run.excluded, 0) << "left out of the fix";
-  EXPECT_LT(run.max_error_m, 0.01);
-  ASSERT_EQ(run.final_problems.size(), 1u);
-  EXPECT_NE(run.final_problems.front().find("reflector 3 moved 0.05"), std::string::npos)
-      << run.final_problems.front();
-  EXPECT_NE(run.final_problems.front().find("left out of the fix"), std::string::npos)
-      << run.final_problems.front();
+  // The offset is the last 4 s of placements (the forgetting), so one drive's figure is one
+  // draw of the range noise along the ray (3 %, 5-10 cm per observation at 2-3.5 m): over
+  // seeds 1-12 x is 30.0 +- 2.9 mm, y -39.4 +- 1.0 mm. Each drive is held to 10 mm, the
+  // mean of ten to 2 mm (a bias of the estimate).
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  const int seeds = 10;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const Outcome run = drive(w, map, 60.0, 3, static_cast<unsigned>(seed));
+    ASSERT_GT(run.first_moved_t, 0.0) << "seed " << seed << ": never found moved";
+    std::printf(
+        "seed %2d: moved at %.2f s, offset (%.4f, %.4f), %ld observations left out, max error "
+        "%.2f mm\n",
+        seed, run.first_moved_t, run.moved_offset.x(), run.moved_offset.y(), run.excluded,
+        1000 * run.max_error_m);
+    EXPECT_GT(run.first_moved_t, 20.0) << "seed " << seed;
+    EXPECT_LT(run.first_moved_t, 30.0) << "seed " << seed << ": within 10 s";
+    EXPECT_LT((run.moved_offset - Eigen::Vector2d(0.03, -0.04)).norm(), 0.01) << "seed " << seed;
+    sum += run.moved_offset;
+    EXPECT_GT(run.excluded, 0) << "seed " << seed << ": left out of the fix";
+    EXPECT_LT(run.max_error_m, 0.01) << "seed " << seed;
+    ASSERT_EQ(run.final_problems.size(), 1u) << "seed " << seed;
+    EXPECT_NE(run.final_problems.front().find("reflector 3 moved 0.0"), std::string::npos)
+        << run.final_problems.front();
+    EXPECT_NE(run.final_problems.front().find("left out of the fix"), std::string::npos)
+        << run.final_problems.front();
+  }
+  const Eigen::Vector2d mean = sum / seeds;
+  std::printf("mean offset over %d seeds (%.4f, %.4f)\n", seeds, mean.x(), mean.y());
+  EXPECT_LT((mean - Eigen::Vector2d(0.03, -0.04)).norm(), 0.002);
 }
 
 TEST(MapHealth, AReflectorTakenAwayIsReportedMissing) {
