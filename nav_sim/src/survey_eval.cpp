@@ -3,9 +3,9 @@
 //
 // The reflector survey's evaluation (issue 22's targets; ROS-free, nav_kalman's survey core
 // as survey_reflectors runs it): per seed the simulator drives a figure eight through the
-// room for --duration s (obstacles cleared; round a rounded rectangle --margin m inside the
-// walls, or a figure eight, steered on the true pose) with realistic odometry; the survey
-// starts from the world's map with every reflector but the anchors moved --offset m in a
+// room for --duration s (obstacles cleared; round a rounded rectangle --margin m, default 0.5,
+// inside the walls, or a figure eight, steered on the true pose) with realistic odometry; the
+// survey starts from the world's map with every reflector but the anchors moved --offset m in a
 // random direction, from a start pose 2 cm / 1 deg off the truth, and its positions are
 // compared with the simulator's true ones. Then the localizer (nav_kalman's core) runs on a
 // second drive (a circle, another seed) once on the true map and once on the surveyed one.
@@ -182,7 +182,10 @@ int usage() {
 
 int main(int argc, char** argv) try {
   std::string world_path, anchors_arg = "1,5", path_kind = "perimeter";
-  double margin = 0.7;
+  // 0.5 m: the robot (0.3 m radius) 0.2 m off the walls, close past every reflector. The
+  // accuracy depends on it: 10 seeds, the localizer on the surveyed map 1.070 x at 0.5 m,
+  // 1.123 x at 0.7 m (nav_kalman/README.md, "Surveying the reflectors").
+  double margin = 0.5;
   int seeds = 10;
   double duration = 120.0, offset = 0.3, speed = 0.4;
   for (int i = 1; i < argc; ++i) {
