@@ -1,16 +1,22 @@
-"""The reflector survey end to end (issue 22): a short drive (one lap of survey_drive.yaml)
-recorded by run_scenario --record (the simulator, the whole stack, rosbag), then
-`rosrun nav_kalman survey_reflectors` on the bag from a starting map 0.3 m off (anchors 1
-and 5 exact): every reflector back within 2 mm of the simulator's true one, the surveyed
-world file loads and keeps the rest of the file, the JSON report written and the PNG drawn
-from it (nav_sim's render_survey, called by survey_reflectors); from a
-partial map the missing reflector is found; localize_bag on the surveyed map gives the
-poses it gives on the true map within 2 mm. Bad command lines are refused by name.
-Also survey_eval, the 10-seed evaluation the README quotes, on 2 seeds of 60 s."""
+"""The reflector survey end to end (issue 22): the README's drive (survey_drive.yaml, three
+laps, about 90 s) recorded by run_scenario --record (the simulator, the whole stack, rosbag),
+then `rosrun nav_kalman survey_reflectors` on the bag from the shipped starting map
+survey_drive_rough.yaml (0.3 m off, anchors 1 and 5 exact): every reflector back within 2
+mm of the simulator's true one, the surveyed world file loads and keeps the rest of the
+file, the JSON report written and the PNG drawn from it (nav_sim's render_survey, called by
+survey_reflectors); from a partial map the missing reflector is found; localize_bag on the
+surveyed map gives the poses it gives on the true map within 2 mm. Bad command lines are
+refused by name. Also survey_eval, the 10-seed evaluation the README quotes, on 2 seeds of
+60 s.
+
+Why three laps and not one: on one lap the sigmas are up to 0.8 mm (reflector 7, seen
+close only from the first leg), so 2 mm is 2.5 sigma and a drive recorded on a busy
+machine surveyed it to 2.06-2.31 mm (CI at 6368b40 and 2 of 3 runs here); on three laps
+the largest sigma is 0.48 mm and the worst reflector 0.50-0.86 mm (5 recordings, 3 of
+them beside a busy loop)."""
 import json
 import math
 import os
-import random
 import re
 import shutil
 import subprocess
@@ -42,34 +48,23 @@ class Survey(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix='survey_')
-        with open(os.path.join(WORLDS, 'survey_drive.yaml')) as f:
-            text = f.read()
-        cls.truth = reflectors(os.path.join(WORLDS, 'survey_drive.yaml'))
-        # One lap of the three: a short drive for CI (about 30 s of simulated time).
-        lap = '[{x: 3.80, y: 1.20}, {x: 3.80, y: 4.30}, {x: 1.20, y: 4.30}, {x: 1.20, y: 1.20}]'
-        short = re.sub(r'^route: .*$', 'route: ' + lap, text, flags=re.M)
-        assert short != text
-        cls.world = os.path.join(cls.tmp, 'one_lap.yaml')
-        with open(cls.world, 'w') as f:
-            f.write(short)
+        cls.world = os.path.join(WORLDS, 'survey_drive.yaml')
+        cls.truth = reflectors(cls.world)
+        cls.rough = os.path.join(WORLDS, 'survey_drive_rough.yaml')
+        if not ACCURACY_HERE:
+            # Under ASan only that the tools run through counts: one lap of the three is enough.
+            with open(cls.world) as f:
+                text = f.read()
+            lap = '[{x: 3.80, y: 1.20}, {x: 3.80, y: 4.30}, {x: 1.20, y: 4.30}, {x: 1.20, y: 1.20}]'
+            short = re.sub(r'^route: .*$', 'route: ' + lap, text, flags=re.M)
+            assert short != text
+            cls.world = os.path.join(cls.tmp, 'one_lap.yaml')
+            with open(cls.world, 'w') as f:
+                f.write(short)
         cls.rec = os.path.join(cls.tmp, 'rec')
         cls.recorded = run('rosrun', 'nav_sim', 'run_scenario', '--world', cls.world, '--out', cls.rec,
                            '--record', '--progress-period', '0')
         cls.bag = os.path.join(cls.rec, 'run.bag')
-        # The starting map: the true one with every reflector but the anchors 0.3 m off, in
-        # the world file's own text (its comments and layout kept).
-        rng = random.Random(7)
-        lines = []
-        for line in short.splitlines():
-            m = re.match(r'  - \{id: (\d+), x: ([-\d.]+), y: ([-\d.]+)\}', line)
-            if m and int(m.group(1)) not in ANCHORS:
-                a = rng.uniform(-math.pi, math.pi)
-                line = '  - {id: %s, x: %.3f, y: %.3f}' % (m.group(1), float(m.group(2)) + 0.3 * math.cos(a),
-                                                          float(m.group(3)) + 0.3 * math.sin(a))
-            lines.append(line)
-        cls.rough = os.path.join(cls.tmp, 'rough.yaml')
-        with open(cls.rough, 'w') as f:
-            f.write('\n'.join(lines) + '\n')
 
     @classmethod
     def tearDownClass(cls):
@@ -120,8 +115,8 @@ class Survey(unittest.TestCase):
             shutil.copy(png, os.path.join(artifacts, 'survey_report.png'))
 
         # The localizer on the surveyed map: the poses of the true map within the 2 mm the
-        # reflectors are held to (measured on this one-lap drive: median 0.9, max 1.2 mm;
-        # the 10-seed evaluation compares the accuracy against the truth).
+        # reflectors are held to (measured on this drive: median 0.27, max 0.49 mm; the
+        # 10-seed evaluation compares the accuracy against the truth).
         poses = {}
         for name, world in (('true', self.world), ('surveyed', out)):
             bag = os.path.join(self.tmp, 'localized_%s.bag' % name)
