@@ -250,6 +250,9 @@ constexpr double kSettleS = 2.0;
 constexpr double kDisturbedS = 2.0;
 /// Where a new plan joins the executed path, its points this close are left out (m).
 constexpr double kJunctionM = 0.02;
+/// A heading change above this at one point of a plan is a corner: a stop and a turn on
+/// the spot (nav_tangent::minimumTime's default, which the controller's corner_rad is).
+constexpr double kCornerRad = 0.2;
 
 }  // namespace
 
@@ -336,7 +339,19 @@ void trackingMetrics(const nav_world::World& world, const ScenarioRecord& r, Met
   limits.wheel_base_m = world.robot.wheel_base_m;
   limits.max_wheel_speed_mps = world.robot.max_wheel_speed_mps;
   limits.max_wheel_accel_mps2 = world.robot.max_wheel_accel_mps2;
-  m->time_limit_s = nav_tangent::minimumTime(executed, limits, 0.2, joins);
+  m->time_limit_s = nav_tangent::minimumTime(executed, limits, kCornerRad, joins);
+  // The robot starts at rest with its own heading: where the path leaves in another
+  // direction (by more than a corner), the turn on the spot to it comes first.
+  const auto first = std::find_if(r.truth.begin(), r.truth.end(),
+                                  [&](const Sample& s) { return s.t_s >= motion_t; });
+  const auto away = std::find_if(executed.begin(), executed.end(), [&](const Eigen::Vector2d& q) {
+    return (q - executed.front()).norm() >= kJunctionM;
+  });
+  if (first != r.truth.end() && away != executed.end()) {
+    const Eigen::Vector2d d = *away - executed.front();
+    const double turn = std::abs(nav_world::wrapPi(std::atan2(d.y(), d.x()) - first->yaw));
+    if (turn > kCornerRad) m->time_limit_s += nav_tangent::turnInPlaceTime(turn, limits);
+  }
   if (m->time_limit_s > 0.0) m->time_ratio_to_limit = m->time_to_goal_s / m->time_limit_s;
 }
 

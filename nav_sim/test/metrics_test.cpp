@@ -1,7 +1,9 @@
 #include "nav_sim/metrics.h"
-#include "nav_sim/render.h"
 
 #include <gtest/gtest.h>
+#include <nav_tangent/time_limit.h>
+
+#include "nav_sim/render.h"
 
 #include <cmath>
 #include <fstream>
@@ -132,17 +134,48 @@ TEST(Metrics, TrackingAgainstThePlanInForce) {
   EXPECT_LT(m.cross_track_max_t_s, 5.0);
   EXPECT_NEAR(m.cross_track_max_undisturbed_m, 0.01, 1e-9);  // after 2 s: still 10 mm off A
   EXPECT_NEAR(m.cross_track_rms_m, std::sqrt((500 * 1e-4 + 1501 * 9e-6) / 2001), 1e-9);
-  // Executed: A up to x = 1 (where B came), then B; the junction is no corner (the robot
-  // could not know B before): 4 m from rest to rest, t = L / v + v / a.
+  // Executed: A up to x = 1 (where B came), then B: the junction turns the heading by
+  // 90 deg, so it is a corner (a stop and a turn on the spot): 1 m and 3 m from rest to
+  // rest, t = L / v + v / a each, and the turn.
   const double v = world.robot.max_wheel_speed_mps, a = world.robot.max_wheel_accel_mps2;
-  ASSERT_GE(4.0, v * v / a);  // long enough to reach full speed
-  const double expected = 4.0 / v + v / a;
+  ASSERT_GE(1.0, v * v / a);  // long enough to reach full speed
+  nav_tangent::MotionLimits limits;
+  limits.wheel_base_m = world.robot.wheel_base_m;
+  limits.max_wheel_speed_mps = v;
+  limits.max_wheel_accel_mps2 = a;
+  const double expected =
+      1.0 / v + v / a + nav_tangent::turnInPlaceTime(M_PI / 2, limits) + 3.0 / v + v / a;
   EXPECT_NEAR(m.time_limit_s, expected, 0.01 * expected);
   EXPECT_NEAR(m.time_ratio_to_limit, 20.0 / expected, 0.01 * 20.0 / expected);
   const std::string json = toJson(m);
   EXPECT_NE(json.find("\"cross_track_max_m\": 0.01"), std::string::npos) << json;
   EXPECT_NE(json.find("\"time_ratio_to_limit\": "), std::string::npos);
   EXPECT_TRUE(writePathImage(world, r, std::string(NAV_SIM_ARTIFACT_DIR) + "/tracking.png"));
+}
+
+TEST(Metrics, TheTimeLimitStartsWithTheTurnToThePath) {
+  // The robot starts facing west, the plan goes east: the limit is the turn on the spot
+  // through pi and then 3 m from rest to rest. Facing 0.1 rad off (under a corner) it
+  // steers in: no turn.
+  const auto world = fig9();
+  const double v = world.robot.max_wheel_speed_mps, a = world.robot.max_wheel_accel_mps2;
+  nav_tangent::MotionLimits limits;
+  limits.wheel_base_m = world.robot.wheel_base_m;
+  limits.max_wheel_speed_mps = v;
+  limits.max_wheel_accel_mps2 = a;
+  for (const double yaw : {M_PI, 0.1}) {
+    ScenarioRecord r;
+    r.plans = {line({0, 0}, {3, 0})};
+    r.plan_times_s = {0.5};
+    for (int i = 0; i <= 1500; ++i) r.truth.push_back({0.01 * i, 0.002 * i, 0.0, yaw});
+    r.reached = true;
+    r.reached_t_s = 15.0;
+    r.planned_length_m = 3.0;
+    const Metrics m = computeMetrics(world, r);
+    const double expected =
+        3.0 / v + v / a + (yaw > 1.0 ? nav_tangent::turnInPlaceTime(M_PI, limits) : 0.0);
+    EXPECT_NEAR(m.time_limit_s, expected, 0.01 * expected) << "start yaw " << yaw;
+  }
 }
 
 TEST(Metrics, CrossTrackAfterADisturbanceIsAlsoGivenWithout) {

@@ -99,10 +99,25 @@ std::vector<Station> pointStations(const std::vector<Eigen::Vector2d>& points, d
   if (p.size() < 2) return {};
   const size_t n = p.size();
   std::vector<double> turn(n, 0.0), curvature(n, 0.0);  // at each inner point, signed
+  const auto heading = [&](size_t from) {
+    const Eigen::Vector2d d = p[from + 1] - p[from];
+    return std::atan2(d.y(), d.x());
+  };
   for (size_t i = 1; i + 1 < n; ++i) {
-    const Eigen::Vector2d a = p[i] - p[i - 1], b = p[i + 1] - p[i];
-    if (join[i]) continue;  // no corner, no bend
-    turn[i] = nav_world::wrapPi(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()));
+    if (join[i]) {
+      // A junction (its run of join points, i to j): no bend, and no corner unless the
+      // heading across it, from the piece before to the piece after, changes by more than
+      // corner_rad: a replan that turned the robot where it stood (at a waypoint's stop).
+      size_t j = i;
+      while (j + 1 < n && join[j + 1]) ++j;
+      if (j + 1 < n) {
+        const double across = nav_world::wrapPi(heading(j) - heading(i - 1));
+        if (std::abs(across) > corner_rad) turn[i] = across;
+      }
+      i = j;
+      continue;
+    }
+    turn[i] = nav_world::wrapPi(heading(i) - heading(i - 1));
     // The circle through three points: k = 2 sin(turn) / |p[i+1] - p[i-1]|.
     curvature[i] = 2.0 * std::sin(turn[i]) / (p[i + 1] - p[i - 1]).norm();
   }

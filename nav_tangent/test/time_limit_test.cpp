@@ -145,14 +145,29 @@ TEST(TimeLimit, TwoCornersCloseTogether) {
   EXPECT_NEAR(minimumTime(p.sample(0.02), limits()), expected, 0.01 * expected);
 }
 
-TEST(TimeLimit, AJoinIsNoCorner) {
-  const Path p = pathOf({Segment::line({0, 0}, {2, 0}), Segment::line({2, 0}, {2, 2})});
-  const auto pts = p.sample(0.02);
-  const size_t corner = 100;  // (2, 0)
-  ASSERT_NEAR((pts[corner] - Vector2d(2, 0)).norm(), 0.0, 1e-12);
-  // Without the stop and the turn, the corner point is passed at full speed.
-  const double joined = minimumTime(pts, limits(), 0.2, {corner});
+TEST(TimeLimit, AJoinIsNoCornerUnlessItTurnsTheRobot) {
+  // A replan joined while moving: the new plan 0.15 rad off the old one's direction (under
+  // corner_rad 0.2: the robot steers onto it) is passed at full speed.
+  const Vector2d bend(2.0 + 2.0 * std::cos(0.15), 2.0 * std::sin(0.15));
+  const Path gentle = pathOf({Segment::line({0, 0}, {2, 0}), Segment::line({2, 0}, bend)});
+  auto pts = gentle.sample(0.02);
+  const size_t at = 100;  // (2, 0)
+  ASSERT_NEAR((pts[at] - Vector2d(2, 0)).norm(), 0.0, 1e-12);
+  const double joined = minimumTime(pts, limits(), 0.2, {at});
   EXPECT_NEAR(joined, 2.0 * 1.0 + 3.5 / 0.5, 0.01 * joined);  // 4 m: 0.25 m up and down
+  // Without the join the same 0.15 rad at one point is a bend of radius 0.13 m: slower.
+  EXPECT_GT(minimumTime(pts, limits(), 0.2), joined + 0.1);
+  // A replan that came while the robot stood at a waypoint and turned it by 90 deg: the
+  // turn on the spot is part of the executed plan.
+  const Path square = pathOf({Segment::line({0, 0}, {2, 0}), Segment::line({2, 0}, {2, 2})});
+  pts = square.sample(0.02);
+  ASSERT_NEAR((pts[at] - Vector2d(2, 0)).norm(), 0.0, 1e-12);
+  const double two_metres = 2.0 * 1.0 + 1.5 / 0.5;
+  const double expected = 2.0 * two_metres + turnInPlaceTime(kPi / 2, limits());
+  EXPECT_NEAR(minimumTime(pts, limits(), 0.2, {at}), expected, 0.01 * expected);
+  // The same when the join is a chord of two points (the old plan's last, the new one's
+  // first), as scenario metrics give it.
+  EXPECT_NEAR(minimumTime(pts, limits(), 0.2, {at - 1, at}), expected, 0.01 * expected);
 }
 
 TEST(TimeLimit, EmptyAndDegeneratePaths) {

@@ -57,8 +57,11 @@ double minimumTime(const Path& path, const MotionLimits& limits, double ds_m = 0
 /// heading change above corner_rad at one point is a corner (stop and turn). With
 /// points 2 cm apart an arc of radius R turns 0.02 / R rad per point, so the default
 /// (0.2 rad) takes arcs down to R = 0.1 m as arcs.
-/// joins: indices of points where a new plan joins an executed path (a replan while
-/// moving): neither a corner nor a bend there, the robot steers onto the new plan.
+/// joins: indices of points where a new plan joins an executed path (a replan): no bend
+/// there, the robot steers onto the new plan (its few millimetres off the old one make
+/// no corner), unless the heading from the old plan's last piece to the new plan's first
+/// changes by more than corner_rad: then a corner, as a replan that came while the robot
+/// stood at a waypoint and turned it there.
 double minimumTime(const std::vector<Eigen::Vector2d>& points, const MotionLimits& limits,
                    double corner_rad = 0.2, const std::vector<size_t>& joins = {});
 
