@@ -33,6 +33,12 @@ constexpr double kStopBrakeShare = 0.8;
 /// track: how far ahead (s at the current speed) the curvature is fed forward: about
 /// half the time the wheels take to change to an arc's speeds at the acceleration limit.
 constexpr double kCurvaturePreviewS = 0.1;
+/// track: moving with the plan's direction further off the heading than this (rad), the
+/// robot brakes to a stop and turns on the spot rather than steering round: an arc at
+/// 0.4 m/s on wheels within 0.5 m/s swings out about 0.2 m (1 - cos) sideways, 2 cm at
+/// 0.45 rad. Only a pose jump (a kidnapped robot found again) or a replan that could not
+/// start along the heading puts it there.
+constexpr double kBrakeToTurnRad = 0.45;
 /// track: D_G for the corrections' look-up: far from the goal (the table clamps it).
 constexpr double kFarM = 1e6;
 /// Both: after braking into the goal, the commands at zero this long (s) before the goal
@@ -350,11 +356,14 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
     turn_target_rad_ = std::atan2(out.y(), out.x());
     turning_ = true;
     settling_ = false;
-  } else if (at_rest && std::abs(wrapPi(std::atan2(tangent.y(), tangent.x()) - pose.yaw_rad)) >
-                            options_.corner_rad) {
+  } else if (const double off =
+                 std::abs(wrapPi(std::atan2(tangent.y(), tangent.x()) - pose.yaw_rad));
+             at_rest && off > options_.corner_rad) {
     turn_target_rad_ = std::atan2(tangent.y(), tangent.x());
     turning_ = true;
     settling_ = false;
+  } else if (!turning_ && off > kBrakeToTurnRad) {
+    return command(0.0, 0.0, dt_s, c);  // braking at the limit; at rest, the turn above
   }
   if (turning_) {
     if (auto turn = turnStep(pose, dt_s, c)) return *turn;

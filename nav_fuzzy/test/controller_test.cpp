@@ -413,6 +413,40 @@ TEST_F(ControllerTest, TrackKeepsItsSpeedThroughAReplanWhileMoving) {
   EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
 }
 
+TEST_F(ControllerTest, TrackBrakesAndTurnsWhenAReplanPointsFarOffTheHeading) {
+  // A kidnapped robot found again: at full speed east, a new plan from where it is that
+  // leaves 135 deg to the left. Steering round at speed swung out in a loop through
+  // space no plan had checked (0.5 m off the plan in the Fig. 9 kidnap); now it brakes
+  // at the limit (0.125 m from 0.5 m/s), turns on the spot, and follows the plan.
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  controller.setPath(sampled({{0, 0}, {4, 0}}, 0.02));
+  Pose2 pose{0, 0, 0};
+  const double dt = 0.01;
+  double left = 0, right = 0, max_step = 0, off_plan = 0;
+  std::vector<Vector2d> replan;
+  bool reached = false;
+  for (int k = 0; k < 2000 && !reached; ++k) {
+    if (k == 300) {
+      const double a = 0.75 * M_PI;
+      const Vector2d from(pose.x_m, pose.y_m);
+      replan = sampled({from, from + 2.0 * Vector2d(std::cos(a), std::sin(a))}, 0.02);
+      controller.setPath(replan);
+    }
+    const Command c = controller.step(pose, dt);
+    max_step = std::max({max_step, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+    left = c.left_mps;
+    right = c.right_mps;
+    integrate(&pose, left, right, dt);
+    if (!replan.empty()) off_plan = std::max(off_plan, distanceTo(replan, {pose.x_m, pose.y_m}));
+    reached = c.goal_reached;
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_LT(off_plan, 0.125 + 0.02);
+  EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
+  EXPECT_LT((Vector2d(pose.x_m, pose.y_m) - replan.back()).norm(), 0.02);
+}
+
 TEST_F(ControllerTest, OptionsAreValidated) {
   ControllerOptions o = paperRobot();
   o.max_wheel_speed_mps = 0.0;
