@@ -12,7 +12,7 @@ refused by name. Also survey_eval, the 10-seed evaluation the README quotes, on 
 Why three laps and not one: on one lap the sigmas are up to 0.8 mm (reflector 7, seen
 close only from the first leg), so 2 mm is 2.5 sigma and a drive recorded on a busy
 machine surveyed it to 2.06-2.31 mm (CI at 6368b40 and 2 of 3 runs here); on three laps
-the largest sigma is 0.48 mm and the worst reflector 0.50-0.86 mm (5 recordings, 3 of
+the largest sigma is 0.48 mm and the worst reflector 0.50-0.86 mm (4 recordings, 3 of
 them beside a busy loop)."""
 import json
 import math
