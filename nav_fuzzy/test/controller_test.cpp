@@ -387,64 +387,74 @@ TEST_F(ControllerTest, StoppedShortOfTheGoalDrivesOnToIt) {
   }
 }
 
-TEST_F(ControllerTest, TrackKeepsItsSpeedThroughAReplanWhileMoving) {
-  // A plan east; after 3 s, at full speed, a new plan from where the robot is, bending
-  // 8 deg to the left (below corner_rad): no stop, wheel steps within the limit.
-  const auto o = paperRobot(ControllerMode::kTrack);
-  Controller controller(*table_, o);
+struct ReplanRun {
+  std::vector<Vector2d> replan;
+  Pose2 pose;
+  double speed_mps = 0.0;     ///< commanded, after the last step
+  double max_step_mps = 0.0;  ///< the largest change of a wheel's command in one step
+  bool reached = false;
+};
+
+/// A plan east from rest; after 3 s, at full speed, a new plan 2 m long from where the
+/// robot is, `angle_rad` to the left of east. `steps` steps of 10 ms on the unicycle;
+/// `after(k, run)` sees every step from the replan on (the pose after the step).
+ReplanRun driveThroughAReplan(Controller& controller, double angle_rad, int steps,
+                              const std::function<void(int, const ReplanRun&)>& after) {
   controller.setPath(sampled({{0, 0}, {4, 0}}, 0.02));
-  Pose2 pose{0, 0, 0};
+  ReplanRun run;
+  run.pose = Pose2{0, 0, 0};
   const double dt = 0.01;
-  double left = 0, right = 0, min_speed_after = 1e9, max_step = 0;
-  for (int k = 0; k < 700; ++k) {
+  double left = 0, right = 0;
+  for (int k = 0; k < steps; ++k) {
     if (k == 300) {
-      const double a = 8.0 * M_PI / 180.0;
-      const Vector2d from(pose.x_m, pose.y_m);
-      controller.setPath(sampled({from, from + 2.0 * Vector2d(std::cos(a), std::sin(a))}, 0.02));
+      const Vector2d from(run.pose.x_m, run.pose.y_m);
+      run.replan =
+          sampled({from, from + 2.0 * Vector2d(std::cos(angle_rad), std::sin(angle_rad))}, 0.02);
+      controller.setPath(run.replan);
     }
-    const Command c = controller.step(pose, dt);
-    max_step = std::max({max_step, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+    const Command c = controller.step(run.pose, dt);
+    run.max_step_mps =
+        std::max({run.max_step_mps, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
     left = c.left_mps;
     right = c.right_mps;
-    if (k >= 300 && k < 400) min_speed_after = std::min(min_speed_after, 0.5 * (left + right));
-    integrate(&pose, left, right, dt);
+    run.reached = run.reached || c.goal_reached;
+    integrate(&run.pose, left, right, dt);
+    run.speed_mps = 0.5 * (left + right);
+    if (k >= 300) after(k, run);
   }
+  return run;
+}
+
+TEST_F(ControllerTest, TrackKeepsItsSpeedThroughAReplanWhileMoving) {
+  // The new plan bends 8 deg to the left (below corner_rad): no stop, wheel steps within
+  // the limit.
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  double min_speed_after = 1e9;
+  const ReplanRun run =
+      driveThroughAReplan(controller, 8.0 * M_PI / 180.0, 700, [&](int k, const ReplanRun& r) {
+        if (k < 400) min_speed_after = std::min(min_speed_after, r.speed_mps);
+      });
   EXPECT_GT(min_speed_after, 0.4);  // full speed is 0.5 m/s; the bend costs a little
-  EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
+  EXPECT_LE(run.max_step_mps, o.max_wheel_accel_mps2 * 0.01 + 1e-12);
 }
 
 TEST_F(ControllerTest, TrackBrakesAndTurnsWhenAReplanPointsFarOffTheHeading) {
-  // A kidnapped robot found again: at full speed east, a new plan from where it is that
-  // leaves 135 deg to the left. Steering round at speed swung out in a loop through
-  // space no plan had checked (0.5 m off the plan in the Fig. 9 kidnap); now it brakes
-  // at the limit (0.125 m from 0.5 m/s), turns on the spot, and follows the plan.
+  // A kidnapped robot found again: the new plan leaves 135 deg to the left. Steering
+  // round at speed swung out in a loop through space no plan had checked (0.5 m off the
+  // plan in the Fig. 9 kidnap); now it brakes at the limit (0.125 m from 0.5 m/s), turns
+  // on the spot, and follows the plan.
   const auto o = paperRobot(ControllerMode::kTrack);
   Controller controller(*table_, o);
-  controller.setPath(sampled({{0, 0}, {4, 0}}, 0.02));
-  Pose2 pose{0, 0, 0};
-  const double dt = 0.01;
-  double left = 0, right = 0, max_step = 0, off_plan = 0;
-  std::vector<Vector2d> replan;
-  bool reached = false;
-  for (int k = 0; k < 2000 && !reached; ++k) {
-    if (k == 300) {
-      const double a = 0.75 * M_PI;
-      const Vector2d from(pose.x_m, pose.y_m);
-      replan = sampled({from, from + 2.0 * Vector2d(std::cos(a), std::sin(a))}, 0.02);
-      controller.setPath(replan);
-    }
-    const Command c = controller.step(pose, dt);
-    max_step = std::max({max_step, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
-    left = c.left_mps;
-    right = c.right_mps;
-    integrate(&pose, left, right, dt);
-    if (!replan.empty()) off_plan = std::max(off_plan, distanceTo(replan, {pose.x_m, pose.y_m}));
-    reached = c.goal_reached;
-  }
-  EXPECT_TRUE(reached);
+  double off_plan = 0.0;
+  const ReplanRun run =
+      driveThroughAReplan(controller, 0.75 * M_PI, 2000, [&](int, const ReplanRun& r) {
+        off_plan = std::max(off_plan, distanceTo(r.replan, {r.pose.x_m, r.pose.y_m}));
+      });
+  EXPECT_TRUE(run.reached);
   EXPECT_LT(off_plan, 0.125 + 0.02);
-  EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
-  EXPECT_LT((Vector2d(pose.x_m, pose.y_m) - replan.back()).norm(), 0.02);
+  EXPECT_LE(run.max_step_mps, o.max_wheel_accel_mps2 * 0.01 + 1e-12);
+  EXPECT_LT((Vector2d(run.pose.x_m, run.pose.y_m) - run.replan.back()).norm(), 0.02);
 }
 
 TEST_F(ControllerTest, OptionsAreValidated) {
