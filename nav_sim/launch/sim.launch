@@ -36,6 +36,9 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_laser" value="$(arg publish_laser)"/>
     <param name="start_subscribers" value="$(arg start_subscribers)"/>
+    <!-- robot_state_publisher (below) listens to /joint_states as well. -->
+    <param name="start_joint_state_subscribers"
+           value="$(eval arg('start_subscribers') + (1 if arg('robot_state_publisher') or arg('obstacles') == 'detector' else 0))"/>
     <param name="start_truth_subscribers" value="$(arg start_truth_subscribers)"/>
     <!-- The detector too, when it runs: under load it can join after the clock started. -->
     <param name="start_detector_subscribers" value="$(eval 1 if arg('obstacles') == 'detector' else 0)"/>

@@ -70,8 +70,8 @@ class Survey(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def survey(self, world, out, *extra):
-        return run('rosrun', 'nav_kalman', 'survey_reflectors', self.bag, '--world', world, '--out', out,
+    def survey(self, world, out, *extra, bag=None):
+        return run('rosrun', 'nav_kalman', 'survey_reflectors', bag or self.bag, '--world', world, '--out', out,
                    '--anchors', ','.join(map(str, ANCHORS)), *extra, timeout=120)
 
     def test_a_map_0_3_m_off_comes_back_within_2_mm(self):
@@ -171,6 +171,30 @@ class Survey(unittest.TestCase):
         r = run('rosrun', 'nav_sim', 'render_survey', self.rough, os.path.join(self.tmp, 'x.png'))
         self.assertEqual(r.returncode, 1)
         self.assertIn('not a survey report', r.stderr)
+
+    def test_the_recording_starts_at_the_start_and_a_late_one_is_refused(self):
+        self.assertEqual(self.recorded.returncode, 0, self.recorded.stderr[-3000:])
+        # The simulator's clock waited for the recorder on /joint_states as well (beside the
+        # localizer and robot_state_publisher): the wheel data begins with the drive.
+        import rosbag
+        with rosbag.Bag(self.bag) as b:
+            first = {}
+            for topic, m, _ in b.read_messages(topics=['/joint_states', '/nav200/reflectors']):
+                first.setdefault(topic, m.header.stamp.to_sec())
+                if len(first) == 2:
+                    break
+        self.assertLess(first['/joint_states'], 0.05)
+        self.assertLess(first['/nav200/reflectors'], 0.2)
+        # A bag whose wheel data begins 3 s into the drive: the world's start is not where
+        # it begins, and the survey says so instead of solving from the wrong place.
+        late = os.path.join(self.tmp, 'late.bag')
+        f = run('rosbag', 'filter', self.bag, late,
+                "topic != '/joint_states' or m.header.stamp.to_sec() > 3.0")
+        self.assertEqual(f.returncode, 0, f.stderr[-2000:])
+        r = self.survey(self.rough, os.path.join(self.tmp, 'late.yaml'), bag=late)
+        self.assertEqual(r.returncode, 1, r.stderr[-2000:])
+        self.assertRegex(r.stderr, r'SURVEY_NO_START: the bag.s wheel data begins 3\.\d s after its first')
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, 'late.yaml')))
 
     def test_the_evaluation_meets_the_targets_on_two_short_seeds(self):
         r = run('rosrun', 'nav_sim', 'survey_eval', '--world', os.path.join(WORLDS, 'fig9.yaml'), '--seeds', '2',

@@ -39,6 +39,10 @@
 
 namespace {
 
+/// Wheel data that begins this much (s) after the first reflector scan did not begin at
+/// the world's start (the simulator and a robot publish both from their first instant).
+constexpr double kWheelsLateS = 0.5;
+
 constexpr char kUsage[] =
     "usage: survey_reflectors RUN.bag --world W.yaml --out W_surveyed.yaml --anchors ID,ID[,ID]\n"
     "                         [--start X,Y,YAW] [--report PREFIX] [--left-joint NAME]\n"
@@ -224,6 +228,19 @@ int main(int argc, char** argv) {
       in.start_pose = Eigen::Vector3d(world.start.x_m, world.start.y_m, world.start.yaw_rad);
       in.start_t_s = in.wheels.front().t_s;
       start_from = "the world's start";
+      // The world's start is where the drive began: wheel data that begins well after the
+      // NAV200's (a recorder that joined /joint_states late) begins somewhere on the drive.
+      double first_scan_s = in.scans.front().stamp_s;
+      for (const auto& s : in.scans) first_scan_s = std::min(first_scan_s, s.stamp_s);
+      const double late_s = in.start_t_s - first_scan_s;
+      if (late_s > kWheelsLateS) {
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "%.1f s after", late_s);
+        throw std::invalid_argument(
+            std::string("SURVEY_NO_START: the bag's wheel data begins ") + buf +
+            " its first reflector scan, so the robot was no longer at the world's start: give "
+            "--start X,Y,YAW (the pose at the first /joint_states) or an /initialpose");
+      }
     } else {
       throw std::invalid_argument(
           "SURVEY_NO_START: no --start, no /initialpose in the bag and no start in the world");

@@ -48,6 +48,11 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   start_timeout_wall_s_ = p.number("start_timeout_wall_s", 30.0, 0.0, 600.0);
   idle_real_time_factor_ = p.number("idle_real_time_factor", 5.0, 0.1, 1000.0);
   start_subscribers_ = p.integer("start_subscribers", 1, 0, 100);
+  // robot_state_publisher listens to /joint_states too: counting it among start_subscribers
+  // started the clock before a recorder had /joint_states (a survey bag whose wheel data
+  // began 2.6 s into the drive, CI at 3ef9db9).
+  start_joint_state_subscribers_ =
+      p.integer("start_joint_state_subscribers", start_subscribers_, 0, 100);
   start_detector_subscribers_ =
       p.integer("start_detector_subscribers", start_detector_subscribers_, 0, 100);
   detector_lag_s_ = p.number("detector_lag_s", 0.0, 0.0, 10.0);
@@ -207,7 +212,7 @@ void SimulatorRos::run() {
   // a controller commanding): else the first seconds would pass before anyone sees them.
   const ros::WallTime wait_until = ros::WallTime::now() + ros::WallDuration(start_timeout_wall_s_);
   while (running_ && ros::ok() && ros::WallTime::now() < wait_until &&
-         (joint_pub_.getNumSubscribers() < static_cast<uint32_t>(start_subscribers_) ||
+         (joint_pub_.getNumSubscribers() < static_cast<uint32_t>(start_joint_state_subscribers_) ||
           nav200_scan_pub_.getNumSubscribers() < static_cast<uint32_t>(start_subscribers_) ||
           sonar_pub_.getNumSubscribers() < static_cast<uint32_t>(start_detector_subscribers_) ||
           truth_pub_.getNumSubscribers() < static_cast<uint32_t>(start_truth_subscribers_) ||
