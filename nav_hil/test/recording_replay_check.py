@@ -4,6 +4,7 @@
 with what went into the bag (to the telegrams' resolution: 1 mm, 2 pi / 65536 rad)."""
 import math
 import os
+import shutil
 import subprocess
 import tempfile
 import threading
@@ -36,6 +37,7 @@ class RecordingReplayCheck(unittest.TestCase):
         rospy.Subscriber('/nav200/pose', PoseWithCovarianceStamped, self.on_pose)
         rospy.Subscriber('/scan', LaserScan, self.on_scan)
         self.dir = tempfile.mkdtemp(prefix='replay_')
+        self.addCleanup(shutil.rmtree, self.dir, True)
         self.emulators = []
 
     def tearDown(self):

@@ -5,6 +5,7 @@ drivers feed. Its figures (README, "Footprint") come from the full minute; this 
 checks the tool, not the targets (no wall-clock bounds in CI). Needs root."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -17,6 +18,7 @@ WORLD = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'na
 class Footprint(unittest.TestCase):
     def test_a_short_window_on_the_emulated_robot(self):
         out = tempfile.mkdtemp(prefix='footprint_')
+        self.addCleanup(shutil.rmtree, out, True)
         env = dict(os.environ, ROS_IP='127.0.0.1')
         r = subprocess.run(['unshare', '-n', 'bash', '-c', NETNS_UP, 'netns', 'rosrun', 'nav_hil', 'footprint',
                             '--world', WORLD, '--duration', '5', '--out', out, '--port', '11641'],

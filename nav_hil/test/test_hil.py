@@ -4,6 +4,7 @@ network namespace of its own (`unshare -n`, then lo up and a multicast route on 
 Needs root (CI runs as root). The work is done by hil_helper.py inside the namespace."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -12,8 +13,9 @@ import unittest
 HELPER = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'hil_helper.py')
 
 
-def run_in_netns(mode):
+def run_in_netns(test, mode):
     out = tempfile.mkdtemp(prefix='hil_%s_' % mode)
+    test.addCleanup(shutil.rmtree, out, True)
     r = subprocess.run(['unshare', '-n', sys.executable, HELPER, mode, out],
                        capture_output=True, text=True, timeout=900)
     assert r.returncode == 0, 'hil_helper %s failed (%d):\n%s\n%s' % (mode, r.returncode, r.stdout[-3000:],
@@ -24,7 +26,7 @@ def run_in_netns(mode):
 
 class HardwareInTheLoop(unittest.TestCase):
     def test_killing_the_bridge_stops_the_motors_within_the_watchdog_period(self):
-        r, out = run_in_netns('watchdog')
+        r, out = run_in_netns(self, 'watchdog')
         print(json.dumps(r))
         self.assertGreater(r['speed_before_kill_mps'], 0.25, r)  # the wheels did turn
         # Watchdog 0.3 s; status every 0.1 s.
@@ -39,7 +41,7 @@ class HardwareInTheLoop(unittest.TestCase):
         self.assertLessEqual(r['stopped_after_s'], 0.3 + 0.1 + 0.05, r)
 
     def test_fig8_with_30_percent_packet_loss_and_its_lcm_log_replayed(self):
-        r, out = run_in_netns('route')
+        r, out = run_in_netns(self, 'route')
         print(json.dumps({k: v for k, v in r.items() if k != 'run_scenario_stderr'}))
         self.assertEqual(r['run_scenario_exit'], 0, r)
         m = r['metrics']

@@ -3,6 +3,7 @@ process, within 5 s of any process of the run dying; a run that ends without rea
 goal exits 2 and says why; progress lines while it runs."""
 import json
 import os
+import shutil
 import signal
 import subprocess
 import tempfile
@@ -91,6 +92,7 @@ def wait_for_sim_time(out, t_s, timeout_s=120):
 class RunScenarioTest(unittest.TestCase):
     def test_a_killed_manager_ends_the_run_within_5_s_naming_it(self):
         out = tempfile.mkdtemp(prefix='kill_')
+        self.addCleanup(shutil.rmtree, out, True)
         run = start('fig9.yaml', out, '--real-time-factor', '1')  # 10 s: time to kill it
         try:
             manager = manager_of(run)
@@ -115,6 +117,7 @@ class RunScenarioTest(unittest.TestCase):
 
     def test_a_run_out_of_time_exits_2_saying_why(self):
         out = tempfile.mkdtemp(prefix='short_')
+        self.addCleanup(shutil.rmtree, out, True)
         run = start('fig8.yaml', out, '--timeout', '6')
         metrics, err = run.communicate(timeout=300)
         self.assertEqual(run.returncode, 2, err)
@@ -135,6 +138,7 @@ class RunScenarioCleanupTest(unittest.TestCase):
         # nothing else would stop them (found: a master, rosout and a rosbag recorder
         # alive an hour after a failed run).
         out = tempfile.mkdtemp(prefix='term_')
+        self.addCleanup(shutil.rmtree, out, True)
         run = start('fig9.yaml', out, '--real-time-factor', '1')
         manager_of(run)  # the stack is up
         wait_for_sim_time(out, 1.0)

@@ -4,6 +4,7 @@ Fig. 8 and Fig. 9 worlds and a room of 24 obstacles, with the thresholds of
 the simulated /scan and /sonar (the simulator's oracle is off)."""
 import json
 import os
+import shutil
 import subprocess
 import tempfile
 import unittest
@@ -17,6 +18,23 @@ def run_scenario(world, out, *extra):
     assert r.returncode == 0, r.stderr + open(os.path.join(out, 'roslaunch.log')).read()[-3000:]
     with open(os.path.join(out, 'metrics.json')) as f:
         return json.load(f)
+
+
+# Every run's output folder lives under one scratch folder, removed at the end unless
+# NAV_KEEP_TEST_OUTPUT is set (the metrics of a failed run are in its assertion message).
+SCRATCH = None
+
+
+def scratch(prefix):
+    global SCRATCH
+    if SCRATCH is None:
+        SCRATCH = tempfile.mkdtemp(prefix='test_scenarios_')
+    return tempfile.mkdtemp(prefix=prefix, dir=SCRATCH)
+
+
+def tearDownModule():
+    if SCRATCH and not os.environ.get('NAV_KEEP_TEST_OUTPUT'):
+        shutil.rmtree(SCRATCH, ignore_errors=True)
 
 
 # Seeds 1-3 (NAV_SCENARIO_SEEDS: how many; scripts/sanitize.sh runs 1 under ASan).
@@ -85,7 +103,7 @@ class ScenarioTest(unittest.TestCase):
     def test_fig8_route_without_obstacles(self):
         for seed in SEEDS:
             with self.subTest(seed=seed):
-                out = tempfile.mkdtemp(prefix='fig8_s%d_' % seed)
+                out = scratch('fig8_s%d_' % seed)
                 m = run_scenario('fig8.yaml', out, '--seed', str(seed))
                 self.check(m, out, 'fig8.yaml', level='fig8')
                 self.assertLessEqual(m['cross_track_max_m'], 0.02, m)  # no disturbance here
@@ -94,7 +112,7 @@ class ScenarioTest(unittest.TestCase):
         # The paper's controller alone (mode paper) still reaches the goal; it rounds
         # waypoint 2 in a loop of about 0.75 m (cross-track, not asserted: that is what
         # the track mode is for) and takes about 1.5 times the limit.
-        out = tempfile.mkdtemp(prefix='fig8_paper_')
+        out = scratch('fig8_paper_')
         m = run_scenario('fig8.yaml', out, '--controller', 'paper')
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
@@ -118,7 +136,7 @@ class ScenarioTest(unittest.TestCase):
     def test_fig9_two_obstacles_found_on_the_way(self):
         for seed in SEEDS:
             with self.subTest(seed=seed):
-                out = tempfile.mkdtemp(prefix='fig9_s%d_' % seed)
+                out = scratch('fig9_s%d_' % seed)
                 m = run_scenario('fig9.yaml', out, '--seed', str(seed))
                 self.check(m, out, 'fig9.yaml', level='fig9')
                 self.check_detection(m, 2, 0.02)
@@ -133,7 +151,7 @@ class ScenarioTest(unittest.TestCase):
         # (plan CLI); the corners make it longer (measured on seed 1: 3.98 and 4.04 m against
         # 3.56 m). Tracking is not asserted: a replan that starts at a kink to the robot's
         # heading (issue 18) gave 0.8 mm on one run and 113 mm on the next.
-        out = tempfile.mkdtemp(prefix='fig9_paper_')
+        out = scratch('fig9_paper_')
         m = run_scenario('fig9.yaml', out, '--method', 'paper')
         self.check(m, out, 'fig9.yaml', tracking=False)
         self.check_detection(m, 2, 0.02)
@@ -149,7 +167,7 @@ class ScenarioTest(unittest.TestCase):
         # more arrivals against the recorder, under AddressSanitizer beyond the 2 mm
         # bound below (measured 2.2 mm, 73 % bit for bit), which is about the recording,
         # not about localization.
-        out = tempfile.mkdtemp(prefix='fig9_rec_')
+        out = scratch('fig9_rec_')
         m = run_scenario('fig9.yaml', out, '--record', '--arg', 'obstacles:=oracle')
         # Tracking is not this test's claim: with the oracle the obstacles come at first
         # sight and a replan can start at a kink to the robot's heading (the replanner
@@ -167,7 +185,7 @@ class ScenarioTest(unittest.TestCase):
         seeds = int(os.environ.get('NAV_FIG7_SEEDS', '5'))
         for seed in range(1, seeds + 1):
             with self.subTest(seed=seed):
-                out = tempfile.mkdtemp(prefix='fig7_s%d_' % seed)
+                out = scratch('fig7_s%d_' % seed)
                 m = run_scenario('fig7.yaml', out, '--seed', str(seed))
                 self.assertTrue(m['reached'], m)
                 self.assertLessEqual(m['final_position_error_m'], 0.02, m)
@@ -193,7 +211,7 @@ class ScenarioTest(unittest.TestCase):
         # 1-3 (-14.1, -15.5, -16.2 cm); now +2.5 to +2.6 cm, replanned 1.21-1.30 m off.
         # nav_world/worlds/fig9_kidnap.yaml: lifted 1.3 m and turned 90 deg 3 s into the
         # route; seed 1.
-        m = run_scenario('fig9_kidnap.yaml', tempfile.mkdtemp(prefix='fig9_kidnap_'))
+        m = run_scenario('fig9_kidnap.yaml', scratch('fig9_kidnap_'))
         self.assertTrue(m['reached'], m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
         self.assertEqual(len(m['recovery_s']), 1, m)
@@ -212,7 +230,7 @@ class ScenarioTest(unittest.TestCase):
         # 3.4 to 5.3 mm. The 3.5 cm bound is the README's claim, now met with 2x margin.
         for seed in SEEDS:
             with self.subTest(seed=seed):
-                out = tempfile.mkdtemp(prefix='room_s%d_' % seed)
+                out = scratch('room_s%d_' % seed)
                 m = run_scenario('large_room.yaml', out, '--seed', str(seed))
                 self.check(m, out, 'large_room.yaml', level='room')
                 self.check_detection(m, 24, 0.035)
