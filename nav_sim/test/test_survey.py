@@ -74,6 +74,21 @@ class Survey(unittest.TestCase):
         return run('rosrun', 'nav_kalman', 'survey_reflectors', bag or self.bag, '--world', world, '--out', out,
                    '--anchors', ','.join(map(str, ANCHORS)), *extra, timeout=120)
 
+    def describe(self, residuals):
+        """Each outlier or unassociated observation with the robot's true motion then, so
+        that a failure says where to look (a stop-31 simulator bug showed as outliers
+        during turns on the spot at 2.3-2.5 rad/s)."""
+        import rosbag
+        with rosbag.Bag(self.bag) as b:
+            truth = [(m.header.stamp.to_sec(), m.twist.twist.linear.x, m.twist.twist.angular.z)
+                     for _, m, _ in b.read_messages(topics=['/ground_truth'])]
+        lines = []
+        for t, rid, dr, db, outlier in residuals[:20]:
+            near = min(truth, key=lambda q: abs(q[0] - t)) if truth else (t, float('nan'), float('nan'))
+            lines.append('t %.3f s reflector %d %s: range %+.4f m, bearing %+.5f rad; robot %.3f m/s, %.3f rad/s' % (
+                t, rid, 'outlier' if outlier else 'unassociated', dr, db, near[1], near[2]))
+        return '\n'.join(lines)
+
     def test_a_map_0_3_m_off_comes_back_within_2_mm(self):
         self.assertEqual(self.recorded.returncode, 0, self.recorded.stderr[-3000:])
         out = os.path.join(self.tmp, 'surveyed.yaml')
@@ -95,7 +110,8 @@ class Survey(unittest.TestCase):
         self.assertIn('{id: 1, x: 0.0000, y: 1.0000}  # anchor', text)
         with open(os.path.join(self.tmp, 'surveyed_report.json')) as f:
             report = json.load(f)
-        self.assertEqual(report['outliers'] + report['unassociated'], 0)
+        bad = [r for r in report['residuals'] if r[4] or r[1] < 0]
+        self.assertEqual(report['outliers'] + report['unassociated'], 0, self.describe(bad))
         self.assertAlmostEqual(report['reduced_chi2'], 1.0, delta=0.2)
         by_id = {r['id']: r for r in report['reflectors']}
         for rid in self.truth:
