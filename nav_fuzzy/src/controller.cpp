@@ -39,11 +39,6 @@ constexpr double kCurvaturePreviewS = 0.1;
 /// 0.45 rad. Only a pose jump (a kidnapped robot found again) or a replan that could not
 /// start along the heading puts it there.
 constexpr double kBrakeToTurnRad = 0.45;
-/// track: ... and moving slower than this (m/s), already from corner_rad off: braking
-/// takes at most 5 mm (at 1 m/s^2), less than steering round while speeding up (29 mm at
-/// 0.3 rad from 0.05 m/s on the unicycle). The replanner plans without a lead-in below
-/// 0.05 m/s, so a replan as the robot moves off can point anywhere.
-constexpr double kSlowMps = 0.1;
 /// track: D_G for the corrections' look-up: far from the goal (the table clamps it).
 constexpr double kFarM = 1e6;
 /// Both: after braking into the goal, the commands at zero this long (s) before the goal
@@ -193,16 +188,10 @@ Command Controller::step(const Pose2& pose, double dt_s) {
   c.active = true;
 
   // (1) Progress: project onto the path, searching forward from the last segment over
-  //     a window of a metre (a path that comes back near itself is not skipped ahead),
-  //     and in track mode not past the next corner before the turn there: a way back
-  //     from a waypoint runs within millimetres of the way to it, and the robot's
-  //     projection jumped onto it short of the waypoint.
+  //     a window of a metre (a path that comes back near itself is not skipped ahead).
   double best = std::numeric_limits<double>::infinity();
   const double window_end = progress_m_ + 1.0;
-  const double corner_s = next_corner_ < profile_.size() ? profile_[next_corner_].s_m
-                                                         : std::numeric_limits<double>::infinity();
-  for (size_t i = index_; i + 1 < points_.size() && s_[i] <= window_end && s_[i] < corner_s - 1e-9;
-       ++i) {
+  for (size_t i = index_; i + 1 < points_.size() && s_[i] <= window_end; ++i) {
     const Eigen::Vector2d ab = points_[i + 1] - points_[i];
     const double len2 = ab.squaredNorm();
     const double t = len2 > 0.0 ? std::clamp((p - points_[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -312,7 +301,6 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
   const Eigen::Vector2d p(pose.x_m, pose.y_m);
   const double v_now = 0.5 * (left_ + right_);
   const bool at_rest = std::abs(v_now) <= kCreepMps + 1e-9;
-  const bool spinning = std::abs(right_ - left_) > 2.0 * kCreepMps;
   if (turning_) {
     if (auto turn = turnStep(pose, dt_s, c)) return *turn;
     if (next_corner_ < profile_.size() &&
@@ -370,14 +358,11 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
     settling_ = false;
   } else if (const double off =
                  std::abs(wrapPi(std::atan2(tangent.y(), tangent.x()) - pose.yaw_rad));
-             at_rest && (off > options_.corner_rad || spinning)) {
-    // (A turn that a new plan cut short, the wheels still spinning, is finished to the
-    // new plan's direction: driven off, the spin would run on into the drive.)
+             at_rest && off > options_.corner_rad) {
     turn_target_rad_ = std::atan2(tangent.y(), tangent.x());
     turning_ = true;
     settling_ = false;
-  } else if (!turning_ && (off > kBrakeToTurnRad ||
-                           (off > options_.corner_rad && std::abs(v_now) <= kSlowMps))) {
+  } else if (!turning_ && off > kBrakeToTurnRad) {
     return command(0.0, 0.0, dt_s, c);  // braking at the limit; at rest, the turn above
   }
   if (turning_) {

@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
-#include <random>
 #include <string>
 
 #include "shipped_table.h"
@@ -191,7 +190,6 @@ struct TrackRun {
   double time_s = 0.0, limit_s = 0.0;
   double final_error_m = 0.0, cross_track_max_m = 0.0;
   double max_wheel_mps = 0.0, max_wheel_step_mps = 0.0;
-  std::vector<Vector2d> trail;  ///< the true position after every step
 };
 
 /// What the controller is given for the true pose at the robot's speed (m/s).
@@ -233,7 +231,6 @@ TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, P
       break;
     }
     integrate(&pose, left, right, dt);
-    run.trail.emplace_back(pose.x_m, pose.y_m);
     run.cross_track_max_m =
         std::max(run.cross_track_max_m, distanceTo(path, Vector2d(pose.x_m, pose.y_m)));
   }
@@ -313,38 +310,6 @@ TEST_F(ControllerTest, TrackStopsAndTurnsOnTheSpotAtA170DegreeCorner) {
   EXPECT_LE(run.final_error_m, 0.02);
   EXPECT_LE(run.cross_track_max_m, 0.02);
   EXPECT_LE(run.time_s, 1.10 * run.limit_s);
-  expectWithinLimits(run, o);
-}
-
-TEST_F(ControllerTest, TrackGoesAllTheWayToAWaypointItComesBackFrom) {
-  // Out to a waypoint and back along nearly the same line (179 deg): the way back runs
-  // within millimetres of the way out, so the progress along the plan, projected onto the
-  // nearest piece within a metre ahead, jumped onto the way back 0.3 m before the
-  // waypoint, and the robot turned there: it never went to the waypoint and beat the
-  // time limit (random_routes' route 3: 0.67 m of its plan left out, 0.96 x the limit).
-  // The progress does not pass the next corner before the robot has turned at it.
-  const auto o = paperRobot(ControllerMode::kTrack);
-  Controller controller(*table_, o);
-  const double back = M_PI / 180.0;  // the way back's angle from the way out
-  const Vector2d corner(3, 0);
-  const auto path =
-      sampled({{0, 0}, corner, corner - 3.0 * Vector2d(std::cos(back), -std::sin(back))}, 0.02);
-  // The localizer's noise, 1 mm in x and y: the robot sees itself on either side of the
-  // way out, and near the waypoint the way back is as close.
-  std::mt19937 rng(7);
-  std::normal_distribution<double> noise(0.0, 0.001);
-  const PoseSeen noisy = [&](const Pose2& p, double) {
-    return Pose2{p.x_m + noise(rng), p.y_m + noise(rng), p.yaw_rad};
-  };
-  const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 40.0, noisy);
-  report("179 deg waypoint", run);
-  ASSERT_TRUE(run.reached);
-  double closest = 1e9;
-  for (const auto& q : run.trail) closest = std::min(closest, (q - corner).norm());
-  EXPECT_LT(closest, 0.01);
-  EXPECT_GE(run.time_s, 0.99 * run.limit_s);  // no way round the limit but a short cut
-  EXPECT_LE(run.time_s, 1.10 * run.limit_s);
-  EXPECT_LE(run.cross_track_max_m, 0.02);
   expectWithinLimits(run, o);
 }
 
@@ -430,20 +395,18 @@ struct ReplanRun {
   bool reached = false;
 };
 
-/// A plan east from rest; at step `replan_step` (default 300: after 3 s, at full speed) a
-/// new plan 2 m long from where the robot is, `angle_rad` to the left of east. `steps`
-/// steps of 10 ms on the unicycle; `after(k, run)` sees every step from the replan on (the
-/// pose after the step).
+/// A plan east from rest; after 3 s, at full speed, a new plan 2 m long from where the
+/// robot is, `angle_rad` to the left of east. `steps` steps of 10 ms on the unicycle;
+/// `after(k, run)` sees every step from the replan on (the pose after the step).
 ReplanRun driveThroughAReplan(Controller& controller, double angle_rad, int steps,
-                              const std::function<void(int, const ReplanRun&)>& after,
-                              int replan_step = 300) {
+                              const std::function<void(int, const ReplanRun&)>& after) {
   controller.setPath(sampled({{0, 0}, {4, 0}}, 0.02));
   ReplanRun run;
   run.pose = Pose2{0, 0, 0};
   const double dt = 0.01;
   double left = 0, right = 0;
   for (int k = 0; k < steps; ++k) {
-    if (k == replan_step) {
+    if (k == 300) {
       const Vector2d from(run.pose.x_m, run.pose.y_m);
       run.replan =
           sampled({from, from + 2.0 * Vector2d(std::cos(angle_rad), std::sin(angle_rad))}, 0.02);
@@ -457,7 +420,7 @@ ReplanRun driveThroughAReplan(Controller& controller, double angle_rad, int step
     run.reached = run.reached || c.goal_reached;
     integrate(&run.pose, left, right, dt);
     run.speed_mps = 0.5 * (left + right);
-    if (k >= replan_step) after(k, run);
+    if (k >= 300) after(k, run);
   }
   return run;
 }
@@ -492,64 +455,6 @@ TEST_F(ControllerTest, TrackBrakesAndTurnsWhenAReplanPointsFarOffTheHeading) {
   EXPECT_LT(off_plan, 0.125 + 0.02);
   EXPECT_LE(run.max_step_mps, o.max_wheel_accel_mps2 * 0.01 + 1e-12);
   EXPECT_LT((Vector2d(run.pose.x_m, run.pose.y_m) - run.replan.back()).norm(), 0.02);
-}
-
-TEST_F(ControllerTest, TrackTurnsOnTheSpotWhenAReplanJustAfterTheStartPointsOffTheHeading) {
-  // Moving off at 0.05 m/s, a new plan 17 deg to the left: more than corner_rad, less than
-  // the braking rule's 0.45 rad at speed (the replanner plans without a lead-in below
-  // 0.05 m/s, so a replan as the robot moves off can point anywhere). Steering into it
-  // while speeding up put the robot 29 mm off the plan. Braking from that speed costs
-  // 1 mm; then the turn on the spot.
-  const auto o = paperRobot(ControllerMode::kTrack);
-  Controller controller(*table_, o);
-  double off_plan = 0.0;
-  const ReplanRun run = driveThroughAReplan(
-      controller, 0.3, 1000,
-      [&](int, const ReplanRun& r) {
-        off_plan = std::max(off_plan, distanceTo(r.replan, {r.pose.x_m, r.pose.y_m}));
-      },
-      5);
-  EXPECT_TRUE(run.reached);
-  EXPECT_LT(off_plan, 0.005);
-  EXPECT_LE(run.max_step_mps, o.max_wheel_accel_mps2 * 0.01 + 1e-12);
-}
-
-TEST_F(ControllerTest, TrackFinishesATurnOnTheSpotThatAReplanInterrupts) {
-  // Facing south, a plan east: the robot turns on the spot. 0.05 rad before the end of
-  // the turn, the wheels still spinning, a new plan 1 deg to the right of the old one
-  // (obstacles found at the start refine the first plan). The turn was dropped, the new
-  // plan's direction was within corner_rad, and the spin ran on into the drive: the
-  // heading overshot by 0.15 rad and the robot left the plan by 20 mm (random_routes'
-  // route 10). Now it finishes the turn, to the new plan's direction, first.
-  const auto o = paperRobot(ControllerMode::kTrack);
-  Controller controller(*table_, o);
-  controller.setPath(sampled({{0, 0}, {3, 0}}, 0.02));
-  Pose2 pose{0, 0, -M_PI / 2};
-  const double dt = 0.01;
-  double left = 0, right = 0, max_step = 0, off_plan = 0;
-  std::vector<Vector2d> replan;
-  bool reached = false;
-  for (int k = 0; k < 1500 && !reached; ++k) {
-    if (replan.empty() && pose.yaw_rad > -0.05) {
-      ASSERT_GT(std::abs(right - left), 0.1);  // braking the spin
-      const double a = -M_PI / 180.0;
-      replan = sampled({{pose.x_m, pose.y_m},
-                        Vector2d(pose.x_m, pose.y_m) + 3.0 * Vector2d(std::cos(a), std::sin(a))},
-                       0.02);
-      controller.setPath(replan);
-    }
-    const Command c = controller.step(pose, dt);
-    max_step = std::max({max_step, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
-    left = c.left_mps;
-    right = c.right_mps;
-    reached = c.goal_reached;
-    integrate(&pose, left, right, dt);
-    if (!replan.empty()) off_plan = std::max(off_plan, distanceTo(replan, {pose.x_m, pose.y_m}));
-  }
-  ASSERT_FALSE(replan.empty());
-  EXPECT_TRUE(reached);
-  EXPECT_LT(off_plan, 0.003);
-  EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
 }
 
 TEST_F(ControllerTest, OptionsAreValidated) {
