@@ -95,20 +95,20 @@ endif()
 if(NAV_SANITIZE)
   # -g1 (after the build type's -g, so it wins): line tables, all that a sanitizer's
   # stack trace needs, for about a quarter less compile time than -g (measured on three
-  # of our heaviest files: 14.8 -> 11.6 s, 11.7 -> 7.9 s, 9.8 -> 7.0 s). -O1 (after the
-  # build type's -O2, so it wins), as the sanitizers' documentation advises: about 28 % less
-  # compile time than -O2 (localizer_test.cpp 19.6 -> 14.2 s, localizer_ros.cpp 15.5 ->
-  # 11.1 s under ASan), which is most of the sanitizer stages' time in CI.
+  # of our heaviest files: 14.8 -> 11.6 s, 11.7 -> 7.9 s, 9.8 -> 7.0 s).
   add_compile_options(-fsanitize=${NAV_SANITIZE} -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all -g1 -O1)
+                      -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=${NAV_SANITIZE})
   if(NAV_SANITIZE MATCHES "address")
     # Under ASan, Eigen (Memory.h) does not trust malloc's alignment and allocates with its
     # own aligned wrapper, while the system's libraries built with Eigen (orocos-kdl, which
-    # tf2_geometry_msgs links into nav_kalman_ros) use malloc: a matrix resized by KDL's copy of
-    # an Eigen template and freed by ours was an "overflow" (found at -O1, where those
-    # templates are no longer inlined). ASan's malloc is 16-byte aligned on x86-64, all that
-    # Eigen asks for here (no AVX), so ours allocates as theirs does.
+    # tf2_geometry_msgs links into nav_kalman_ros) use malloc: a matrix resized by KDL's copy
+    # of an Eigen template and freed by ours was an "overflow" (found in a build at -O1, where
+    # those templates were not inlined; at -O2 the inlining hides it). ASan's malloc is
+    # 16-byte aligned on x86-64, all that Eigen asks for here (no AVX), so ours allocates as
+    # theirs does. (-O1 itself compiles 28 % faster, but in CI at a2839e8 a real-time closed
+    # loop of robot.launch on the emulators fell behind in that build: Fig. 9 landmark mode,
+    # localization max 15.3 mm against 1 cm. The sanitizer builds stay at -O2.)
     add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
 endif()
