@@ -120,10 +120,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_two_hosts.py DEPENDENCIES ${PROJECT_NAME}_nodelet TIMEOUT 300)
   # Alone: the lock-stepped runs and the recorder want both cores.
   set_tests_properties(_ctest_${PROJECT_NAME}_nosetests_test.test_scenarios.py PROPERTIES RUN_SERIAL TRUE)
-  # One recorded run at a time: two recordings side by side (a stack at 4 x real time and a
-  # recorder each, on two cores) starve each other. In CI at a6aeef0 the replay of one so
-  # recorded put an obstacle 8.1 mm from the live run's (1.8 mm recorded alone; want 5 mm)
-  # and the survey of the other had one outlier in about 5800 observations.
+  # One recorded run at a time: each records a stack at 4 x real time with a recorder on two
+  # cores, and their tolerances (the replay's 5 mm, the survey's zero outliers) were measured
+  # with the recording alone. In CI at a6aeef0 two ran side by side and the survey had one
+  # outlier in about 5800 observations (cause not found; the test now names it).
   set_tests_properties(_ctest_${PROJECT_NAME}_nosetests_test.test_replay_run.py
                        _ctest_${PROJECT_NAME}_nosetests_test.test_map_health.py
                        _ctest_${PROJECT_NAME}_nosetests_test.test_survey.py
