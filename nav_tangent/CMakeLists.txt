@@ -29,6 +29,7 @@ add_library(${PROJECT_NAME}
   src/paper_planner.cpp
   src/path.cpp
   src/planner.cpp
+  src/reading_sequencer.cpp
   src/replanner.cpp
   src/time_limit.cpp
 )
@@ -60,7 +61,7 @@ install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name geometry obstacle_detector planner replanner time_limit)
+  foreach(name geometry obstacle_detector planner reading_sequencer replanner time_limit)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()

@@ -28,6 +28,7 @@ DetectorRosOptions ObstacleDetectorRos::loadOptions(const ros::NodeHandle& priva
   o.use_sonar = p.boolean("use_sonar", true);
   o.stale_after_s = p.number("stale_after_s", 1.0, 0.01, 60.0);
   o.report_period_s = p.number("report_period_s", o.report_period_s, 0.01, 10.0);
+  o.reorder_window_s = p.number("reorder_window_s", o.reorder_window_s, 0.0, 1.0);
   d.wall_margin_m = p.number("wall_margin_m", d.wall_margin_m, 0.0, 1.0);
   d.cluster_gap_m = p.number("cluster_gap_m", d.cluster_gap_m, 0.01, 1.0);
   d.min_cluster_points = p.integer("min_cluster_points", d.min_cluster_points, 3, 1000);
@@ -76,6 +77,10 @@ ObstacleDetectorRos::ObstacleDetectorRos(const ros::NodeHandle& nh,
     : options_(loadOptions(private_nh)),
       nh_(nh),
       detector_(options_.detector),
+      sequencer_((options_.use_laser ? 1 : 0) + (options_.use_sonar ? 1 : 0),
+                 options_.reorder_window_s),
+      laser_stream_(options_.use_laser ? 0 : -1),
+      sonar_stream_(options_.use_sonar ? (options_.use_laser ? 1 : 0) : -1),
       tf_listener_(tf_buffer_),
       diagnostics_(nh, private_nh) {
   obstacles_pub_ = nh_.advertise<nav_stack_msgs::CircleObstacleArray>("obstacles", 1, true);
@@ -151,15 +156,7 @@ void ObstacleDetectorRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   in.range_max_m = msg->range_max;
   in.ranges = msg->ranges;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!detector_.addScan(in)) {
-    ++rejected_inputs_;
-    ROS_WARN_THROTTLE(5.0,
-                      "%s_BAD_SCAN: scan in '%s' with a non-finite pose or bad angles; ignored",
-                      kTag, msg->header.frame_id.c_str());
-    return;
-  }
-  last_reading_ = msg->header.stamp;
-  report(msg->header.stamp);
+  process(laser_stream_, std::move(in));
 }
 
 void ObstacleDetectorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
@@ -180,14 +177,30 @@ void ObstacleDetectorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
   in.max_range_m = msg->max_range;
   in.range_m = msg->range;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!detector_.addSonar(in)) {
-    ++rejected_inputs_;
-    ROS_WARN_THROTTLE(5.0, "%s_BAD_SONAR: Range in '%s' with a bad cone or range; ignored", kTag,
-                      msg->header.frame_id.c_str());
-    return;
+  process(sonar_stream_, in);
+}
+
+void ObstacleDetectorRos::process(int stream, ReadingSequencer::Input input) {
+  for (auto& reading : sequencer_.add(stream, std::move(input))) {
+    if (const auto* scan = std::get_if<LaserScanInput>(&reading)) {
+      if (!detector_.addScan(*scan)) {
+        ++rejected_inputs_;
+        ROS_WARN_THROTTLE(5.0,
+                          "%s_BAD_SCAN: scan stamped %.3f s with a non-finite pose or bad "
+                          "angles; ignored",
+                          kTag, scan->stamp_s);
+        continue;
+      }
+    } else if (const auto& echo = std::get<SonarInput>(reading); !detector_.addSonar(echo)) {
+      ++rejected_inputs_;
+      ROS_WARN_THROTTLE(5.0, "%s_BAD_SONAR: Range stamped %.3f s with a bad cone or range; ignored",
+                        kTag, echo.stamp_s);
+      continue;
+    }
+    const ros::Time stamp(std::visit([](const auto& r) { return r.stamp_s; }, reading));
+    last_reading_ = stamp;
+    report(stamp);
   }
-  last_reading_ = msg->header.stamp;
-  report(msg->header.stamp);
 }
 
 void ObstacleDetectorRos::report(const ros::Time& stamp) {
@@ -262,6 +275,8 @@ void ObstacleDetectorRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   status.add("tracks_forgotten", s.tracks_forgotten);
   status.add("published", published_);
   status.add("tf_failures", tf_failures_);
+  status.add("readings_out_of_order", sequencer_.late());
+  status.add("readings_waiting", sequencer_.pending());
   status.add("rejected_inputs", rejected_inputs_ + s.bad_inputs);
 }
 

@@ -2,7 +2,8 @@
 // (sensor_msgs/Range, one frame per transducer) in, each placed in the map frame by tf at
 // its own stamp (map -> sensor frame, through map -> odom -> base_link -> sensor);
 // /obstacles (nav_stack_msgs/CircleObstacleArray, latched), /obstacle_markers and
-// diagnostics out. No detection math here: it converts and calls ObstacleDetector.
+// diagnostics out. No detection math here: it converts, puts the two streams into the
+// order of their stamps (ReadingSequencer) and calls ObstacleDetector.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -23,6 +24,7 @@
 #include <string>
 
 #include "nav_tangent/obstacle_detector.h"
+#include "nav_tangent/reading_sequencer.h"
 
 namespace nav_tangent {
 
@@ -36,6 +38,9 @@ struct DetectorRosOptions {
   /// /obstacles at least this often (s of reading time), changed or not: the heartbeat
   /// by which the planner knows detection is looking.
   double report_period_s = 0.1;
+  /// A reading waits at most this long (s of reading time) for the other sensor to come
+  /// up to its stamp, so that the detector takes both in the order of their stamps.
+  double reorder_window_s = 0.02;
 };
 
 class ObstacleDetectorRos {
@@ -49,6 +54,8 @@ class ObstacleDetectorRos {
   std::optional<SensorPose> sensorPose(const std::string& frame, const ros::Time& stamp);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void onSonar(const sensor_msgs::Range::ConstPtr& msg);
+  /// Hands the readings now due to the detector, oldest first (mutex_ held).
+  void process(int stream, ReadingSequencer::Input input);
   /// Publishes /obstacles when they changed or report_period_s after the last report.
   void report(const ros::Time& stamp);
   /// rviz markers of every track (confirmed and tentative), replacing the previous set.
@@ -60,6 +67,8 @@ class ObstacleDetectorRos {
   // Declared before everything that calls back into this object, so destroyed after it.
   std::mutex mutex_;  ///< guards detector_ and the counters below
   ObstacleDetector detector_;
+  ReadingSequencer sequencer_;  ///< streams: the laser (if used), then the sonar (if used)
+  int laser_stream_ = -1, sonar_stream_ = -1;
   ros::Time last_reading_;
   ros::Time last_report_;  ///< stamp of the last /obstacles
   long tf_failures_ = 0;
