@@ -39,6 +39,11 @@ constexpr double kCurvaturePreviewS = 0.1;
 /// 0.45 rad. Only a pose jump (a kidnapped robot found again) or a replan that could not
 /// start along the heading puts it there.
 constexpr double kBrakeToTurnRad = 0.45;
+/// track: ... and moving slower than this (m/s), already from corner_rad off: braking
+/// takes at most 5 mm (at 1 m/s^2), less than steering round while speeding up (29 mm at
+/// 0.3 rad from 0.05 m/s on the unicycle). The replanner plans without a lead-in below
+/// 0.05 m/s, so a replan as the robot moves off can point anywhere.
+constexpr double kSlowMps = 0.1;
 /// track: D_G for the corrections' look-up: far from the goal (the table clamps it).
 constexpr double kFarM = 1e6;
 /// Both: after braking into the goal, the commands at zero this long (s) before the goal
@@ -362,7 +367,8 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
     turn_target_rad_ = std::atan2(tangent.y(), tangent.x());
     turning_ = true;
     settling_ = false;
-  } else if (!turning_ && off > kBrakeToTurnRad) {
+  } else if (!turning_ && (off > kBrakeToTurnRad ||
+                           (off > options_.corner_rad && std::abs(v_now) <= kSlowMps))) {
     return command(0.0, 0.0, dt_s, c);  // braking at the limit; at rest, the turn above
   }
   if (turning_) {

@@ -395,18 +395,20 @@ struct ReplanRun {
   bool reached = false;
 };
 
-/// A plan east from rest; after 3 s, at full speed, a new plan 2 m long from where the
-/// robot is, `angle_rad` to the left of east. `steps` steps of 10 ms on the unicycle;
-/// `after(k, run)` sees every step from the replan on (the pose after the step).
+/// A plan east from rest; at step `replan_step` (default 300: after 3 s, at full speed) a
+/// new plan 2 m long from where the robot is, `angle_rad` to the left of east. `steps`
+/// steps of 10 ms on the unicycle; `after(k, run)` sees every step from the replan on (the
+/// pose after the step).
 ReplanRun driveThroughAReplan(Controller& controller, double angle_rad, int steps,
-                              const std::function<void(int, const ReplanRun&)>& after) {
+                              const std::function<void(int, const ReplanRun&)>& after,
+                              int replan_step = 300) {
   controller.setPath(sampled({{0, 0}, {4, 0}}, 0.02));
   ReplanRun run;
   run.pose = Pose2{0, 0, 0};
   const double dt = 0.01;
   double left = 0, right = 0;
   for (int k = 0; k < steps; ++k) {
-    if (k == 300) {
+    if (k == replan_step) {
       const Vector2d from(run.pose.x_m, run.pose.y_m);
       run.replan =
           sampled({from, from + 2.0 * Vector2d(std::cos(angle_rad), std::sin(angle_rad))}, 0.02);
@@ -420,7 +422,7 @@ ReplanRun driveThroughAReplan(Controller& controller, double angle_rad, int step
     run.reached = run.reached || c.goal_reached;
     integrate(&run.pose, left, right, dt);
     run.speed_mps = 0.5 * (left + right);
-    if (k >= 300) after(k, run);
+    if (k >= replan_step) after(k, run);
   }
   return run;
 }
@@ -455,6 +457,26 @@ TEST_F(ControllerTest, TrackBrakesAndTurnsWhenAReplanPointsFarOffTheHeading) {
   EXPECT_LT(off_plan, 0.125 + 0.02);
   EXPECT_LE(run.max_step_mps, o.max_wheel_accel_mps2 * 0.01 + 1e-12);
   EXPECT_LT((Vector2d(run.pose.x_m, run.pose.y_m) - run.replan.back()).norm(), 0.02);
+}
+
+TEST_F(ControllerTest, TrackTurnsOnTheSpotWhenAReplanJustAfterTheStartPointsOffTheHeading) {
+  // Moving off at 0.05 m/s, a new plan 17 deg to the left: more than corner_rad, less than
+  // the braking rule's 0.45 rad at speed. Steering into it while speeding up put the
+  // robot 23 mm off the plan (random_routes' route 10, where obstacles found at the start
+  // replanned the robot's first metres while it moved off: the replanner plans without a
+  // lead-in below 0.05 m/s). Braking from that speed costs 1 mm; then the turn on the spot.
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  double off_plan = 0.0;
+  const ReplanRun run = driveThroughAReplan(
+      controller, 0.3, 1000,
+      [&](int, const ReplanRun& r) {
+        off_plan = std::max(off_plan, distanceTo(r.replan, {r.pose.x_m, r.pose.y_m}));
+      },
+      5);
+  EXPECT_TRUE(run.reached);
+  EXPECT_LT(off_plan, 0.005);
+  EXPECT_LE(run.max_step_mps, o.max_wheel_accel_mps2 * 0.01 + 1e-12);
 }
 
 TEST_F(ControllerTest, OptionsAreValidated) {
