@@ -193,10 +193,16 @@ Command Controller::step(const Pose2& pose, double dt_s) {
   c.active = true;
 
   // (1) Progress: project onto the path, searching forward from the last segment over
-  //     a window of a metre (a path that comes back near itself is not skipped ahead).
+  //     a window of a metre (a path that comes back near itself is not skipped ahead),
+  //     and in track mode not past the next corner before the turn there: a way back
+  //     from a waypoint runs within millimetres of the way to it, and the robot's
+  //     projection jumped onto it short of the waypoint.
   double best = std::numeric_limits<double>::infinity();
   const double window_end = progress_m_ + 1.0;
-  for (size_t i = index_; i + 1 < points_.size() && s_[i] <= window_end; ++i) {
+  const double corner_s = next_corner_ < profile_.size() ? profile_[next_corner_].s_m
+                                                         : std::numeric_limits<double>::infinity();
+  for (size_t i = index_; i + 1 < points_.size() && s_[i] <= window_end && s_[i] < corner_s - 1e-9;
+       ++i) {
     const Eigen::Vector2d ab = points_[i + 1] - points_[i];
     const double len2 = ab.squaredNorm();
     const double t = len2 > 0.0 ? std::clamp((p - points_[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;

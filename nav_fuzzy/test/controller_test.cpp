@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <random>
 #include <string>
 
 #include "shipped_table.h"
@@ -190,6 +191,7 @@ struct TrackRun {
   double time_s = 0.0, limit_s = 0.0;
   double final_error_m = 0.0, cross_track_max_m = 0.0;
   double max_wheel_mps = 0.0, max_wheel_step_mps = 0.0;
+  std::vector<Vector2d> trail;  ///< the true position after every step
 };
 
 /// What the controller is given for the true pose at the robot's speed (m/s).
@@ -231,6 +233,7 @@ TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, P
       break;
     }
     integrate(&pose, left, right, dt);
+    run.trail.emplace_back(pose.x_m, pose.y_m);
     run.cross_track_max_m =
         std::max(run.cross_track_max_m, distanceTo(path, Vector2d(pose.x_m, pose.y_m)));
   }
@@ -310,6 +313,38 @@ TEST_F(ControllerTest, TrackStopsAndTurnsOnTheSpotAtA170DegreeCorner) {
   EXPECT_LE(run.final_error_m, 0.02);
   EXPECT_LE(run.cross_track_max_m, 0.02);
   EXPECT_LE(run.time_s, 1.10 * run.limit_s);
+  expectWithinLimits(run, o);
+}
+
+TEST_F(ControllerTest, TrackGoesAllTheWayToAWaypointItComesBackFrom) {
+  // Out to a waypoint and back along nearly the same line (179 deg): the way back runs
+  // within millimetres of the way out, so the progress along the plan, projected onto the
+  // nearest piece within a metre ahead, jumped onto the way back 0.3 m before the
+  // waypoint, and the robot turned there: it never went to the waypoint and beat the
+  // time limit (random_routes' route 3: 0.67 m of its plan left out, 0.96 x the limit).
+  // The progress does not pass the next corner before the robot has turned at it.
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  const double back = M_PI / 180.0;  // the way back's angle from the way out
+  const Vector2d corner(3, 0);
+  const auto path =
+      sampled({{0, 0}, corner, corner - 3.0 * Vector2d(std::cos(back), -std::sin(back))}, 0.02);
+  // The localizer's noise, 1 mm in x and y: the robot sees itself on either side of the
+  // way out, and near the waypoint the way back is as close.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.001);
+  const PoseSeen noisy = [&](const Pose2& p, double) {
+    return Pose2{p.x_m + noise(rng), p.y_m + noise(rng), p.yaw_rad};
+  };
+  const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 40.0, noisy);
+  report("179 deg waypoint", run);
+  ASSERT_TRUE(run.reached);
+  double closest = 1e9;
+  for (const auto& q : run.trail) closest = std::min(closest, (q - corner).norm());
+  EXPECT_LT(closest, 0.01);
+  EXPECT_GE(run.time_s, 0.99 * run.limit_s);  // no way round the limit but a short cut
+  EXPECT_LE(run.time_s, 1.10 * run.limit_s);
+  EXPECT_LE(run.cross_track_max_m, 0.02);
   expectWithinLimits(run, o);
 }
 
