@@ -312,6 +312,7 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
   const Eigen::Vector2d p(pose.x_m, pose.y_m);
   const double v_now = 0.5 * (left_ + right_);
   const bool at_rest = std::abs(v_now) <= kCreepMps + 1e-9;
+  const bool spinning = std::abs(right_ - left_) > 2.0 * kCreepMps;
   if (turning_) {
     if (auto turn = turnStep(pose, dt_s, c)) return *turn;
     if (next_corner_ < profile_.size() &&
@@ -369,7 +370,9 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
     settling_ = false;
   } else if (const double off =
                  std::abs(wrapPi(std::atan2(tangent.y(), tangent.x()) - pose.yaw_rad));
-             at_rest && off > options_.corner_rad) {
+             at_rest && (off > options_.corner_rad || spinning)) {
+    // (A turn that a new plan cut short, the wheels still spinning, is finished to the
+    // new plan's direction: driven off, the spin would run on into the drive.)
     turn_target_rad_ = std::atan2(tangent.y(), tangent.x());
     turning_ = true;
     settling_ = false;

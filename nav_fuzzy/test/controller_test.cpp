@@ -514,6 +514,44 @@ TEST_F(ControllerTest, TrackTurnsOnTheSpotWhenAReplanJustAfterTheStartPointsOffT
   EXPECT_LE(run.max_step_mps, o.max_wheel_accel_mps2 * 0.01 + 1e-12);
 }
 
+TEST_F(ControllerTest, TrackFinishesATurnOnTheSpotThatAReplanInterrupts) {
+  // Facing south, a plan east: the robot turns on the spot. 0.05 rad before the end of
+  // the turn, the wheels still spinning, a new plan 1 deg to the right of the old one
+  // (obstacles found at the start refine the first plan). The turn was dropped, the new
+  // plan's direction was within corner_rad, and the spin ran on into the drive: the
+  // heading overshot by 0.15 rad and the robot left the plan by 20 mm (random_routes'
+  // route 10). Now it finishes the turn, to the new plan's direction, first.
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  controller.setPath(sampled({{0, 0}, {3, 0}}, 0.02));
+  Pose2 pose{0, 0, -M_PI / 2};
+  const double dt = 0.01;
+  double left = 0, right = 0, max_step = 0, off_plan = 0;
+  std::vector<Vector2d> replan;
+  bool reached = false;
+  for (int k = 0; k < 1500 && !reached; ++k) {
+    if (replan.empty() && pose.yaw_rad > -0.05) {
+      ASSERT_GT(std::abs(right - left), 0.1);  // braking the spin
+      const double a = -M_PI / 180.0;
+      replan = sampled({{pose.x_m, pose.y_m},
+                        Vector2d(pose.x_m, pose.y_m) + 3.0 * Vector2d(std::cos(a), std::sin(a))},
+                       0.02);
+      controller.setPath(replan);
+    }
+    const Command c = controller.step(pose, dt);
+    max_step = std::max({max_step, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+    left = c.left_mps;
+    right = c.right_mps;
+    reached = c.goal_reached;
+    integrate(&pose, left, right, dt);
+    if (!replan.empty()) off_plan = std::max(off_plan, distanceTo(replan, {pose.x_m, pose.y_m}));
+  }
+  ASSERT_FALSE(replan.empty());
+  EXPECT_TRUE(reached);
+  EXPECT_LT(off_plan, 0.003);
+  EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
+}
+
 TEST_F(ControllerTest, OptionsAreValidated) {
   ControllerOptions o = paperRobot();
   o.max_wheel_speed_mps = 0.0;
