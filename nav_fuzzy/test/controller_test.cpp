@@ -496,10 +496,10 @@ TEST_F(ControllerTest, TrackBrakesAndTurnsWhenAReplanPointsFarOffTheHeading) {
 
 TEST_F(ControllerTest, TrackTurnsOnTheSpotWhenAReplanJustAfterTheStartPointsOffTheHeading) {
   // Moving off at 0.05 m/s, a new plan 17 deg to the left: more than corner_rad, less than
-  // the braking rule's 0.45 rad at speed. Steering into it while speeding up put the
-  // robot 23 mm off the plan (random_routes' route 10, where obstacles found at the start
-  // replanned the robot's first metres while it moved off: the replanner plans without a
-  // lead-in below 0.05 m/s). Braking from that speed costs 1 mm; then the turn on the spot.
+  // the braking rule's 0.45 rad at speed (the replanner plans without a lead-in below
+  // 0.05 m/s, so a replan as the robot moves off can point anywhere). Steering into it
+  // while speeding up put the robot 29 mm off the plan. Braking from that speed costs
+  // 1 mm; then the turn on the spot.
   const auto o = paperRobot(ControllerMode::kTrack);
   Controller controller(*table_, o);
   double off_plan = 0.0;
