@@ -29,7 +29,6 @@ add_library(${PROJECT_NAME}
   src/paper_planner.cpp
   src/path.cpp
   src/planner.cpp
-  src/reading_sequencer.cpp
   src/replanner.cpp
   src/time_limit.cpp
 )

@@ -16,11 +16,12 @@ stale_after_s: 1.0
 # reading time, 0.01 .. 10), stamped with the newest reading: the heartbeat by which the
 # planner knows detection is looking (planner obstacles_max_age_s).
 report_period_s: 0.1
-# The laser's and the sonar's readings are taken in the order of their stamps: one waits
-# at most this long (s of reading time, 0 .. 1) for the other sensor to come up to its
-# stamp. The two arrive interleaved as the transport had them, and the tracks depend on
-# the order; in that order, a replay computes what the live run computed. A reading that
-# comes later than this is taken at once and counted (diagnostics readings_out_of_order).
+# The laser's and the sonar's readings are taken in the order of their stamps: a reading
+# waits until the other sensor has come up to its stamp, or until a reading this much
+# newer has come (s of reading time, 0 .. 1; 0: arrival order). The two arrive interleaved
+# as the transport had them, and the tracks depend on the order; in stamp order a replay
+# computes what the live run computed. A reading that comes after its turn is taken at
+# once and counted (diagnostics readings_out_of_order).
 reorder_window_s: 0.02
 # Hits within this distance of a wall or of a known obstacle belong to it (m, 0 .. 1).
 wall_margin_m: 0.10

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -16,163 +15,188 @@ namespace {
 
 constexpr int kLaser = 0, kSonar = 1;
 
-ReadingSequencer::Input scan(double stamp) {
-  LaserScanInput in;
-  in.stamp_s = stamp;
-  return in;
+// A reading as the test sees it: which stream, its stamp, and a label.
+struct Reading {
+  int stream = 0;
+  double stamp_s = 0.0;
+  std::string label;
+};
+using Sequencer = ReadingSequencer<Reading>;
+
+std::vector<Reading> add(Sequencer* seq, int stream, double stamp, const std::string& label = "") {
+  return seq->add(stream, stamp, Reading{stream, stamp, label});
 }
 
-ReadingSequencer::Input echo(double stamp, double range = 1.0) {
-  SonarInput in;
-  in.stamp_s = stamp;
-  in.range_m = range;
-  return in;
-}
-
-// What came out, as "L<stamp>" / "S<stamp>:<range>" in order.
-std::vector<std::string> names(const std::vector<ReadingSequencer::Input>& out) {
+// What came out, as "L<stamp>" / "S<stamp><label>" in order.
+std::vector<std::string> names(const std::vector<Reading>& out) {
   std::vector<std::string> n;
-  for (const auto& r : out) {
-    if (const auto* l = std::get_if<LaserScanInput>(&r)) {
-      n.push_back("L" + std::to_string(l->stamp_s).substr(0, 5));
-    } else {
-      const auto& s = std::get<SonarInput>(r);
-      n.push_back("S" + std::to_string(s.stamp_s).substr(0, 5) + ":" +
-                  std::to_string(s.range_m).substr(0, 3));
-    }
-  }
+  n.reserve(out.size());
+  for (const auto& r : out)
+    n.push_back((r.stream == kLaser ? "L" : "S") + std::to_string(r.stamp_s).substr(0, 5) +
+                r.label);
   return n;
 }
 
-void append(std::vector<ReadingSequencer::Input>* all, std::vector<ReadingSequencer::Input> more) {
-  for (auto& r : more) all->push_back(std::move(r));
+void append(std::vector<Reading>* all, const std::vector<Reading>& more) {
+  all->insert(all->end(), more.begin(), more.end());
 }
+
+using Names = std::vector<std::string>;
 
 TEST(ReadingSequencer, ReadingsOfTheSameInstantComeOutInStreamOrderWhicheverArrivedFirst) {
   for (const bool sonar_first : {false, true}) {
-    ReadingSequencer seq(2, 0.02);
-    std::vector<ReadingSequencer::Input> out;
-    // Both streams have been level at 0.9.
-    append(&out, seq.add(kLaser, scan(0.9)));
-    append(&out, seq.add(kSonar, echo(0.9)));
+    Sequencer seq(2, 0.02);
+    std::vector<Reading> out;
+    append(&out, add(&seq, kLaser, 0.9));  // both streams level at 0.9
+    append(&out, add(&seq, kSonar, 0.9));
     if (sonar_first) {
-      append(&out, seq.add(kSonar, echo(1.0, 1.5)));
-      append(&out, seq.add(kSonar, echo(1.0, 2.5)));
+      append(&out, add(&seq, kSonar, 1.0, "a"));
+      append(&out, add(&seq, kSonar, 1.0, "b"));
       EXPECT_EQ(seq.pending(), 2u);  // the laser is behind: held
-      append(&out, seq.add(kLaser, scan(1.0)));
+      append(&out, add(&seq, kLaser, 1.0));
     } else {
-      append(&out, seq.add(kLaser, scan(1.0)));
+      append(&out, add(&seq, kLaser, 1.0));
       EXPECT_EQ(seq.pending(), 1u);  // the sonar is behind: held
-      append(&out, seq.add(kSonar, echo(1.0, 1.5)));
-      append(&out, seq.add(kSonar, echo(1.0, 2.5)));
+      append(&out, add(&seq, kSonar, 1.0, "a"));
+      append(&out, add(&seq, kSonar, 1.0, "b"));
     }
-    EXPECT_EQ(names(out), (std::vector<std::string>{"L0.900", "S0.900:1.0", "L1.000", "S1.000:1.5",
-                                                    "S1.000:2.5"}))
+    EXPECT_EQ(names(out), (Names{"L0.900", "S0.900", "L1.000", "S1.000a", "S1.000b"}))
         << "sonar first: " << sonar_first;
     EXPECT_EQ(seq.pending(), 0u);
     EXPECT_EQ(seq.late(), 0);
   }
 }
 
-TEST(ReadingSequencer, AStreamThatIsBehindHoldsTheOtherAtMostTheWindow) {
-  ReadingSequencer seq(2, 0.02);
-  seq.add(kSonar, echo(1.0));
-  EXPECT_TRUE(seq.add(kLaser, scan(1.0)).size() == 2);
-  // The sonar sweeps at 10 Hz: the laser's 75 Hz scans wait for it no longer than 20 ms.
-  EXPECT_TRUE(seq.add(kLaser, scan(1.013)).empty());
-  EXPECT_TRUE(seq.add(kLaser, scan(1.026)).empty());
-  EXPECT_EQ(names(seq.add(kLaser, scan(1.040))), (std::vector<std::string>{"L1.013"}));
-  EXPECT_EQ(names(seq.add(kLaser, scan(1.053))), (std::vector<std::string>{"L1.026"}));
+TEST(ReadingSequencer, AStreamThatIsBehindHoldsTheOtherUntilAReadingAWindowNewer) {
+  Sequencer seq(2, 0.02);
+  add(&seq, kSonar, 1.0);
+  EXPECT_EQ(add(&seq, kLaser, 1.0).size(), 2u);
+  // The sonar sweeps at 10 Hz: each of the laser's scans waits for one 20 ms newer.
+  EXPECT_TRUE(add(&seq, kLaser, 1.0125).empty());
+  EXPECT_TRUE(add(&seq, kLaser, 1.025).empty());
+  EXPECT_EQ(names(add(&seq, kLaser, 1.033)), (Names{"L1.012"}));
+  EXPECT_EQ(names(add(&seq, kLaser, 1.046)), (Names{"L1.025"}));
   EXPECT_EQ(seq.pending(), 2u);
-  // The next sweep comes: what is older goes first, then the sweep, then the laser's.
-  EXPECT_EQ(names(seq.add(kSonar, echo(1.05))), (std::vector<std::string>{"L1.040", "S1.050:1.0"}));
-  EXPECT_EQ(seq.pending(), 1u);  // 1.053 waits for the sonar to pass it
+  // The next sweep comes: what is older goes first, then the sweep.
+  EXPECT_EQ(names(add(&seq, kSonar, 1.04)), (Names{"L1.033", "S1.040"}));
+  EXPECT_EQ(seq.pending(), 1u);  // 1.046 waits for the sonar to pass it
   EXPECT_EQ(seq.late(), 0);
+}
+
+TEST(ReadingSequencer, AReadingExactlyAWindowNewerIsEnough) {
+  Sequencer seq(2, 0.25);  // binary fractions: no rounding at the threshold
+  add(&seq, kSonar, 0.5);
+  EXPECT_EQ(names(add(&seq, kLaser, 1.0)), (Names{"S0.500"}));  // level: the sonar's goes
+  EXPECT_TRUE(add(&seq, kLaser, 1.125).empty());
+  EXPECT_EQ(names(add(&seq, kLaser, 1.25)), (Names{"L1.000"}));
 }
 
 TEST(ReadingSequencer, WithOneStreamNothingWaits) {
-  ReadingSequencer seq(1, 0.02);
-  EXPECT_EQ(seq.add(kLaser, scan(1.0)).size(), 1u);
-  EXPECT_EQ(seq.add(kLaser, scan(1.013)).size(), 1u);
+  Sequencer seq(1, 0.02);
+  EXPECT_EQ(add(&seq, kLaser, 1.0).size(), 1u);
+  EXPECT_EQ(add(&seq, kLaser, 1.013).size(), 1u);
   EXPECT_EQ(seq.pending(), 0u);
 }
 
-TEST(ReadingSequencer, AReadingOlderThanOneHandedOnGoesOnAtOnceAndIsCounted) {
-  ReadingSequencer seq(2, 0.02);
-  seq.add(kLaser, scan(1.0));
-  seq.add(kSonar, echo(1.0));
-  seq.add(kLaser, scan(1.05));  // the sonar silent: 1.05 held, nothing newer yet
-  EXPECT_EQ(names(seq.add(kLaser, scan(1.08))), (std::vector<std::string>{"L1.050"}));
-  const auto out = seq.add(kSonar, echo(1.02));  // 30 ms late, behind 1.05 already gone
-  EXPECT_EQ(names(out), (std::vector<std::string>{"S1.020:1.0"}));
+TEST(ReadingSequencer, WithAZeroWindowItIsArrivalOrder) {
+  Sequencer seq(2, 0.0);
+  EXPECT_EQ(names(add(&seq, kSonar, 1.0)), (Names{"S1.000"}));
+  EXPECT_EQ(names(add(&seq, kLaser, 1.0)), (Names{"L1.000"}));  // level with a later stream
   EXPECT_EQ(seq.late(), 1);
 }
 
-TEST(ReadingSequencer, ANonFiniteStampGoesOnAtOnceAndChangesNothing) {
-  ReadingSequencer seq(2, 0.02);
-  seq.add(kLaser, scan(1.0));
-  EXPECT_EQ(seq.add(kSonar, echo(std::numeric_limits<double>::quiet_NaN())).size(), 1u);
-  EXPECT_EQ(seq.add(kSonar, echo(std::numeric_limits<double>::infinity())).size(), 1u);
-  EXPECT_EQ(seq.pending(), 1u);  // the laser's 1.0 still waits for the sonar
-  EXPECT_EQ(seq.add(kSonar, echo(1.0)).size(), 2u);
+TEST(ReadingSequencer, AReadingAfterItsTurnGoesOnAtOnceAndIsCounted) {
+  Sequencer seq(2, 0.02);
+  add(&seq, kLaser, 1.0);
+  add(&seq, kSonar, 1.0);
+  add(&seq, kLaser, 1.05);  // the sonar silent: 1.05 held, nothing newer yet
+  EXPECT_EQ(names(add(&seq, kLaser, 1.08)), (Names{"L1.050"}));
+  EXPECT_EQ(names(add(&seq, kSonar, 1.02)), (Names{"S1.020"}));  // behind 1.05, gone
+  EXPECT_EQ(seq.late(), 1);
+  // Level in time with the last handed on but of an earlier stream: also after its turn
+  // (ties go laser first).
+  Sequencer tie(2, 0.02);
+  add(&tie, kLaser, 0.9);
+  add(&tie, kSonar, 1.0);
+  add(&tie, kSonar, 1.03);  // hands on the sonar's 1.0, the laser silent
+  EXPECT_EQ(names(add(&tie, kLaser, 1.0)), (Names{"L1.000"}));
+  EXPECT_EQ(tie.late(), 1);
+}
+
+TEST(ReadingSequencer, AClockThatGoesBackStartsTheOrderAfresh) {
+  Sequencer seq(2, 0.02);
+  add(&seq, kLaser, 100.0);
+  add(&seq, kSonar, 100.0);
+  add(&seq, kLaser, 100.01);  // held for the sonar
+  // The bag played again from its start: what was held goes on, then the order is new.
+  EXPECT_EQ(names(add(&seq, kSonar, 0.5)), (Names{"L100.0"}));
+  EXPECT_EQ(seq.restarts(), 1);
+  EXPECT_EQ(seq.pending(), 1u);  // the sonar's 0.5 waits for the laser to come level
+  EXPECT_EQ(names(add(&seq, kLaser, 0.5)), (Names{"L0.500", "S0.500"}));
   EXPECT_EQ(seq.late(), 0);
 }
 
-TEST(ReadingSequencer, RefusesBadArguments) {
-  EXPECT_THROW(ReadingSequencer(0, 0.02), std::invalid_argument);
-  EXPECT_THROW(ReadingSequencer(2, -0.01), std::invalid_argument);
-  EXPECT_THROW(ReadingSequencer(2, std::numeric_limits<double>::quiet_NaN()),
-               std::invalid_argument);
-  ReadingSequencer seq(2, 0.02);
-  EXPECT_THROW(seq.add(2, scan(1.0)), std::out_of_range);
-  EXPECT_THROW(seq.add(-1, scan(1.0)), std::out_of_range);
+TEST(ReadingSequencer, ANonFiniteStampGoesOnAtOnceAndChangesNothing) {
+  Sequencer seq(2, 0.02);
+  add(&seq, kLaser, 1.0);
+  EXPECT_EQ(add(&seq, kSonar, std::numeric_limits<double>::quiet_NaN()).size(), 1u);
+  EXPECT_EQ(add(&seq, kSonar, std::numeric_limits<double>::infinity()).size(), 1u);
+  EXPECT_EQ(seq.pending(), 1u);  // the laser's 1.0 still waits for the sonar
+  EXPECT_EQ(add(&seq, kSonar, 1.0).size(), 2u);
+  EXPECT_EQ(seq.late(), 0);
+  EXPECT_EQ(seq.restarts(), 0);
 }
 
-// The property the detector needs: two streams, each in its own order, interleaved at
-// random with up to a window of skew between them, always come out in the same order:
-// by stamp, ties in stream order.
+TEST(ReadingSequencer, RefusesBadArguments) {
+  EXPECT_THROW(Sequencer(0, 0.02), std::invalid_argument);
+  EXPECT_THROW(Sequencer(2, -0.01), std::invalid_argument);
+  EXPECT_THROW(Sequencer(2, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  Sequencer seq(2, 0.02);
+  EXPECT_THROW(add(&seq, 2, 1.0), std::out_of_range);
+  EXPECT_THROW(add(&seq, -1, 1.0), std::out_of_range);
+}
+
+// The property the detector needs, with the robot's rates and the shipped window: the
+// laser at 75 Hz, the sonar's sweeps of 8 echoes at 10 Hz (some at a laser scan's very
+// stamp), interleaved at random with the sonar up to 10 ms behind or ahead of the laser:
+// always one order, by stamp, ties laser first.
 TEST(ReadingSequencer, EveryInterleavingWithinTheWindowGivesTheSameOrder) {
-  std::vector<std::pair<int, double>> laser, sonar;
-  for (int i = 0; i < 300; ++i)
-    laser.emplace_back(kLaser, 0.04 * std::floor(i / 3.0) + 0.01 * (i % 3));
+  std::vector<Reading> laser, sonar;
+  for (int i = 0; i < 300; ++i) laser.push_back({kLaser, i * 0.04 / 3.0, ""});
   for (int i = 0; i < 40; ++i)
-    for (int k = 0; k < 8; ++k) sonar.emplace_back(kSonar, 0.1 * i);  // a sweep of 8 at once
-  std::vector<std::string> first;
+    for (int k = 0; k < 8; ++k) sonar.push_back({kSonar, 0.1 * i, std::to_string(k)});
+  Names first;
   std::mt19937 rng(7);
   for (int trial = 0; trial < 200; ++trial) {
-    ReadingSequencer seq(2, 0.05);
-    std::vector<ReadingSequencer::Input> out;
+    Sequencer seq(2, 0.02);
+    std::vector<Reading> out;
     size_t a = 0, b = 0;
     while (a < laser.size() || b < sonar.size()) {
-      // Either stream next, as long as neither gets more than 45 ms ahead of the other.
+      // Either stream next, as long as neither gets more than 10 ms ahead of the other.
       const bool can_a =
-          a < laser.size() && (b >= sonar.size() || laser[a].second <= sonar[b].second + 0.045);
+          a < laser.size() && (b >= sonar.size() || laser[a].stamp_s <= sonar[b].stamp_s + 0.01);
       const bool can_b =
-          b < sonar.size() && (a >= laser.size() || sonar[b].second <= laser[a].second + 0.045);
+          b < sonar.size() && (a >= laser.size() || sonar[b].stamp_s <= laser[a].stamp_s + 0.01);
       ASSERT_TRUE(can_a || can_b);
-      if (can_a && (!can_b || rng() % 2 == 0)) {
-        append(&out, seq.add(kLaser, scan(laser[a++].second)));
-      } else {
-        append(&out,
-               seq.add(kSonar, echo(sonar[b].second, 1.0 + 0.1 * static_cast<double>(b % 8))));
-        ++b;
-      }
+      const Reading& r = (can_a && (!can_b || rng() % 2 == 0)) ? laser[a++] : sonar[b++];
+      append(&out, seq.add(r.stream, r.stamp_s, r));
     }
     EXPECT_EQ(seq.late(), 0);
-    auto n = names(out);
+    const Names n = names(out);
     if (trial == 0) {
       first = n;
-      // Sorted by stamp, the laser first among equals.
       for (size_t i = 1; i < out.size(); ++i) {
-        const double s0 = std::visit([](const auto& r) { return r.stamp_s; }, out[i - 1]);
-        const double s1 = std::visit([](const auto& r) { return r.stamp_s; }, out[i]);
-        ASSERT_LE(s0, s1) << i;
+        ASSERT_LE(out[i - 1].stamp_s, out[i].stamp_s) << i;
+        if (out[i - 1].stamp_s == out[i].stamp_s) {
+          ASSERT_LE(out[i - 1].stream, out[i].stream) << i;  // the laser first
+        }
       }
     } else {
       ASSERT_EQ(n, first) << "trial " << trial;
     }
   }
-  EXPECT_GT(first.size(), 500u);  // all but the last readings held for a stream behind
+  // All but the last few, held for a stream that never comes level again.
+  EXPECT_GE(first.size(), laser.size() + sonar.size() - 10);
 }
 
 }  // namespace

@@ -156,7 +156,7 @@ void ObstacleDetectorRos::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   in.range_max_m = msg->range_max;
   in.ranges = msg->ranges;
   std::lock_guard<std::mutex> lock(mutex_);
-  process(laser_stream_, std::move(in));
+  process(laser_stream_, Placed{msg->header.stamp, msg->header.frame_id, std::move(in)});
 }
 
 void ObstacleDetectorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
@@ -177,36 +177,43 @@ void ObstacleDetectorRos::onSonar(const sensor_msgs::Range::ConstPtr& msg) {
   in.max_range_m = msg->max_range;
   in.range_m = msg->range;
   std::lock_guard<std::mutex> lock(mutex_);
-  process(sonar_stream_, in);
+  process(sonar_stream_, Placed{msg->header.stamp, msg->header.frame_id, in});
 }
 
-void ObstacleDetectorRos::process(int stream, ReadingSequencer::Input input) {
-  for (auto& reading : sequencer_.add(stream, std::move(input))) {
-    if (const auto* scan = std::get_if<LaserScanInput>(&reading)) {
+void ObstacleDetectorRos::process(int stream, Placed reading) {
+  const long restarts = sequencer_.restarts();
+  const double stamp_s = reading.stamp.toSec();
+  auto due = sequencer_.add(stream, stamp_s, std::move(reading));
+  if (sequencer_.restarts() != restarts) {
+    ROS_WARN(
+        "%s_CLOCK_BACK: a reading stamped %.3f s, over %.1f s before the last one taken; "
+        "the readings' order starts afresh (a bag played again, a simulator restarted?)",
+        kTag, stamp_s, ReadingSequencer<Placed>::kRestartS);
+  }
+  for (auto& r : due) {
+    if (const auto* scan = std::get_if<LaserScanInput>(&r.input)) {
       if (!detector_.addScan(*scan)) {
         ++rejected_inputs_;
         ROS_WARN_THROTTLE(5.0,
-                          "%s_BAD_SCAN: scan stamped %.3f s with a non-finite pose or bad "
-                          "angles; ignored",
-                          kTag, scan->stamp_s);
+                          "%s_BAD_SCAN: scan in '%s' with a non-finite pose or bad angles; ignored",
+                          kTag, r.frame.c_str());
         continue;
       }
-    } else if (const auto& echo = std::get<SonarInput>(reading); !detector_.addSonar(echo)) {
+    } else if (!detector_.addSonar(std::get<SonarInput>(r.input))) {
       ++rejected_inputs_;
-      ROS_WARN_THROTTLE(5.0, "%s_BAD_SONAR: Range stamped %.3f s with a bad cone or range; ignored",
-                        kTag, echo.stamp_s);
+      ROS_WARN_THROTTLE(5.0, "%s_BAD_SONAR: Range in '%s' with a bad cone or range; ignored", kTag,
+                        r.frame.c_str());
       continue;
     }
-    const ros::Time stamp(std::visit([](const auto& r) { return r.stamp_s; }, reading));
-    last_reading_ = stamp;
-    report(stamp);
+    last_reading_ = r.stamp;
+    report(r.stamp);
   }
 }
 
 void ObstacleDetectorRos::report(const ros::Time& stamp) {
   const bool changed = detector_.takeChanged();
   // Unchanged: the same list again every report_period_s, the stamp saying "still looking".
-  // (Sonar readings come a little out of order: an older one is never "due".)
+  // (A reading that came after its turn, older than the last report, is never "due".)
   const bool due =
       last_report_.isZero() || (stamp - last_report_).toSec() >= options_.report_period_s;
   if (!changed && !due) return;
@@ -277,6 +284,7 @@ void ObstacleDetectorRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   status.add("tf_failures", tf_failures_);
   status.add("readings_out_of_order", sequencer_.late());
   status.add("readings_waiting", sequencer_.pending());
+  status.add("reading_clock_restarts", sequencer_.restarts());
   status.add("rejected_inputs", rejected_inputs_ + s.bad_inputs);
 }
 

@@ -22,6 +22,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "nav_tangent/obstacle_detector.h"
 #include "nav_tangent/reading_sequencer.h"
@@ -54,8 +55,15 @@ class ObstacleDetectorRos {
   std::optional<SensorPose> sensorPose(const std::string& frame, const ros::Time& stamp);
   void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
   void onSonar(const sensor_msgs::Range::ConstPtr& msg);
+  /// A reading placed in the map, waiting for its turn: its exact stamp and frame (for
+  /// /obstacles' stamp and the warnings) beside the detector's input.
+  struct Placed {
+    ros::Time stamp;
+    std::string frame;
+    std::variant<LaserScanInput, SonarInput> input;
+  };
   /// Hands the readings now due to the detector, oldest first (mutex_ held).
-  void process(int stream, ReadingSequencer::Input input);
+  void process(int stream, Placed reading);
   /// Publishes /obstacles when they changed or report_period_s after the last report.
   void report(const ros::Time& stamp);
   /// rviz markers of every track (confirmed and tentative), replacing the previous set.
@@ -67,7 +75,7 @@ class ObstacleDetectorRos {
   // Declared before everything that calls back into this object, so destroyed after it.
   std::mutex mutex_;  ///< guards detector_ and the counters below
   ObstacleDetector detector_;
-  ReadingSequencer sequencer_;  ///< streams: the laser (if used), then the sonar (if used)
+  ReadingSequencer<Placed> sequencer_;  ///< streams: the laser (if used), then the sonar
   int laser_stream_ = -1, sonar_stream_ = -1;
   ros::Time last_reading_;
   ros::Time last_report_;  ///< stamp of the last /obstacles
