@@ -44,6 +44,13 @@ constexpr double kBrakeToTurnRad = 0.45;
 /// 0.3 rad from 0.05 m/s on the unicycle). The replanner plans without a lead-in below
 /// 0.05 m/s, so a replan as the robot moves off can point anywhere.
 constexpr double kSlowMps = 0.1;
+/// track: the robot farther than this (m) from the plan's point at its progress is put
+/// back on the plan where it is (Controller::rejoin): the progress only moves forward
+/// otherwise, and a pose that jumped back along the plan (wheel slip found by the
+/// localizer, Fig. 7's 0.3 m) left it ahead of the robot, at a corner the robot then
+/// turned at 0.3 m short of and drove off from beside its plan. The planner replans
+/// from a pose that jumps as far off the plan (nav_tangent's MotionTracker::kJumpM).
+constexpr double kRejoinM = 0.1;
 /// track: D_G for the corrections' look-up: far from the goal (the table clamps it).
 constexpr double kFarM = 1e6;
 /// Both: after braking into the goal, the commands at zero this long (s) before the goal
@@ -103,6 +110,7 @@ void Controller::setPath(const std::vector<Eigen::Vector2d>& points) {
   turning_ = false;
   settling_ = false;
   next_corner_ = 0;
+  passed_corner_ = std::numeric_limits<size_t>::max();
   if (options_.mode == ControllerMode::kTrack && points_.size() >= 2) {
     nav_tangent::MotionLimits limits;
     limits.wheel_base_m = options_.wheel_base_m;
@@ -201,19 +209,17 @@ Command Controller::step(const Pose2& pose, double dt_s) {
   const double window_end = progress_m_ + 1.0;
   const double corner_s = next_corner_ < profile_.size() ? profile_[next_corner_].s_m
                                                          : std::numeric_limits<double>::infinity();
-  for (size_t i = index_; i + 1 < points_.size() && s_[i] <= window_end && s_[i] < corner_s - 1e-9;
-       ++i) {
-    const Eigen::Vector2d ab = points_[i + 1] - points_[i];
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - points_[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const double d = (points_[i] + t * ab - p).norm();
-    if (d < best) {
-      best = d;
-      index_ = i;
-      progress_m_ = std::max(progress_m_, s_[i] + t * std::sqrt(len2));
-    }
+  if (const auto foot =
+          nearest(p, index_, -std::numeric_limits<double>::infinity(), window_end, corner_s)) {
+    best = foot->distance_m;
+    index_ = foot->segment;
+    progress_m_ = std::max(progress_m_, foot->s_m);
   }
   if (points_.size() == 1) best = (p - points_[0]).norm();
+  if (options_.mode == ControllerMode::kTrack && points_.size() >= 2 &&
+      (pointAt(progress_m_) - p).norm() > kRejoinM) {
+    rejoin(p, &best);
+  }
   c.cross_track_m = best;
 
   // (2) D_G: path length left, and the goal test: brake into the goal (reached once the
@@ -236,6 +242,53 @@ Command Controller::step(const Pose2& pose, double dt_s) {
 
   return options_.mode == ControllerMode::kTrack ? stepTrack(pose, dt_s, c)
                                                  : stepPaper(pose, dt_s, c);
+}
+
+std::optional<Controller::Foot> Controller::nearest(const Eigen::Vector2d& p, size_t first,
+                                                    double from_s, double to_s,
+                                                    double before_s) const {
+  std::optional<Foot> best;
+  for (size_t i = first; i + 1 < points_.size() && s_[i] <= to_s && s_[i] < before_s - 1e-9; ++i) {
+    if (s_[i + 1] < from_s) continue;
+    const Eigen::Vector2d ab = points_[i + 1] - points_[i];
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - points_[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (points_[i] + t * ab - p).norm();
+    if (!best || d < best->distance_m) best = Foot{i, s_[i] + t * std::sqrt(len2), d};
+  }
+  return best;
+}
+
+bool Controller::rejoin(const Eigen::Vector2d& p, double* distance_m) {
+  const double corner_s = next_corner_ < profile_.size() ? profile_[next_corner_].s_m
+                                                         : std::numeric_limits<double>::infinity();
+  const auto foot = nearest(p, 0, progress_m_ - 1.0, progress_m_ + 1.0, corner_s);
+  if (!foot) return false;
+  const double s = std::min(foot->s_m, corner_s);
+  if (std::abs(s - progress_m_) <= kCornerArriveM) return false;
+  *distance_m = foot->distance_m;
+  index_ = foot->segment;
+  progress_m_ = s;
+  // Back before corners already turned at: those are ahead again.
+  while (passed_corner_ < profile_.size() &&
+         progress_m_ < profile_[passed_corner_].s_m - kCornerArriveM) {
+    next_corner_ = passed_corner_;
+    size_t k = passed_corner_;
+    passed_corner_ = std::numeric_limits<size_t>::max();
+    while (k > 0) {
+      --k;
+      if (profile_[k].turn_rad != 0.0) {
+        passed_corner_ = k;
+        break;
+      }
+    }
+  }
+  // A turn on the spot under way was for where the robot is not: dropped (a spin still in
+  // the wheels is finished to the plan's direction here, step (4)).
+  turning_ = false;
+  settling_ = false;
+  ++rejoins_;
+  return true;
 }
 
 Command Controller::command(double left, double right, double dt_s, Command c) {
@@ -319,6 +372,7 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
         profile_[next_corner_].s_m - progress_m_ <= kCornerArriveM) {
       // Turned at the corner: on from it, along the new direction.
       progress_m_ = std::max(progress_m_, profile_[next_corner_].s_m);
+      passed_corner_ = next_corner_;
       ++next_corner_;
       while (next_corner_ < profile_.size() && profile_[next_corner_].turn_rad == 0.0) {
         ++next_corner_;
@@ -391,12 +445,26 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
       next_corner_ < profile_.size() ? profile_[next_corner_].s_m : profile_.back().s_m;
   const double braking = std::sqrt(2.0 * options_.max_wheel_accel_mps2 * kStopBrakeShare *
                                    std::max(0.0, stop_s - progress_m_ - kCornerArriveM / 2));
-  const double v = std::max(std::min(profileSpeed(progress_m_), braking), kCreepMps);
+  //     Past a corner turned at, its stop no longer holds: up to the profile's next point
+  //     its speed is that point's (a pose moved back along the way in by the localizer
+  //     during the turn kept the progress at the corner, and the robot crept at 2 cm/s
+  //     until it moved; the acceleration limit, in time, still ramps the speed up).
+  double profile_v = profileSpeed(progress_m_);
+  if (passed_corner_ + 1 < profile_.size() && progress_m_ < profile_[passed_corner_ + 1].s_m) {
+    profile_v = std::max(profile_v, profile_[passed_corner_ + 1].speed_mps);
+  }
+  const double v = std::max(std::min(profile_v, braking), kCreepMps);
   // (6) Steering: the plan's curvature, a little ahead (the wheels need time, at the
   //     acceleration limit, to take a new curvature: they start on it half that time
   //     early), plus the fuzzy controller's turn for theta_E to a point on the tangent
-  //     lookahead_m ahead of the robot's projection.
-  const double k_fb = correction(pose, pointAt(progress_m_) + tangent * options_.lookahead_m, &c);
+  //     ahead of the robot's projection.
+  //     The target lies as much further ahead as the robot is off the plan: back onto it
+  //     at under 45 deg. At lookahead_m alone, 35 mm off after Fig. 7's pose jump (the
+  //     robot drove 0.38 s on the old pose, 10 deg off) the robot turned back at 23 deg
+  //     and overshot by 17 mm (the wheels take time to change the curvature); on the plan
+  //     (millimetres off) the target is where it was.
+  const double k_fb = correction(
+      pose, pointAt(progress_m_) + tangent * (options_.lookahead_m + c.cross_track_m), &c);
   const auto at =
       std::upper_bound(profile_.begin(), profile_.end(), progress_m_ + v * kCurvaturePreviewS,
                        [](double s, const auto& pt) { return s < pt.s_m; });

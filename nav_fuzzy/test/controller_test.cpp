@@ -316,6 +316,92 @@ TEST_F(ControllerTest, TrackStopsAndTurnsOnTheSpotAtA170DegreeCorner) {
   expectWithinLimits(run, o);
 }
 
+TEST_F(ControllerTest, TrackSpeedsUpAfterACornerWhenTheTurnMovesThePoseBack) {
+  // robot.launch's Fig. 8 at its 158 deg waypoint: during the turn on the spot the NAV200's
+  // poses move the estimate 9 mm back along the way in. The projection then stayed on the
+  // way in, at the corner, where the profile's speed is the stop's 0: the robot crept at
+  // 2 cm/s for a second before its progress moved (1.10 x the limit). Past a corner it has
+  // turned at, the profile's stop there no longer holds it back.
+  const auto o = paperRobot(ControllerMode::kTrack);
+  Controller controller(*table_, o);
+  const double a = 158.0 * M_PI / 180.0;
+  const auto path = sampled({{0, 0}, {2, 0}, {2 + 1.5 * std::cos(a), 1.5 * std::sin(a)}}, 0.02);
+  const PoseSeen shifted = [](const Pose2& p, double) {
+    return std::abs(p.yaw_rad) > 0.3 ? Pose2{p.x_m - 0.0089, p.y_m - 0.0063, p.yaw_rad} : p;
+  };
+  const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 30.0, shifted);
+  report("158 deg corner, pose moved back in the turn", run);
+  ASSERT_TRUE(run.reached);
+  EXPECT_LE(run.final_error_m, 0.02);
+  EXPECT_LE(run.cross_track_max_m, 0.02);
+  EXPECT_LE(run.time_s, 1.05 * run.limit_s);
+  expectWithinLimits(run, o);
+}
+
+TEST_F(ControllerTest, TrackGoesBackToTheCornerAfterAPoseJumpBackAlongThePlan) {
+  // Fig. 7's wheel slip: the true pose jumps 0.3 m back along the plan and 10 deg, as
+  // the robot turns at a 90 deg corner (seeds 1-3 and 5 once the robot was faster) or
+  // drives between corners (seed 4). The progress along the plan only moved forward: the
+  // robot finished its turn 0.3 m short of the corner and drove off beside the plan
+  // (0.24 m off). Now the progress is put back where the robot is (Controller::rejoin).
+  const auto o = paperRobot(ControllerMode::kTrack);
+  const Vector2d corner(2, 0);
+  const auto path = sampled({{0, 0}, corner, {2, 2}}, 0.02);
+  for (const bool in_the_turn : {true, false}) {
+    Controller controller(*table_, o);
+    controller.setPath(path);
+    Pose2 pose{0, 0, 0};
+    const double dt = 0.01;
+    double left = 0, right = 0, max_step = 0, off_plan = 0, closest = 1e9, off_later = 0;
+    bool jumped = false, reached = false;
+    Pose2 q;
+    int since = 0;
+    for (int k = 0; k < 3000 && !reached; ++k) {
+      if (!jumped && (in_the_turn ? pose.yaw_rad > 0.3 : pose.x_m > 1.0)) {
+        pose.x_m -= 0.3;
+        pose.yaw_rad += 10.0 * M_PI / 180.0;
+        jumped = true;
+        q = pose;
+      }
+      // The localizer finds the jump 0.38 s later (the scenario's Fig. 7); until then it
+      // runs on from the old pose by odometry.
+      Pose2 seen = pose;
+      if (jumped && since < 38) {
+        const double a = -10.0 * M_PI / 180.0;
+        const double dx = pose.x_m - q.x_m, dy = pose.y_m - q.y_m;
+        seen = Pose2{q.x_m + 0.3 + std::cos(a) * dx - std::sin(a) * dy,
+                     q.y_m + std::sin(a) * dx + std::cos(a) * dy, pose.yaw_rad + a};
+      }
+      if (jumped) ++since;
+      if (since > 200) off_later = std::max(off_later, distanceTo(path, {pose.x_m, pose.y_m}));
+      const Command c = controller.step(seen, dt);
+      max_step = std::max({max_step, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+      left = c.left_mps;
+      right = c.right_mps;
+      reached = c.goal_reached;
+      integrate(&pose, left, right, dt);
+      if (jumped) {
+        off_plan = std::max(off_plan, distanceTo(path, {pose.x_m, pose.y_m}));
+        closest = std::min(closest, (Vector2d(pose.x_m, pose.y_m) - corner).norm());
+      }
+    }
+    SCOPED_TRACE(in_the_turn ? "jump in the turn" : "jump between corners");
+    std::cout << (in_the_turn ? "jump in the turn" : "jump between corners") << ": off the plan "
+              << off_plan * 1000 << " mm, 2 s later " << off_later * 1000 << " mm" << std::endl;
+    ASSERT_TRUE(jumped);
+    EXPECT_TRUE(reached);
+    EXPECT_EQ(controller.rejoins(), 1);
+    EXPECT_LT(closest, 0.01);  // back to the corner, and the turn there
+    // Between corners the robot drives 0.38 s on the old pose, 10 deg off the plan (0.19 m
+    // at 0.5 m/s: 33 mm), then back onto it without swinging over (17 mm before the
+    // steering target moved ahead with the distance off the plan).
+    EXPECT_LT(off_plan, in_the_turn ? 0.02 : 0.06);
+    EXPECT_LT(off_later, 0.005);
+    EXPECT_LT((Vector2d(pose.x_m, pose.y_m) - path.back()).norm(), 0.02);
+    EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
+  }
+}
+
 TEST_F(ControllerTest, TrackGoesAllTheWayToAWaypointItComesBackFrom) {
   // Out to a waypoint and back along nearly the same line (179 deg): the way back runs
   // within millimetres of the way out, so the progress along the plan, projected onto the

@@ -104,6 +104,8 @@ class Controller {
   double progress() const { return progress_m_; }
   /// Stops short of the goal (beyond goal_tolerance_m) driven on from, since construction.
   int goalRetries() const { return goal_retries_; }
+  /// track: pose jumps along the plan the progress was moved to (rejoin), since construction.
+  int rejoins() const { return rejoins_; }
 
  private:
   /// The point at arc length s (beyond the end: on along the last segment's direction).
@@ -126,6 +128,19 @@ class Controller {
   Command command(double left, double right, double dt_s, Command c);
   /// The profile's speed at arc length s (linear between its points).
   double profileSpeed(double s) const;
+  /// The nearest point to p on the segments from `first` on that end at or after from_s
+  /// and start at or before to_s and before before_s; nullopt if there are none.
+  struct Foot {
+    size_t segment;
+    double s_m;
+    double distance_m;
+  };
+  std::optional<Foot> nearest(const Eigen::Vector2d& p, size_t first, double from_s, double to_s,
+                              double before_s) const;
+  /// track: the pose is more than kRejoinM from the plan at the robot's progress (a pose
+  /// jump along the plan): the progress set to the nearest point from a metre back up to
+  /// the next corner, back before corners turned at if the robot is; false if unchanged.
+  bool rejoin(const Eigen::Vector2d& p, double* distance_m);
 
   LookupTable table_;
   ControllerOptions options_;
@@ -137,10 +152,12 @@ class Controller {
   bool stopping_ = false;            ///< braking into the goal; the goal test once at rest
   double stopped_s_ = 0.0;           ///< how long the commands have been zero while stopping
   int goal_retries_ = 0;             ///< stops short of the goal driven on from
+  int rejoins_ = 0;                  ///< track: progress moved to a pose off it (rejoin)
   double left_ = 0.0, right_ = 0.0;  ///< last command (rate limiter state)
   // track mode
   std::vector<nav_tangent::ProfilePoint> profile_;
   size_t next_corner_ = 0;        ///< profile index of the next corner not yet turned (size: none)
+  size_t passed_corner_ = 0;      ///< profile index of the last corner turned at (size: none)
   bool turning_ = false;          ///< turning on the spot at the corner next_corner_
   bool settling_ = false;         ///< the turn is on target: the wheels to rest, then drive
   double turn_target_rad_ = 0.0;  ///< the heading the turn ends at

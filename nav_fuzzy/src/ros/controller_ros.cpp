@@ -206,6 +206,7 @@ void ControllerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status
   status.add("stale_stops", stale_stops_);
   status.add("rejected_inputs", rejected_inputs_);
   status.add("goal_retries", controller_->goalRetries());
+  status.add("rejoins", controller_->rejoins());
 }
 
 }  // namespace nav_fuzzy
