@@ -30,6 +30,8 @@ case "${mode}" in
     # Fig. 8, Fig. 9 and the room: seed 1 here, 1-3 in the plain build (the statistics are
     # the plain build's to check; this stage looks for memory errors on the same code paths).
     export NAV_SCENARIO_SEEDS="${NAV_SCENARIO_SEEDS:-1}"
+    # The random routes with obstacles (test_scenarios.py): 1 here, 10 in the plain build.
+    export NAV_RANDOM_ROUTES="${NAV_RANDOM_ROUTES:-1}"
     # The tests of tooling around the stack skip here what only the plain build needs to
     # check: nav_sim's test_two_hosts (rviz, rosbag and the network, on the Fig. 9 stack
     # that test_scenarios runs here anyway), test_replay_run's second replay (the

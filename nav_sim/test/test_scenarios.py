@@ -82,7 +82,10 @@ class ScenarioTest(unittest.TestCase):
         # steers by settles), and within 10 % of the minimum time the wheels allow on the
         # executed plan. Measured at 4abb0ba on seeds 1-5: Fig. 8 2.9-6.2 mm, x1.032-1.049; Fig. 9
         # 1.6-2.3 mm (10.7-15.3 mm with the first 2 s), x1.019-1.023; the room 1.7-2.6 mm
-        # (10.4-19.6 mm with the first 2 s), x1.013-1.016; Fig. 7 (seed 1) 6.0 mm, x1.037.
+        # (10.4-19.6 mm with the first 2 s), x1.013-1.016; Fig. 7 (seed 1) 6.0 mm, x1.037. At
+        # 829d6e1 (no creep after a corner, the progress put back after a jump along the
+        # plan): Fig. 8 (seed 1) 2.9 mm, x1.015; Fig. 7 seeds 1-5 2.4-2.8 mm, x1.023-1.029
+        # (before, 0.24 m on four of them once the robot was faster: nav_fuzzy's README).
         # SPEC's 2 cm; the time at the README's level: "within 2 to 5 %" of the limit, +2
         # points (the issue's target was 1.10).
         self.assertLessEqual(m['cross_track_max_undisturbed_m'], 0.02, m)
@@ -198,6 +201,31 @@ class ScenarioTest(unittest.TestCase):
                 # README quotes is the localizer's own evaluation (test_evaluate_localization.py).
                 for t in m['recovery_s']:
                     self.assertLessEqual(t, 2.0, m)
+
+    def test_random_routes_with_obstacles_found_on_the_way(self):
+        # Issue 18's targets on NAV_RANDOM_ROUTES random routes (default 10; scripts/
+        # sanitize.sh runs 1 under AddressSanitizer) in the 12 x 8 m room, six obstacles
+        # unknown until sensed, three in the way: random_routes judges each route (reached,
+        # goal within 2 cm, cross-track <= 2 cm outside the first 2 s, <= 1.10 x the limit,
+        # no contact, wheel commands within the limits) and exits 2 naming a route that
+        # misses one. Measured at 829d6e1 (10 routes, 81 s): final 3.1-5.3 mm, cross-track
+        # 1.8-11.6 mm, 0.989-1.013 x the limit, clearance >= 2.1 cm.
+        count = int(os.environ.get('NAV_RANDOM_ROUTES', '10'))
+        out = scratch('random_routes_')
+        r = subprocess.run(['rosrun', 'nav_sim', 'random_routes', '--out', out, '--count', str(count)],
+                           capture_output=True, text=True, timeout=1800)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr[-3000:])
+        with open(os.path.join(out, 'summary.json')) as f:
+            summary = json.load(f)
+        self.assertEqual(len(summary['routes']), count, summary)
+        for route in summary['routes']:
+            with self.subTest(route=route['route']):
+                self.assertEqual(route['failed'], [], route)
+                self.assertTrue(route['reached'], route)
+                self.assertLessEqual(route['final_position_error_m'], 0.02, route)
+                self.assertLessEqual(route['cross_track_max_undisturbed_m'], 0.02, route)
+                self.assertLessEqual(route['time_ratio_to_limit'], 1.10, route)
+                self.assertGreaterEqual(route['min_clearance_m'], 0.0, route)
 
     def test_fig9_kidnap_found_again_without_claiming_a_wrong_pose(self):
         # Issue 19's kidnap target through the nodelets, unlabelled reflectors: a correct
