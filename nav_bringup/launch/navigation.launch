@@ -15,6 +15,15 @@
   <arg name="controller_plan" default="plan"
        doc="the topic the controller follows (a replay: the recorded plans, nav_sim replay.launch)"/>
 
+  <!-- The controller first: the plan that comes once the robot is localized (the world's
+       route) is driven at once. Loaded last, it came up 0.5 s after robot.launch's first
+       plan on the emulators, and the robot stood for that long. -->
+  <include file="$(find nav_fuzzy)/launch/controller.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="plan" value="$(arg controller_plan)"/>
+    <arg name="world_file" value="$(arg world)"/>
+    <arg name="mode" value="$(arg controller)"/>
+  </include>
   <include file="$(find nav_kalman)/launch/localizer.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="world_file" value="$(arg world)"/>
@@ -32,10 +41,4 @@
   <param name="planner/method" value="$(arg method)"/>
   <!-- With the detector: no plan while it is blind (not started, or silent for 1 s). -->
   <param name="planner/obstacles_max_age_s" value="$(eval 1.0 if arg('detector') else 0.0)"/>
-  <include file="$(find nav_fuzzy)/launch/controller.launch">
-    <arg name="manager" value="$(arg manager)"/>
-    <arg name="plan" value="$(arg controller_plan)"/>
-    <arg name="world_file" value="$(arg world)"/>
-    <arg name="mode" value="$(arg controller)"/>
-  </include>
 </launch>
