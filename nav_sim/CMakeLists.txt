@@ -24,6 +24,7 @@ add_library(${PROJECT_NAME}
   src/scenario_judge.cpp
   src/simulator.cpp
   src/soak.cpp
+  src/wheel_history.cpp
 )
 target_compile_features(${PROJECT_NAME} PUBLIC cxx_std_17)
 target_link_libraries(${PROJECT_NAME} ${nav_tangent_LIBRARIES} ${nav_world_LIBRARIES} ${OpenCV_LIBS})
@@ -77,7 +78,7 @@ if(CATKIN_ENABLE_TESTING)
   # Harness: a real master (rostest, own port) and a real nodelet manager.
   add_rostest_gtest(${PROJECT_NAME}_manager_test test/manager.test test/manager_test.cpp)
   target_link_libraries(${PROJECT_NAME}_manager_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
-  foreach(name simulator metrics scenario_judge soak)
+  foreach(name simulator metrics scenario_judge soak wheel_history)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
     target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE

@@ -163,14 +163,10 @@ void SimulatorRos::onWheelCmd(const nav_stack_msgs::WheelSpeeds& msg) {
   if (wheels_by_wall_time_) {
     // A stamp that is no wall time of now (a link that stamps otherwise): its arrival.
     constexpr double kMaxAgeS = 5.0;
-    constexpr size_t kMaxSamples = 2000;  // 10 s of the emulator's 200 Hz
     const double now = ros::WallTime::now().toSec();
     double wall = msg.header.stamp.toSec();
     if (!(std::abs(now - wall) <= kMaxAgeS)) wall = now;
-    if (!wheel_history_.empty() && wall < wheel_history_.back().wall_s)
-      wall = wheel_history_.back().wall_s;
-    wheel_history_.push_back({wall, msg.left, msg.right});
-    if (wheel_history_.size() > kMaxSamples) wheel_history_.pop_front();
+    wheel_history_.add(wall, msg.left, msg.right);
     last_cmd_stamp_ = sim_time_;
     return;
   }
@@ -254,12 +250,12 @@ void SimulatorRos::run() {
       pending_disturbances_.clear();
       // A base stops when commands stop (as a real motor controller's watchdog does).
       if (wheels_by_wall_time_ && !wheel_history_.empty()) {
-        // The newest sample measured by this step's wall time (the oldest if none was).
-        const double wall_now = wall_start.toSec() + sim_->time() / real_time_factor_;
-        while (wheel_history_.size() > 1 && wheel_history_[1].wall_s <= wall_now)
-          wheel_history_.pop_front();
-        cmd_left_ = wheel_history_.front().left;
-        cmd_right_ = wheel_history_.front().right;
+        // The speeds at the middle of this step's wall time (nav_sim/wheel_history.h).
+        const double wall_mid =
+            wall_start.toSec() + (sim_->time() + 0.5 * clock_step_s_) / real_time_factor_;
+        const WheelHistory::Speeds w = wheel_history_.at(wall_mid);
+        cmd_left_ = w.left_mps;
+        cmd_right_ = w.right_mps;
       }
       if (sim_->time() - cmd_t_ > command_timeout_s_)
         sim_->command(0.0, 0.0);

@@ -12,12 +12,12 @@
 
 #include <atomic>
 #include <condition_variable>
-#include <deque>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include "nav_sim/simulator.h"
+#include "nav_sim/wheel_history.h"
 
 namespace nav_sim {
 
@@ -81,15 +81,13 @@ class SimulatorRos {
   double last_cmd_stamp_ = -1e9;
   /// Hardware in the loop at a real-time factor: the emulated motors' true speeds by the
   /// wall time they were measured at (sim/wheel_truth's stamps), oldest first. Each step
-  /// runs the speed measured by its own wall time (wall start + sim time / factor), so a
+  /// runs the speeds at the middle of its own wall time (wall start + sim time / factor,
+  /// between the samples around it: nav_sim/wheel_history.h), so a
   /// clock that stalled and catches up replays the speeds the motors had meanwhile rather
   /// than holding the newest over the whole gap (the robot's truth would part from its
   /// encoders by the distance driven during the stall: 5 cm measured on a busy machine).
-  struct WheelSample {
-    double wall_s, left, right;
-  };
   bool wheels_by_wall_time_ = false;
-  std::deque<WheelSample> wheel_history_;
+  WheelHistory wheel_history_;
   double last_obstacles_stamp_ = 0.0;  ///< newest /obstacles stamp (0: none yet)
   std::vector<nav_world::Disturbance> pending_disturbances_;  ///< from ~disturb, t relative
   std::condition_variable command_arrived_;                   ///< wakes the lock-step wait
