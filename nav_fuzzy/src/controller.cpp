@@ -450,7 +450,8 @@ Command Controller::stepTrack(const Pose2& pose, double dt_s, Command c) {
   //     during the turn kept the progress at the corner, and the robot crept at 2 cm/s
   //     until it moved; the acceleration limit, in time, still ramps the speed up).
   double profile_v = profileSpeed(progress_m_);
-  if (passed_corner_ + 1 < profile_.size() && progress_m_ < profile_[passed_corner_ + 1].s_m) {
+  if (passed_corner_ < profile_.size() && passed_corner_ + 1 < profile_.size() &&
+      progress_m_ < profile_[passed_corner_ + 1].s_m) {
     profile_v = std::max(profile_v, profile_[passed_corner_ + 1].speed_mps);
   }
   const double v = std::max(std::min(profile_v, braking), kCreepMps);

@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -128,13 +129,14 @@ class Controller {
   Command command(double left, double right, double dt_s, Command c);
   /// The profile's speed at arc length s (linear between its points).
   double profileSpeed(double s) const;
-  /// The nearest point to p on the segments from `first` on that end at or after from_s
-  /// and start at or before to_s and before before_s; nullopt if there are none.
+  /// A point of the path: on segment `segment`, at arc length s_m, distance_m from a pose.
   struct Foot {
     size_t segment;
     double s_m;
     double distance_m;
   };
+  /// The nearest point to p on the segments from `first` on that end at or after from_s
+  /// and start at or before to_s and before before_s; nullopt if there are none.
   std::optional<Foot> nearest(const Eigen::Vector2d& p, size_t first, double from_s, double to_s,
                               double before_s) const;
   /// track: the pose is more than kRejoinM from the plan at the robot's progress (a pose
@@ -156,9 +158,10 @@ class Controller {
   double left_ = 0.0, right_ = 0.0;  ///< last command (rate limiter state)
   // track mode
   std::vector<nav_tangent::ProfilePoint> profile_;
-  size_t next_corner_ = 0;        ///< profile index of the next corner not yet turned (size: none)
-  size_t passed_corner_ = 0;      ///< profile index of the last corner turned at (size: none)
-  bool turning_ = false;          ///< turning on the spot at the corner next_corner_
+  size_t next_corner_ = 0;  ///< profile index of the next corner not yet turned (size: none)
+  size_t passed_corner_ =
+      std::numeric_limits<size_t>::max();  ///< last corner turned at (max: none)
+  bool turning_ = false;                   ///< turning on the spot at the corner next_corner_
   bool settling_ = false;         ///< the turn is on target: the wheels to rest, then drive
   double turn_target_rad_ = 0.0;  ///< the heading the turn ends at
 };
