@@ -158,8 +158,8 @@ TEST(World, RoomContainsWithMargin) {
 
 TEST(World, ShippedWorldsLoad) {
   for (const char* name :
-       {"fig7.yaml", "fig8.yaml", "fig9.yaml", "fig9_kidnap.yaml", "large_room.yaml",
-        "symmetric_room.yaml", "survey_drive.yaml", "survey_drive_rough.yaml"}) {
+       {"fig7.yaml", "fig7_steady.yaml", "fig8.yaml", "fig9.yaml", "fig9_kidnap.yaml",
+        "large_room.yaml", "symmetric_room.yaml", "survey_drive.yaml", "survey_drive_rough.yaml"}) {
     const std::string path = std::string(NAV_WORLD_DIR) + "/" + name;
     SCOPED_TRACE(path);
     const World w = loadWorld(path, kAll, kDisturbances);
