@@ -196,12 +196,15 @@ struct TrackRun {
 
 /// What the controller is given for the true pose at the robot's speed (m/s).
 using PoseSeen = std::function<Pose2(const Pose2&, double)>;
+/// What happens to the true pose before a step (wheel slip), if anything.
+using Disturb = std::function<void(Pose2*)>;
 
 /// A unicycle (exact integration of the wheel speeds) driven at 100 Hz; cross-track
 /// measured here against the path itself, not taken from the controller. `sees`, if set,
 /// is the localization the controller gets instead of the true pose.
 TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, Pose2 pose,
-                    double limit_s, const PoseSeen& sees = nullptr) {
+                    double limit_s, const PoseSeen& sees = nullptr,
+                    const Disturb& disturb = nullptr) {
   controller.setPath(path);
   TrackRun run;
   nav_tangent::MotionLimits limits;
@@ -218,6 +221,7 @@ TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& path, P
   const double dt = 0.01;
   double left = 0, right = 0, stopped_since = 0;
   for (double t = 0; t < limit_s; t += dt) {
+    if (disturb) disturb(&pose);
     const Pose2 seen = sees ? sees(pose, 0.5 * (left + right)) : pose;
     const Command c = controller.step(seen, dt);
     run.max_wheel_step_mps = std::max(
@@ -349,47 +353,42 @@ TEST_F(ControllerTest, TrackGoesBackToTheCornerAfterAPoseJumpBackAlongThePlan) {
   const auto path = sampled({{0, 0}, corner, {2, 2}}, 0.02);
   for (const bool in_the_turn : {true, false}) {
     Controller controller(*table_, o);
-    controller.setPath(path);
-    Pose2 pose{0, 0, 0};
-    const double dt = 0.01;
-    double left = 0, right = 0, max_step = 0, off_plan = 0, closest = 1e9, off_later = 0;
-    bool jumped = false, reached = false;
+    bool jumped = false;
+    size_t steps = 0, jump_step = 0;
     Pose2 q;
-    int since = 0;
-    for (int k = 0; k < 3000 && !reached; ++k) {
-      if (!jumped && (in_the_turn ? pose.yaw_rad > 0.3 : pose.x_m > 1.0)) {
-        pose.x_m -= 0.3;
-        pose.yaw_rad += 10.0 * M_PI / 180.0;
+    const Disturb slip = [&](Pose2* p) {
+      if (!jumped && (in_the_turn ? p->yaw_rad > 0.3 : p->x_m > 1.0)) {
+        p->x_m -= 0.3;
+        p->yaw_rad += 10.0 * M_PI / 180.0;
         jumped = true;
-        q = pose;
+        jump_step = steps;
+        q = *p;
       }
-      // The localizer finds the jump 0.38 s later (the scenario's Fig. 7); until then it
-      // runs on from the old pose by odometry.
-      Pose2 seen = pose;
-      if (jumped && since < 38) {
-        const double a = -10.0 * M_PI / 180.0;
-        const double dx = pose.x_m - q.x_m, dy = pose.y_m - q.y_m;
-        seen = Pose2{q.x_m + 0.3 + std::cos(a) * dx - std::sin(a) * dy,
-                     q.y_m + std::sin(a) * dx + std::cos(a) * dy, pose.yaw_rad + a};
-      }
-      if (jumped) ++since;
-      if (since > 200) off_later = std::max(off_later, distanceTo(path, {pose.x_m, pose.y_m}));
-      const Command c = controller.step(seen, dt);
-      max_step = std::max({max_step, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
-      left = c.left_mps;
-      right = c.right_mps;
-      reached = c.goal_reached;
-      integrate(&pose, left, right, dt);
-      if (jumped) {
-        off_plan = std::max(off_plan, distanceTo(path, {pose.x_m, pose.y_m}));
-        closest = std::min(closest, (Vector2d(pose.x_m, pose.y_m) - corner).norm());
-      }
+      ++steps;
+    };
+    // The localizer finds the jump 0.38 s later (the scenario's Fig. 7); until then it
+    // runs on from the old pose by odometry.
+    int since = 0;
+    const PoseSeen late = [&](const Pose2& p, double) {
+      if (!jumped || since++ >= 38) return p;
+      const double a = -10.0 * M_PI / 180.0;
+      const double dx = p.x_m - q.x_m, dy = p.y_m - q.y_m;
+      return Pose2{q.x_m + 0.3 + std::cos(a) * dx - std::sin(a) * dy,
+                   q.y_m + std::sin(a) * dx + std::cos(a) * dy, p.yaw_rad + a};
+    };
+    const TrackRun run = driveTrack(controller, path, Pose2{0, 0, 0}, 30.0, late, slip);
+    double off_plan = 0, closest = 1e9, off_later = 0;
+    for (size_t k = jump_step; jumped && k < run.trail.size(); ++k) {
+      const double off = distanceTo(path, run.trail[k]);
+      off_plan = std::max(off_plan, off);
+      if (k > jump_step + 200) off_later = std::max(off_later, off);  // 2 s after the jump
+      closest = std::min(closest, (run.trail[k] - corner).norm());
     }
     SCOPED_TRACE(in_the_turn ? "jump in the turn" : "jump between corners");
     std::cout << (in_the_turn ? "jump in the turn" : "jump between corners") << ": off the plan "
               << off_plan * 1000 << " mm, 2 s later " << off_later * 1000 << " mm" << std::endl;
     ASSERT_TRUE(jumped);
-    EXPECT_TRUE(reached);
+    EXPECT_TRUE(run.reached);
     EXPECT_EQ(controller.rejoins(), 1);
     EXPECT_LT(closest, 0.01);  // back to the corner, and the turn there
     // Between corners the robot drives 0.38 s on the old pose, 10 deg off the plan (0.19 m
@@ -397,8 +396,8 @@ TEST_F(ControllerTest, TrackGoesBackToTheCornerAfterAPoseJumpBackAlongThePlan) {
     // steering target moved ahead with the distance off the plan).
     EXPECT_LT(off_plan, in_the_turn ? 0.02 : 0.06);
     EXPECT_LT(off_later, 0.005);
-    EXPECT_LT((Vector2d(pose.x_m, pose.y_m) - path.back()).norm(), 0.02);
-    EXPECT_LE(max_step, o.max_wheel_accel_mps2 * dt + 1e-12);
+    EXPECT_LT(run.final_error_m, 0.02);
+    expectWithinLimits(run, o);
   }
 }
 
