@@ -19,6 +19,7 @@ include_directories(include SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS}
 
 # ROS-free core: the simulator, scenario metrics, off-screen images.
 add_library(${PROJECT_NAME}
+  src/message_sequence.cpp
   src/metrics.cpp
   src/render.cpp
   src/scenario_judge.cpp
@@ -78,7 +79,7 @@ if(CATKIN_ENABLE_TESTING)
   # Harness: a real master (rostest, own port) and a real nodelet manager.
   add_rostest_gtest(${PROJECT_NAME}_manager_test test/manager.test test/manager_test.cpp)
   target_link_libraries(${PROJECT_NAME}_manager_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
-  foreach(name simulator metrics scenario_judge soak wheel_history)
+  foreach(name simulator metrics message_sequence scenario_judge soak wheel_history)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
     target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE

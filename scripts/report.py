@@ -40,6 +40,9 @@ for key, name, _ in rows:
     m = json.load(open(path))
     if not m['reached']:
         notes.append('%s: not reached: %s' % (name, m.get('end_reason', '?')))
+    if m.get('plans_missed'):
+        notes.append('%s: the monitor missed %d plans: its time ratios are not measured' % (
+            name, m['plans_missed']))
     rec = ', '.join('%.2f' % r for r in m.get('recovery_s', [])) or '-'
     print('%-44s %-8s %-9s %-9s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
         name, 'yes' if m['reached'] else 'NO', fmt(m['time_to_goal_s'], digits=2), fmt(m['time_ratio'], digits=2),

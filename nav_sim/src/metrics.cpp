@@ -386,6 +386,7 @@ Metrics computeMetrics(const nav_world::World& world, const ScenarioRecord& r) {
   m.time_to_goal_s = r.reached ? r.reached_t_s - t0 : std::numeric_limits<double>::quiet_NaN();
   m.planned_length_m = r.planned_length_m;
   m.replans = std::max(0, static_cast<int>(r.plans.size()) - 1);
+  m.plans_missed = r.plans_missed;
   for (size_t i = 1; i < r.truth.size(); ++i) {
     m.path_length_m += std::hypot(r.truth[i].x - r.truth[i - 1].x, r.truth[i].y - r.truth[i - 1].y);
   }
@@ -499,6 +500,7 @@ std::string toJson(const Metrics& m) {
   for (size_t i = 0; i < m.recovery_s.size(); ++i) s << (i ? ", " : "") << number(m.recovery_s[i]);
   s << "],\n";
   s << "  \"replans\": " << m.replans << ",\n";
+  s << "  \"plans_missed\": " << m.plans_missed << ",\n";
   if (!m.obstacles.empty()) {
     s << "  \"obstacles_sighted\": " << m.obstacles_sighted << ",\n";
     s << "  \"obstacles_detected\": " << m.obstacles_detected << ",\n";

@@ -37,6 +37,7 @@ TEST(Metrics, FromAHandMadeRecord) {
   r.reached_t_s = 10.0;
   r.planned_length_m = std::hypot(x1 - x0, y1 - y0);
   r.plans = {{}, {}};
+  r.plans_missed = 2;
   r.sim_s = 10.0;
   r.wall_s = 0.2;
   const Metrics m = computeMetrics(world, r);
@@ -53,6 +54,7 @@ TEST(Metrics, FromAHandMadeRecord) {
   const std::string json = toJson(m);
   EXPECT_NE(json.find("\"reached\": true"), std::string::npos);
   EXPECT_NE(json.find("\"recovery_s\": ["), std::string::npos);
+  EXPECT_NE(json.find("\"plans_missed\": 2"), std::string::npos);  // said, not hidden
 
   const std::string dir = NAV_SIM_ARTIFACT_DIR;
   EXPECT_TRUE(writeOccupancyImage(world, dir + "/fig9_occupancy.png"));

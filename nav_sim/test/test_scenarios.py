@@ -55,6 +55,9 @@ LEVEL_MM = {'fig8': (1.5, 3.2), 'fig9': (1.6, 3.3), 'room': (1.9, 4.9)}
 class ScenarioTest(unittest.TestCase):
     def check(self, m, out, world, tracking=True, level=None):
         self.assertTrue(m['reached'], m)
+        # The monitor got every plan (by their header.seq): the replans and the time ratio
+        # measure the run (a CI run at 23b676c counted 0 replans from the last plan alone).
+        self.assertEqual(m['plans_missed'], 0, m)
         self.assertLessEqual(m['final_position_error_m'], 0.02, m)
         self.check_localization(m)
         if level:

@@ -49,6 +49,7 @@ struct ScenarioRecord {
   std::vector<std::vector<Eigen::Vector2d>> plans;  ///< every /plan, in order
   std::vector<double> plan_times_s;
   double planned_length_m = 0.0;  ///< length of the first plan
+  int plans_missed = 0;           ///< /plan messages the monitor did not get (gaps in header.seq)
   double wall_s = 0.0;            ///< wall time of the run
   double sim_s = 0.0;             ///< simulated time of the run
   bool reached = false;
@@ -97,6 +98,7 @@ struct Metrics {
   double overconfident_max_s = 0.0;
   double real_time_factor = 0.0;
   int replans = 0;
+  int plans_missed = 0;     ///< /plan messages not received: replans and time_ratio are wrong
   double time_ratio = 0.0;  ///< time_to_goal / (planned length / max wheel speed)
   // Tracking: the true position against the plan being executed at that instant.
   double cross_track_max_m = 0.0, cross_track_rms_m = 0.0;

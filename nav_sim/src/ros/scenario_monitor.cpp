@@ -28,6 +28,7 @@
 #include <optional>
 #include <string>
 
+#include "nav_sim/message_sequence.h"
 #include "nav_sim/metrics.h"
 #include "nav_sim/render.h"
 #include "nav_sim/scenario_judge.h"
@@ -55,6 +56,7 @@ class Monitor {
     // Detection metrics: an obstacle counts as sighted once laser beams within this
     // range end on it (nav_tangent's detector ignores hits beyond its laser_max_range_m).
     record_.sight_range_m = p.number("sight_range_m", 6.0, 0.1, 100.0);
+    const double connect_timeout_wall_s = p.number("connect_timeout_wall_s", 30.0, 0.0, 600.0);
     p.rejectUnknown();
     if (world_file_.empty() || out_dir_.empty()) {
       throw nav_ros_util::ParamError("SCENARIO_PARAM: world_file and out_dir are required");
@@ -70,7 +72,7 @@ class Monitor {
                                          [this](const ros::WallTimerEvent&) { writeProgress(); });
     if (wall_clock_) subs_.push_back(nh.subscribe("sim/epoch", 1, &Monitor::onEpoch, this));
     subs_.push_back(nh.subscribe("pose", 1000, &Monitor::onPose, this));
-    subs_.push_back(nh.subscribe("plan", 10, &Monitor::onPlan, this));
+    plan_sub_ = nh.subscribe("plan", 10, &Monitor::onPlan, this);
     subs_.push_back(nh.subscribe("wheel_cmd", 1000, &Monitor::onWheelCmd, this));
     bool unknown = false;
     for (const auto& o : world_.obstacles) unknown = unknown || !o.known;
@@ -82,14 +84,52 @@ class Monitor {
         record_.sonar_mounts.emplace_back(m.x_m, m.y_m, m.yaw_rad);
       }
       subs_.push_back(nh.subscribe("sonar", 1000, &Monitor::onSonar, this));
-      subs_.push_back(nh.subscribe("obstacles", 100, &Monitor::onObstacles, this));
+      obstacles_sub_ = nh.subscribe("obstacles", 100, &Monitor::onObstacles, this);
       subs_.push_back(nh.subscribe("scan", 100, &Monitor::onScan, this));
     }
-    // Last: the simulator's clock waits for this subscriber (start_truth_subscribers).
-    subs_.push_back(nh.subscribe("ground_truth", 1000, &Monitor::onTruth, this));
+    // Last: the simulator's clock waits for this subscriber (start_truth_subscribers). In
+    // lock-step, only once /plan and /obstacles have their publishers connected, so that
+    // the clock also waits for the planner and the detector: on a busy machine (a CI run
+    // at 23b676c) the monitor's first /plan was the run's last, made on the way (0
+    // replans, a time ratio from a plan shorter than the route). On the wall clock the
+    // simulator does not wait for the monitor.
+    if (wall_clock_) {
+      subscribeTruth();
+    } else {
+      connect_start_ = ros::WallTime::now();
+      connect_deadline_ = connect_start_ + ros::WallDuration(connect_timeout_wall_s);
+      connect_timer_ = nh.createWallTimer(
+          ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) { awaitPublishers(); });
+    }
   }
 
  private:
+  /// Subscribes /ground_truth once /plan (and /obstacles, when subscribed) have a
+  /// publisher, or at the deadline (naming the topics without one).
+  void awaitPublishers() {
+    std::string awaited, missing;
+    for (const auto* sub : {&plan_sub_, &obstacles_sub_}) {
+      if (!*sub) continue;
+      awaited += (awaited.empty() ? "" : ", ") + sub->getTopic();
+      if (sub->getNumPublishers() == 0) missing += (missing.empty() ? "" : ", ") + sub->getTopic();
+    }
+    if (!missing.empty() && ros::WallTime::now() < connect_deadline_) return;
+    connect_timer_.stop();
+    const double waited = (ros::WallTime::now() - connect_start_).toSec();
+    if (missing.empty()) {
+      ROS_INFO("SCENARIO: %s connected after %.2f s; subscribing /ground_truth", awaited.c_str(),
+               waited);
+    } else {
+      ROS_WARN("SCENARIO: nobody publishes %s after %.0f s; subscribing /ground_truth anyway",
+               missing.c_str(), waited);
+    }
+    subscribeTruth();
+  }
+
+  void subscribeTruth() {
+    truth_sub_ = ros::NodeHandle().subscribe("ground_truth", 1000, &Monitor::onTruth, this);
+  }
+
   void onEpoch(const std_msgs::Time& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     epoch_s_ = msg.data.toSec();
@@ -176,6 +216,24 @@ class Monitor {
 
   void onPlan(const nav_msgs::Path& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
+    // A plan lost in transport would leave the plan metrics wrong without saying so.
+    switch (plan_sequence_.onMessage(msg.header.seq)) {
+      case nav_sim::MessageSequence::Seen::kRepeated:
+        return;  // latched, delivered again
+      case nav_sim::MessageSequence::Seen::kAfterGap:
+        ROS_ERROR(
+            "SCENARIO: missed %u /plan message(s) before seq %u: replans and the time "
+            "ratio are wrong",
+            plan_sequence_.missed(), msg.header.seq);
+        break;
+      case nav_sim::MessageSequence::Seen::kRestarted:
+        ROS_WARN("SCENARIO: /plan seq %u: the planner restarted (%u of its plans missed)",
+                 msg.header.seq, plan_sequence_.missed());
+        break;
+      case nav_sim::MessageSequence::Seen::kNext:
+        break;
+    }
+    record_.plans_missed = static_cast<int>(plan_sequence_.lost());
     if (wall_clock_ && !epoch_s_) {
       plan_before_epoch_ = msg;  // the newest: recorded once the epoch comes
       return;
@@ -253,7 +311,11 @@ class Monitor {
   nav_world::World world_;
   ros::WallTimer progress_timer_;
   std::vector<ros::Subscriber> subs_;
+  ros::Subscriber plan_sub_, obstacles_sub_, truth_sub_;
+  ros::WallTimer connect_timer_;
+  ros::WallTime connect_start_, connect_deadline_;
   std::mutex mutex_;  // guards everything below
+  nav_sim::MessageSequence plan_sequence_;
   nav_sim::ScenarioRecord record_;
   std::unique_ptr<nav_sim::ScenarioJudge> judge_;
   bool done_ = false;
