@@ -41,8 +41,8 @@ for key, name, _ in rows:
     if not m['reached']:
         notes.append('%s: not reached: %s' % (name, m.get('end_reason', '?')))
     if m.get('plans_missed'):
-        notes.append('%s: the monitor missed %d plans: its time ratios are not measured' % (
-            name, m['plans_missed']))
+        notes.append('%s: the monitor missed %d plan(s) (made before it was connected, or lost): '
+                     'replans and the time from the first plan may be off' % (name, m['plans_missed']))
     rec = ', '.join('%.2f' % r for r in m.get('recovery_s', [])) or '-'
     print('%-44s %-8s %-9s %-9s %-9s %-9s %-9s %-10s %-10s %-9s %-12s %-6s' % (
         name, 'yes' if m['reached'] else 'NO', fmt(m['time_to_goal_s'], digits=2), fmt(m['time_ratio'], digits=2),

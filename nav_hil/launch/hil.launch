@@ -12,6 +12,8 @@
   <arg name="loss" default="0.0" doc="emulated link loss, both ways, [0, 1)"/>
   <arg name="watchdog_s" default="0.3" doc="the microcontroller's watchdog period"/>
   <arg name="seed" default="1"/>
+  <arg name="start_truth_subscribers" default="1"
+       doc="the world's clock starts once this many listen to ground_truth: sim_link, and a scenario monitor (its launch file sets 2)"/>
   <arg name="method" default="exact"/>
   <arg name="num_worker_threads" default="4"/>
   <arg name="emulator" default="true" doc="false: start mcu_emulator yourself"/>
@@ -29,6 +31,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_laser" value="false"/>
     <param name="start_subscribers" value="0"/>
+    <param name="start_truth_subscribers" value="$(arg start_truth_subscribers)"/>
     <param name="hardware_in_the_loop" value="true"/>
     <!-- No laser here: obstacles come from the world as they come into sighting range. -->
     <param name="obstacle_oracle" value="true"/>

@@ -14,6 +14,9 @@
   <arg name="loss" default="0.0"/>
   <arg name="lcm_log" default="false" doc="write out_dir/link.lcmlog with lcm-logger"/>
   <include file="$(find nav_hil)/launch/hil.launch">
+    <!-- sim_link, the recorder, and the monitor, which listens once the planner is
+         connected -->
+    <arg name="start_truth_subscribers" value="$(eval 3 if arg('record_bag') else 2)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="method" value="$(arg method)"/>

@@ -18,8 +18,9 @@
   <!-- Timers (the controller's staleness check, diagnostics) need no finer clock. -->
   <arg name="clock_publish_period_s" default="0.05"/>
   <include file="$(find nav_sim)/launch/sim.launch">
-    <!-- The monitor measures from its first /ground_truth: the clock waits for it. -->
-    <arg name="start_truth_subscribers" value="1"/>
+    <!-- The monitor measures from its first /ground_truth: the clock waits for it (and for
+         the recorder, which records /ground_truth too). -->
+    <arg name="start_truth_subscribers" value="$(eval 2 if arg('record_bag') else 1)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="sync_period_s" value="0.01"/>

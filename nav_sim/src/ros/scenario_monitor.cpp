@@ -87,20 +87,23 @@ class Monitor {
       obstacles_sub_ = nh.subscribe("obstacles", 100, &Monitor::onObstacles, this);
       subs_.push_back(nh.subscribe("scan", 100, &Monitor::onScan, this));
     }
-    // Last: the simulator's clock waits for this subscriber (start_truth_subscribers). In
-    // lock-step, only once /plan and /obstacles have their publishers connected, so that
-    // the clock also waits for the planner and the detector: on a busy machine (a CI run
-    // at 23b676c) the monitor's first /plan was the run's last, made on the way (0
-    // replans, a time ratio from a plan shorter than the route). On the wall clock the
-    // simulator does not wait for the monitor.
+    // Last: the simulator's clock waits for this subscriber (start_truth_subscribers),
+    // and only once /plan and /obstacles have their publishers connected, so that the
+    // clock also waits for the planner and the detector. Else the monitor's connection to
+    // the latched /plan could come after the first plans: on a busy machine (a CI run at
+    // 23b676c) its first /plan was the run's last, made on the way (0 replans, a time
+    // ratio from a plan shorter than the route). On the wall clock (the emulated robot)
+    // that would not help: its devices answer from the start pose before the world's
+    // clock starts, and the stack localizes and plans meanwhile, so the monitor listens
+    // at once, and the plans made before it was connected count in plans_missed.
     if (wall_clock_) {
       subscribeTruth();
-    } else {
-      connect_start_ = ros::WallTime::now();
-      connect_deadline_ = connect_start_ + ros::WallDuration(connect_timeout_wall_s);
-      connect_timer_ = nh.createWallTimer(
-          ros::WallDuration(0.01), [this](const ros::WallTimerEvent&) { awaitPublishers(); });
+      return;
     }
+    connect_start_ = ros::WallTime::now();
+    connect_deadline_ = connect_start_ + ros::WallDuration(connect_timeout_wall_s);
+    connect_timer_ = nh.createWallTimer(ros::WallDuration(0.01),
+                                        [this](const ros::WallTimerEvent&) { awaitPublishers(); });
   }
 
  private:
