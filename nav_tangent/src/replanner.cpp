@@ -1,5 +1,6 @@
 #include "nav_tangent/replanner.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace nav_tangent {
@@ -33,13 +34,27 @@ const PlanResult& Replanner::setRoute(const Eigen::Vector2d& robot,
   return result_;
 }
 
+std::vector<Circle> Replanner::obstaclesAround(const Eigen::Vector2d& start) const {
+  const auto& o = planner_.options();
+  std::vector<Circle> out = obstacles_;
+  for (auto& c : out) {
+    const double depth =
+        c.radius + o.robot_radius_m + o.clearance_margin_m - (start - c.center).norm();
+    if (depth > 0.0 && depth <= o.clearance_margin_m) c.radius -= depth + kMarginAtRobotM;
+  }
+  return out;
+}
+
 void Replanner::replan() {
   const std::vector<Eigen::Vector2d> rest(route_.begin() + static_cast<long>(next_waypoint_),
                                           route_.end());
   progress_m_ = 0.0;
   lead_in_m_ = 0.0;
-  if (const auto lead = leadInEnd()) {
-    PlanResult from_lead = planner_.plan(*lead, rest, obstacles_);
+  const std::vector<Circle> around_robot = obstaclesAround(robot_);
+  if (const auto lead = leadInEnd(around_robot)) {
+    // From the lead-in's end (further out of a margin the robot is in, when it drives
+    // round the obstacle): the margin as far as it is there.
+    PlanResult from_lead = planner_.plan(*lead, rest, obstaclesAround(*lead));
     if (from_lead.ok()) {
       Path path;
       path.segments.push_back(Segment::line(robot_, *lead));
@@ -51,10 +66,10 @@ void Replanner::replan() {
       return;
     }
   }
-  result_ = planner_.plan(robot_, rest, obstacles_);
+  result_ = planner_.plan(robot_, rest, around_robot);
 }
 
-std::optional<Eigen::Vector2d> Replanner::leadInEnd() const {
+std::optional<Eigen::Vector2d> Replanner::leadInEnd(const std::vector<Circle>& obstacles) const {
   if (braking_decel_mps2_ <= 0.0 || speed_mps_ < kMovingMps) return std::nullopt;
   const double length = speed_mps_ * speed_mps_ / (2.0 * braking_decel_mps2_) + kLeadInExtraM;
   const Eigen::Vector2d end =
@@ -70,7 +85,7 @@ std::optional<Eigen::Vector2d> Replanner::leadInEnd() const {
   Path lead;
   lead.segments.push_back(Segment::line(robot_, end));
   // The whole margin, as every plan keeps it.
-  if (lead.clearance(inflate(obstacles_, o.robot_radius_m + o.clearance_margin_m)) <
+  if (lead.clearance(inflate(obstacles, o.robot_radius_m + o.clearance_margin_m)) <
       -o.tolerance_m) {
     return std::nullopt;
   }
@@ -111,7 +126,16 @@ bool Replanner::setObstacles(const std::vector<Circle>& obstacles) {
     // Plans keep clearance_margin_m; the plan is kept while it keeps half of it. The
     // other half absorbs a sensed obstacle's estimate settling by millimetres from scan
     // to scan, which would otherwise replan at every update of a circle the path hugs.
-    const auto circles = inflate(obstacles_, o.robot_radius_m + 0.5 * o.clearance_margin_m);
+    // Round an obstacle the robot is nearer than that (a plan made from inside the
+    // margin, obstaclesAround; an estimate that grew under the robot driving round it),
+    // the plan is kept while it keeps the robot's distance less kKeepSlackM, and never
+    // inside r_B + r_R: a replan could not keep more there, and each would be one more.
+    auto circles = inflate(obstacles_, o.robot_radius_m + 0.5 * o.clearance_margin_m);
+    for (size_t i = 0; i < circles.size(); ++i) {
+      const double contact = obstacles_[i].radius + o.robot_radius_m;
+      const double at_robot = (robot_ - circles[i].center).norm() - kKeepSlackM;
+      circles[i].radius = std::min(circles[i].radius, std::max(contact, at_robot));
+    }
     if (result_.path.clearance(circles, progress_m_) >= -o.tolerance_m) return false;
   }
   // Blocked (or no plan yet, e.g. the goal was unreachable before): plan again.

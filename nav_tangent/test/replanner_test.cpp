@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 namespace nav_tangent {
 namespace {
@@ -142,6 +144,117 @@ TEST(Replanner, HalfTheMarginAbsorbsEstimatesThatSettle) {
   EXPECT_TRUE(rp.setObstacles({{{2.0, 0.1}, 0.225}}));
   EXPECT_EQ(rp.replans(), 2);
   EXPECT_GE(rp.result().path.clearance(inflate({{{2.0, 0.1}, 0.225}}, 0.34)), -1e-9);
+}
+
+/// The point and heading at arc length s along p.
+std::pair<Vector2d, double> poseAlong(const Path& p, double s) {
+  for (const auto& g : p.segments) {
+    if (s <= g.length()) {
+      const Vector2d a = g.pointAt(s), b = g.pointAt(s + 1e-4);
+      return {a, std::atan2(b.y() - a.y(), b.x() - a.x())};
+    }
+    s -= g.length();
+  }
+  return {p.end(), 0.0};
+}
+
+/// A robot driving at 0.5 m/s round an obstacle found on its way, `fraction` of the way
+/// along the plan's arc round it (margin 3 cm, braking at 1 m/s^2).
+struct RoundAnObstacle {
+  explicit RoundAnObstacle(double fraction) : rp(options()) {
+    rp.setBrakingDeceleration(1.0);
+    EXPECT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());
+    EXPECT_TRUE(rp.setObstacles({obstacle(0.0)}));
+    const Path plan = rp.result().path;
+    double arc_start = 0.0;
+    const Segment* arc = nullptr;
+    for (const auto& g : plan.segments) {
+      if (g.type != Segment::Type::kLine) {
+        arc = &g;
+        break;
+      }
+      arc_start += g.length();
+    }
+    EXPECT_NE(arc, nullptr);
+    const double s = arc_start + fraction * arc->length();
+    for (double d = 0.0; d < s; d += 0.01) {
+      const auto pose = poseAlong(plan, d);
+      rp.updateRobot(pose.first, pose.second, 0.5);
+    }
+    std::tie(robot, heading) = poseAlong(plan, s);
+    rp.updateRobot(robot, heading, 0.5);
+  }
+  static PlannerOptions options() {
+    PlannerOptions o = defaults();
+    o.clearance_margin_m = 0.03;
+    return o;
+  }
+  /// The obstacle, its estimate grown by growth_m.
+  static Circle obstacle(double growth_m) { return {{2.0, 0.25}, 0.2 + growth_m}; }
+  /// The robot's clearance from the grown obstacle's r_B + r_R now.
+  double clearance(double growth_m) const {
+    return (robot - obstacle(growth_m).center).norm() - 0.3 - obstacle(growth_m).radius;
+  }
+  /// The direction the current plan starts in, against the robot's heading (rad).
+  double headingJump() const {
+    const Path& p = rp.result().path;
+    const Vector2d a = p.segments.front().pointAt(0.0), b = p.segments.front().pointAt(1e-3);
+    return std::remainder(std::atan2(b.y() - a.y(), b.x() - a.x()) - heading, kTwoPi);
+  }
+
+  Replanner rp;
+  Vector2d robot;
+  double heading = 0.0;
+};
+
+TEST(Replanner, AnEstimateThatGrowsUnderTheRobotKeepsThePlanUntilItTouches) {
+  for (const double fraction : {0.3, 0.5, 0.7}) {
+    SCOPED_TRACE(testing::Message() << "at " << fraction);
+    RoundAnObstacle g(fraction);
+    // Grown by up to the margin: the arc ahead keeps the clearance the robot has, which is
+    // all that a replan from here could keep; kept, also from 3 mm nearer (tracking).
+    for (const double growth : {0.01, 0.02, 0.029}) {
+      EXPECT_FALSE(g.rp.setObstacles({RoundAnObstacle::obstacle(growth)})) << growth;
+      EXPECT_GE(g.rp.result().path.clearance(inflate({RoundAnObstacle::obstacle(growth)}, 0.3),
+                                             g.rp.progress()),
+                g.clearance(growth) - 1e-9);
+    }
+    const Vector2d inward = (RoundAnObstacle::obstacle(0).center - g.robot).normalized();
+    g.rp.updateRobot(g.robot + 0.003 * inward, g.heading, 0.5);
+    EXPECT_FALSE(g.rp.setObstacles({RoundAnObstacle::obstacle(0.029)}));
+    // Past the margin, into r_B + r_R: the plan first backs straight out of it. On the
+    // boundary exactly, rounding put that start inside as often as not, and the replan
+    // failed ("the goal is enclosed").
+    g.rp.updateRobot(g.robot, g.heading, 0.5);
+    ASSERT_TRUE(g.rp.setObstacles({RoundAnObstacle::obstacle(0.04)}));
+    ASSERT_TRUE(g.rp.result().ok()) << g.rp.result().message;
+    EXPECT_DOUBLE_EQ(g.rp.leadIn(), 0.0);
+    EXPECT_NEAR(std::abs(g.headingJump()), M_PI / 2, 1e-3);
+  }
+}
+
+TEST(Replanner, AReplanFromInsideTheMarginOfAnObstacleGoesOnRoundItAlongTheHeading) {
+  // The estimate grew 2 cm under the robot (kept, above), then a second obstacle blocks
+  // the way out: the plan starts along the heading, as far from the first obstacle as the
+  // robot is, and round the second with the whole margin. It left the first obstacle's
+  // margin straight out from its centre before (90 deg off the heading: a stop and a turn
+  // on the spot, and 1.41 x the time limit in a robot.launch Fig. 9 run).
+  const Circle blocker{{3.2, -0.1}, 0.1};
+  for (const double fraction : {0.3, 0.5, 0.7}) {
+    SCOPED_TRACE(testing::Message() << "at " << fraction);
+    RoundAnObstacle g(fraction);
+    const Circle grown = RoundAnObstacle::obstacle(0.02);
+    EXPECT_FALSE(g.rp.setObstacles({grown}));
+    ASSERT_TRUE(g.rp.setObstacles({grown, blocker}));
+    ASSERT_TRUE(g.rp.result().ok()) << g.rp.result().message;
+    EXPECT_NEAR(g.rp.leadIn(), 0.5 * 0.5 / 2.0 + Replanner::kLeadInExtraM, 1e-9);
+    EXPECT_NEAR(g.headingJump(), 0.0, 1e-6);
+    const Path& p = g.rp.result().path;
+    EXPECT_GE(p.clearance(inflate({grown}, 0.3)), g.clearance(0.02) - 0.001 - 1e-9);
+    EXPECT_GE(p.clearance(inflate({blocker}, 0.33)), -1e-9);
+    EXPECT_LT((p.end() - Vector2d(4, 0)).norm(), 1e-9);
+    EXPECT_FALSE(g.rp.setObstacles({grown, blocker}));  // and kept
+  }
 }
 
 TEST(Replanner, ObstacleBehindTheRobotDoesNotReplan) {

@@ -66,6 +66,12 @@ class Replanner {
   static constexpr double kLeadInExtraM = 0.02;
   /// Slower than this is standing still: no lead-in, m/s.
   static constexpr double kMovingMps = 0.05;
+  /// A replan from inside an obstacle's clearance margin (obstaclesAround): the
+  /// robot this far outside the circle planned round, m.
+  static constexpr double kMarginAtRobotM = 0.001;
+  /// ... and that plan is kept (setObstacles) while it keeps this far inside the robot's
+  /// distance from the obstacle, m: tracking error, the estimate settling.
+  static constexpr double kKeepSlackM = 0.01;
 
   /// The obstacle set changed (raw circles). Replans from the robot's position when the
   /// rest of the current plan now comes closer to an obstacle than r_R plus half the
@@ -86,8 +92,17 @@ class Replanner {
 
  private:
   void replan();
-  /// The lead-in's end for the robot's motion now, when it is drivable.
-  std::optional<Eigen::Vector2d> leadInEnd() const;
+  /// The obstacles to plan round from `start`: each whose collision circle plus the
+  /// clearance margin has `start` inside it, by less than the margin, made smaller so
+  /// that `start` is kMarginAtRobotM outside. A robot is there when it drives round an
+  /// obstacle whose estimate grew (1-2 cm as more of it is seen), or that it tracks a few
+  /// millimetres inside. The planner would take such a start out of the circle straight
+  /// away from its centre, 90 deg off the robot's heading, and the robot would stop and
+  /// turn on the spot; round the smaller circle the plan goes on along it, keeping the
+  /// clearance that the robot has.
+  std::vector<Circle> obstaclesAround(const Eigen::Vector2d& start) const;
+  /// The lead-in's end for the robot's motion now, when it is drivable among `obstacles`.
+  std::optional<Eigen::Vector2d> leadInEnd(const std::vector<Circle>& obstacles) const;
 
   Planner planner_;
   std::vector<Circle> obstacles_;
