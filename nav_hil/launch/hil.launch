@@ -13,7 +13,7 @@
   <arg name="watchdog_s" default="0.3" doc="the microcontroller's watchdog period"/>
   <arg name="seed" default="1"/>
   <arg name="start_truth_subscribers" default="1"
-       doc="the world's clock starts once this many listen to ground_truth: sim_link, and a scenario monitor (its launch file sets 2)"/>
+       doc="the world's clock starts once this many listen to ground_truth: sim_link, and a scenario monitor and its recorder (hil_scenario.launch sets 2, or 3 with record_bag)"/>
   <arg name="method" default="exact"/>
   <arg name="num_worker_threads" default="4"/>
   <arg name="emulator" default="true" doc="false: start mcu_emulator yourself"/>

@@ -119,7 +119,7 @@ PlanResult Planner::plan(const Eigen::Vector2d& start, const std::vector<Eigen::
       return failure(PlanStatus::kStartInObstacle,
                      "start " + describe(start) + " is inside obstacle " + std::to_string(c));
     }
-    // Just outside (by the tolerance): exactly on the boundary, rounding put it inside as
+    // Just outside (by two tolerances): exactly on the boundary, rounding put it inside as
     // often as not, and then every tangent from it crossed the circle (a replan 3-4 cm
     // inside one failed with "the goal is enclosed").
     from = circles[c].center + out.normalized() * (circles[c].radius + 2.0 * tol);

@@ -40,7 +40,11 @@ std::vector<Circle> Replanner::obstaclesAround(const Eigen::Vector2d& start) con
   for (auto& c : out) {
     const double depth =
         c.radius + o.robot_radius_m + o.clearance_margin_m - (start - c.center).norm();
-    if (depth > 0.0 && depth <= o.clearance_margin_m) c.radius -= depth + kMarginAtRobotM;
+    if (depth <= 0.0 || depth > o.clearance_margin_m) continue;
+    // Never below r_B + r_R (within 1 mm of it the planner backs the start out by that
+    // millimetre), nor to a circle of almost nothing.
+    const double shrink = std::min(depth + kMarginAtRobotM, o.clearance_margin_m);
+    if (c.radius - shrink >= kMarginAtRobotM) c.radius -= shrink;
   }
   return out;
 }
@@ -126,10 +130,11 @@ bool Replanner::setObstacles(const std::vector<Circle>& obstacles) {
     // Plans keep clearance_margin_m; the plan is kept while it keeps half of it. The
     // other half absorbs a sensed obstacle's estimate settling by millimetres from scan
     // to scan, which would otherwise replan at every update of a circle the path hugs.
-    // Round an obstacle the robot is nearer than that (a plan made from inside the
+    // From an obstacle the robot is nearer than that (a plan made from inside the
     // margin, obstaclesAround; an estimate that grew under the robot driving round it),
-    // the plan is kept while it keeps the robot's distance less kKeepSlackM, and never
-    // inside r_B + r_R: a replan could not keep more there, and each would be one more.
+    // the plan is kept while it keeps the robot's present distance less kKeepSlackM, and
+    // never comes inside r_B + r_R: a replan would keep the robot's distance less 1 mm,
+    // and replanning at each update for the difference would only churn.
     auto circles = inflate(obstacles_, o.robot_radius_m + 0.5 * o.clearance_margin_m);
     for (size_t i = 0; i < circles.size(); ++i) {
       const double contact = obstacles_[i].radius + o.robot_radius_m;

@@ -257,6 +257,26 @@ TEST(Replanner, AReplanFromInsideTheMarginOfAnObstacleGoesOnRoundItAlongTheHeadi
   }
 }
 
+TEST(Replanner, AReplanFromTheEdgeOfTheMarginNeverComesInsideTheContactCircle) {
+  // The robot 0.5 mm outside r_B + r_R (the estimate grew 2.95 cm: kept), stopped (no
+  // lead-in, which would take the plan out first), then given the goal again early on the
+  // arc: the plan goes on round the obstacle. 1 mm inside the robot's distance would be
+  // 0.5 mm inside r_B + r_R; it goes round r_B + r_R itself, and is kept.
+  for (const double fraction : {0.05, 0.2}) {
+    SCOPED_TRACE(testing::Message() << "at " << fraction);
+    RoundAnObstacle g(fraction);
+    const Circle grown = RoundAnObstacle::obstacle(0.0295);
+    ASSERT_NEAR(g.clearance(0.0295), 0.0005, 1e-6);
+    EXPECT_FALSE(g.rp.setObstacles({grown}));
+    g.rp.updateRobot(g.robot, g.heading, 0.0);
+    ASSERT_TRUE(g.rp.setRoute(g.robot, {{4, 0}}).ok()) << g.rp.result().message;
+    const Path& p = g.rp.result().path;
+    EXPECT_GE(p.clearance(inflate({grown}, 0.3)), -1e-9);
+    EXPECT_LT(p.clearance(inflate({grown}, 0.3)), 0.0005 - 1e-4);  // it does go round
+    EXPECT_FALSE(g.rp.setObstacles({grown}));
+  }
+}
+
 TEST(Replanner, ObstacleBehindTheRobotDoesNotReplan) {
   Replanner rp(defaults());
   ASSERT_TRUE(rp.setRoute({0, 0}, {{4, 0}}).ok());

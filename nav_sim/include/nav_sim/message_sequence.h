@@ -1,9 +1,10 @@
 // Messages lost between one publisher and a subscriber, by their header.seq (ROS-free).
 //
-// roscpp numbers each publisher's messages from 0 (header.seq, the same numbers to every
-// subscriber), so a subscriber that must see all of them (the scenario monitor on the
-// latched /plan: each plan is a replan, and the first one times the run) can tell that it
-// did not. A latched message is delivered again when a connection is made again; a
+// roscpp numbers each publisher's messages from 0 (header.seq, written as it serializes
+// one: the same numbers to every subscriber in another process; a nodelet in the same
+// manager gets the message as it was published), so a subscriber that must see all of them (the
+// scenario monitor on the latched /plan: each plan is a replan, and the first one times the run)
+// can tell that it did not. A latched message is delivered again when a connection is made again; a
 // publisher that restarts numbers from 0 again.
 #pragma once
 

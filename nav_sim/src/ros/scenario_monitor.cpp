@@ -56,7 +56,7 @@ class Monitor {
     // Detection metrics: an obstacle counts as sighted once laser beams within this
     // range end on it (nav_tangent's detector ignores hits beyond its laser_max_range_m).
     record_.sight_range_m = p.number("sight_range_m", 6.0, 0.1, 100.0);
-    const double connect_timeout_wall_s = p.number("connect_timeout_wall_s", 30.0, 0.0, 600.0);
+    const double connect_timeout_wall_s = p.number("connect_timeout_wall_s", 20.0, 0.0, 600.0);
     p.rejectUnknown();
     if (world_file_.empty() || out_dir_.empty()) {
       throw nav_ros_util::ParamError("SCENARIO_PARAM: world_file and out_dir are required");
@@ -89,7 +89,9 @@ class Monitor {
     }
     // Last: the simulator's clock waits for this subscriber (start_truth_subscribers),
     // and only once /plan and /obstacles have their publishers connected, so that the
-    // clock also waits for the planner and the detector. Else the monitor's connection to
+    // clock also waits for the planner and the detector (or the simulator's oracle).
+    // connect_timeout_wall_s is under the simulator's start_timeout_wall_s (30 s), which
+    // would start the clock without the monitor. Else the monitor's connection to
     // the latched /plan could come after the first plans: on a busy machine (a CI run at
     // 23b676c) its first /plan was the run's last, made on the way (0 replans, a time
     // ratio from a plan shorter than the route). On the wall clock (the emulated robot)
@@ -236,11 +238,14 @@ class Monitor {
       case nav_sim::MessageSequence::Seen::kNext:
         break;
     }
-    record_.plans_missed = static_cast<int>(plan_sequence_.lost());
     if (wall_clock_ && !epoch_s_) {
-      plan_before_epoch_ = msg;  // the newest: recorded once the epoch comes
-      return;
+      // The newest, recorded once the epoch comes; one with points that it replaces is a
+      // plan the metrics miss as well.
+      if (plan_before_epoch_ && !plan_before_epoch_->poses.empty()) ++replaced_before_epoch_;
+      plan_before_epoch_ = msg;
     }
+    record_.plans_missed = static_cast<int>(plan_sequence_.lost()) + replaced_before_epoch_;
+    if (wall_clock_ && !epoch_s_) return;
     recordPlan(msg);
   }
 
@@ -326,6 +331,7 @@ class Monitor {
   std::optional<double> epoch_s_;  ///< wall_clock: the simulator's sim time 0 (wall time)
   long before_epoch_ = 0;
   std::optional<nav_msgs::Path> plan_before_epoch_;  ///< wall_clock: the newest plan before it
+  int replaced_before_epoch_ = 0;  ///< wall_clock: plans with points replaced there
   double sim_start_ = 0.0;
   ros::WallTime wall_start_;
 };

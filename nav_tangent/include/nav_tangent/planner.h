@@ -61,7 +61,8 @@ struct PlannerOptions {
   double clearance_margin_m = 0.0;  ///< added to every collision circle, >= 0
   double tolerance_m = 1e-9;        ///< geometric tolerance of the clearance tests, > 0
   /// A start at most this deep inside a collision circle (tracking error near a
-  /// boundary) is moved radially onto the boundary before planning; deeper is an error.
+  /// boundary) is moved radially just outside the boundary (two tolerance_m) before
+  /// planning; deeper is an error.
   double start_inside_tolerance_m = 0.0;
   int paper_max_corners = 64;  ///< paper method: give up after this many corners
   /// Room bounds, when given: the path must stay robot_radius_m inside them.

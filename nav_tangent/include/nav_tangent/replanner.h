@@ -94,12 +94,14 @@ class Replanner {
   void replan();
   /// The obstacles to plan round from `start`: each whose collision circle plus the
   /// clearance margin has `start` inside it, by less than the margin, made smaller so
-  /// that `start` is kMarginAtRobotM outside. A robot is there when it drives round an
-  /// obstacle whose estimate grew (1-2 cm as more of it is seen), or that it tracks a few
-  /// millimetres inside. The planner would take such a start out of the circle straight
-  /// away from its centre, 90 deg off the robot's heading, and the robot would stop and
+  /// that `start` is kMarginAtRobotM outside (never smaller than r_B + r_R). A robot is there when
+  /// it drives round an obstacle whose estimate grew (1-2 cm as more of it is seen), or that it
+  /// tracks a few millimetres inside. The planner would take such a start out of the circle
+  /// straight away from its centre, 90 deg off the robot's heading, and the robot would stop and
   /// turn on the spot; round the smaller circle the plan goes on along it, keeping the
-  /// clearance that the robot has.
+  /// clearance that the robot has. Replans one after the other while the robot rounds
+  /// the same obstacle (blockers found in turn) each keep only the robot's distance then,
+  /// so the clearance can wear down towards r_B + r_R, never into it.
   std::vector<Circle> obstaclesAround(const Eigen::Vector2d& start) const;
   /// The lead-in's end for the robot's motion now, when it is drivable among `obstacles`.
   std::optional<Eigen::Vector2d> leadInEnd(const std::vector<Circle>& obstacles) const;
