@@ -63,6 +63,8 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${PROJECT_NAME}_${name}_test PRIVATE
       NAV_FUZZY_FLL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fll" NAV_FUZZY_ARTIFACT_DIR="${ARTIFACT_DIR}")
   endforeach()
+  # The controller's tests, in two files (controller_test_support.h between them).
+  target_sources(${PROJECT_NAME}_controller_test PRIVATE test/controller_track_test.cpp)
   catkin_add_nosetests(test/test_table_cli.py DEPENDENCIES ${PROJECT_NAME}_table)
   catkin_add_gtest(${PROJECT_NAME}_conversions_test test/conversions_test.cpp src/ros/conversions.cpp)
   target_link_libraries(${PROJECT_NAME}_conversions_test ${PROJECT_NAME} ${catkin_LIBRARIES} GTest::gtest_main)
