@@ -1,13 +1,14 @@
 cmake_minimum_required(VERSION 3.10)
 project(nav_ros_util)
 
-find_package(catkin REQUIRED COMPONENTS geometry_msgs nodelet roscpp xmlrpcpp)
+find_package(catkin REQUIRED COMPONENTS
+  diagnostic_msgs diagnostic_updater geometry_msgs nodelet roscpp xmlrpcpp)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS geometry_msgs nodelet roscpp xmlrpcpp
+  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater geometry_msgs nodelet roscpp xmlrpcpp
   DEPENDS YAML_CPP
 )
 
@@ -31,10 +32,12 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${PROJECT_NAME}_${name}_test test/${name}_test.cpp)
     target_link_libraries(${PROJECT_NAME}_${name}_test ${PROJECT_NAME} GTest::gtest_main)
   endforeach()
-  # The loader on a real parameter server.
+  # With a master (one rostest, one process): the loader on a real parameter server, and
+  # the diagnostics queue.
   find_package(rostest REQUIRED)
-  add_rostest_gtest(${PROJECT_NAME}_params_test test/params.test test/params_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_params_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_rostest_gtest(${PROJECT_NAME}_with_master_test test/with_master.test
+                    test/params_test.cpp test/diagnostics_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_with_master_test ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   # check_network between two network namespaces of its own (a robot with a master, a
   # workstation; documentation addresses, no default route).
   catkin_add_nosetests(test/test_check_network.py TIMEOUT 300)

@@ -37,6 +37,15 @@ def timed_map_statuses(bag_path):
     return out
 
 
+def map_status_stamps(bag_path):
+    """(header stamp, message) of every "reflector map" status recorded, in order."""
+    import rosbag
+    with rosbag.Bag(bag_path) as bag:
+        return [(msg.header.stamp.to_sec(), s.message)
+                for _, msg, _ in bag.read_messages(topics=['/diagnostics'])
+                for s in msg.status if s.name.endswith('reflector map')]
+
+
 def arrival_time(bag_path, goal, within_m=0.02):
     """The first instant the true position is within within_m of goal (None: never)."""
     import rosbag
@@ -84,6 +93,15 @@ class MapHealth(unittest.TestCase):
         self.assertLess(m['final_position_error_m'], 0.02)
         self.assertLess(m['loc_max_m'], 0.01)
         self.assertTrue(statuses, 'no "reflector map" status in /diagnostics')
+        # Every 1 Hz update is in the bag: the nodelets' statuses come at the same sim
+        # instant, and the manager's /diagnostics queue keeps them all
+        # (nav_ros_util::DiagnosticUpdater; with diagnostic_updater's queue of 1, a recorder
+        # under load kept 1-4 of 11, and "Node starting up" could be the last).
+        seconds = [round(stamp) for stamp, message in
+                   map_status_stamps(os.path.join(self.tmp, 'troubled', 'run.bag'))
+                   if message != 'Node starting up']
+        self.assertEqual(seconds, list(range(1, len(seconds) + 1)), 'a status was lost')
+        self.assertGreaterEqual(len(seconds), 8)
         level, message, values = statuses[-1]
         problems = [v for k, v in values.items() if k.startswith('problem_')]
         print(level, message, problems)

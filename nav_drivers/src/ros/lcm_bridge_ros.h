@@ -8,6 +8,7 @@
 
 #include <nav_drivers/base_bridge.h>
 #include <nav_drivers/latency_stats.h>
+#include <nav_ros_util/ros/diagnostics.h>
 #include <nav_world/common.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -70,7 +71,7 @@ class LcmBridgeRos {
   ros::WallTimer control_timer_;
   ros::Timer diag_timer_;
   tf2_ros::TransformBroadcaster tf_;
-  diagnostic_updater::Updater updater_;
+  nav_ros_util::DiagnosticUpdater updater_;
   std::atomic<bool> running_{true};
   std::thread lcm_thread_;
 };

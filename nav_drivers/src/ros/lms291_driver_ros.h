@@ -10,6 +10,7 @@
 
 #include <nav_drivers/lms2xx_protocol.h>
 #include <nav_drivers/serial_port.h>
+#include <nav_ros_util/ros/diagnostics.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
@@ -43,7 +44,7 @@ class Lms291DriverRos {
   SerialPort port_;
   lms2xx::Parser parser_;
   ros::Publisher scan_pub_;
-  diagnostic_updater::Updater updater_;
+  nav_ros_util::DiagnosticUpdater updater_;
   ros::Timer diag_timer_;
   std::mutex mutex_;  ///< guards counts_, streaming_, scans_
   std::map<std::string, long> counts_;

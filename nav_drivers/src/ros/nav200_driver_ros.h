@@ -21,6 +21,7 @@
 #include <nav_drivers/nav200_session.h>
 #include <nav_drivers/nav350_session.h>
 #include <nav_drivers/serial_port.h>
+#include <nav_ros_util/ros/diagnostics.h>
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/Odometry.h>
@@ -65,7 +66,7 @@ class Nav200DriverRos {
   ros::Publisher pose_pub_;
   ros::Publisher reflectors_pub_;
   ros::Subscriber odom_sub_;
-  diagnostic_updater::Updater updater_;
+  nav_ros_util::DiagnosticUpdater updater_;
   ros::Timer diag_timer_;
 
   std::mutex mutex_;  ///< guards speed_mps_, counts_, connected_, published_

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include <nav_ros_util/ros/diagnostics.h>
 #include <nav_world/common.h>
 
 #include "nav_fuzzy/controller.h"
@@ -55,7 +56,7 @@ class ControllerRos {
   ros::Publisher wheel_pub_;
   ros::Publisher twist_pub_;
   std::vector<ros::Subscriber> subs_;
-  diagnostic_updater::Updater diagnostics_;
+  nav_ros_util::DiagnosticUpdater diagnostics_;
   ros::Timer timer_;
   ros::Timer diagnostics_timer_;
 

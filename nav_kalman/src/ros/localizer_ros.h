@@ -7,6 +7,8 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <nav_ros_util/ros/diagnostics.h>
+
 #include <map>
 #include <memory>
 #include <mutex>
@@ -33,7 +35,7 @@ class LocalizerRos {
   ros::Publisher pose_pub_, predicted_pub_;
   std::vector<ros::Subscriber> subs_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  diagnostic_updater::Updater diagnostics_;
+  nav_ros_util::DiagnosticUpdater diagnostics_;
   ros::Timer diagnostics_timer_;
   bool publish_tf_ = true;
 

@@ -16,6 +16,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <nav_ros_util/ros/diagnostics.h>
 #include <nav_world/common.h>
 
 #include <memory>
@@ -91,7 +92,7 @@ class ObstacleDetectorRos {
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::Range>> sonar_filter_;
   ros::Publisher obstacles_pub_;
   ros::Publisher marker_pub_;
-  diagnostic_updater::Updater diagnostics_;
+  nav_ros_util::DiagnosticUpdater diagnostics_;
   ros::Timer diagnostics_timer_;
 };
 

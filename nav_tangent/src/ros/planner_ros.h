@@ -12,6 +12,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <nav_ros_util/ros/diagnostics.h>
 #include <nav_world/common.h>
 
 #include <memory>
@@ -71,7 +72,7 @@ class PlannerRos {
   ros::Publisher plan_pub_;
   ros::Publisher marker_pub_;
   std::vector<ros::Subscriber> subs_;
-  diagnostic_updater::Updater diagnostics_;
+  nav_ros_util::DiagnosticUpdater diagnostics_;
   ros::Timer diagnostics_timer_;
 
   // Guarded by mutex_: everything below (callbacks may run on several manager threads).
