@@ -1,5 +1,5 @@
 // ParamLoader on a dictionary (no master): the same checks as on the parameter server
-// (test/params.test), and the messages name the key.
+// (test/with_master.test), and the messages name the key.
 #include <gtest/gtest.h>
 
 #include <functional>

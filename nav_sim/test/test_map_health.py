@@ -97,11 +97,15 @@ class MapHealth(unittest.TestCase):
         # instant, and the manager's /diagnostics queue keeps them all
         # (nav_ros_util::DiagnosticUpdater; with diagnostic_updater's queue of 1, a recorder
         # under load kept 1-4 of 11, and "Node starting up" could be the last).
-        seconds = [round(stamp) for stamp, message in
-                   map_status_stamps(os.path.join(self.tmp, 'troubled', 'run.bag'))
-                   if message != 'Node starting up']
-        self.assertEqual(seconds, list(range(1, len(seconds) + 1)), 'a status was lost')
-        self.assertGreaterEqual(len(seconds), 8)
+        # (The nodelets' timers call force_update(): Updater::update() skipped a tick when
+        # the timer fired sooner after its tick than the time before.)
+        stamps = [stamp for stamp, message in
+                  map_status_stamps(os.path.join(self.tmp, 'troubled', 'run.bag'))
+                  if message != 'Node starting up']
+        self.assertGreaterEqual(len(stamps), 8, stamps)
+        self.assertLess(stamps[0], 1.5, stamps)
+        gaps = [b - a for a, b in zip(stamps, stamps[1:])]
+        self.assertLess(max(gaps), 1.5, ('a status was lost', stamps))
         level, message, values = statuses[-1]
         problems = [v for k, v in values.items() if k.startswith('problem_')]
         print(level, message, problems)

@@ -97,8 +97,8 @@ LcmBridgeRos::LcmBridgeRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
                                 ros::TransportHints().tcpNoDelay()));
   updater_.setHardwareID(hardware_id);
   updater_.add("LCM bridge", this, &LcmBridgeRos::diagnose);
-  diag_timer_ =
-      nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_.update(); });
+  diag_timer_ = nh_.createTimer(ros::Duration(1.0),
+                                [this](const ros::TimerEvent&) { updater_.force_update(); });
   if (send_commands) {
     control_timer_ = nh_.createWallTimer(ros::WallDuration(control_period_s_),
                                          &LcmBridgeRos::onControlTimer, this);

@@ -38,8 +38,8 @@ Lms291DriverRos::Lms291DriverRos(const ros::NodeHandle& nh, const ros::NodeHandl
   scan_pub_ = n.advertise<sensor_msgs::LaserScan>("scan", 20);
   updater_.setHardwareID("SICK LMS291 on " + port_path_);
   updater_.add("LMS291", this, &Lms291DriverRos::diagnose);
-  diag_timer_ =
-      n.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_.update(); });
+  diag_timer_ = n.createTimer(ros::Duration(1.0),
+                              [this](const ros::TimerEvent&) { updater_.force_update(); });
   thread_ = std::thread([this] { run(); });
   ROS_INFO("%s: %s, %d baud (connecting at %d)", kTag, port_path_.c_str(), baud_, connect_baud_);
 }

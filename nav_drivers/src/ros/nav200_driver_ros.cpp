@@ -72,8 +72,8 @@ Nav200DriverRos::Nav200DriverRos(const ros::NodeHandle& nh, const ros::NodeHandl
   updater_.setHardwareID((landmark_ ? "SICK NAV350 (landmark mode) on " : "SICK NAV200 on ") +
                          port_path);
   updater_.add(landmark_ ? "NAV350" : "NAV200", this, &Nav200DriverRos::diagnose);
-  diag_timer_ =
-      n.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_.update(); });
+  diag_timer_ = n.createTimer(ros::Duration(1.0),
+                              [this](const ros::TimerEvent&) { updater_.force_update(); });
   thread_ = std::thread([this] { run(); });
   if (landmark_) {
     ROS_INFO("NAV350: %s at %d baud, landmark mode, revolution %.3f s", port_path.c_str(), baud,

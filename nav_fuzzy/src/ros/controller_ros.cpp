@@ -78,8 +78,8 @@ ControllerRos::ControllerRos(const ros::NodeHandle& nh, const ros::NodeHandle& p
   diagnostics_.add("controller", this, &ControllerRos::diagnose);
   timer_ =
       nh_.createTimer(ros::Duration(1.0 / options_.control_rate_hz), &ControllerRos::onTimer, this);
-  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
-                                       [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  diagnostics_timer_ = nh_.createTimer(
+      ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.force_update(); });
 }
 
 void ControllerRos::onPlan(const nav_msgs::Path& msg) {

@@ -45,8 +45,8 @@ LocalizerRos::LocalizerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pri
   diagnostics_.setHardwareID("nav_kalman");
   diagnostics_.add("localizer", this, &LocalizerRos::diagnose);
   diagnostics_.add("reflector map", this, &LocalizerRos::diagnoseMap);
-  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
-                                       [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  diagnostics_timer_ = nh_.createTimer(
+      ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.force_update(); });
   ROS_INFO("%s: localizer up: %zu reflectors, NAV200 at (%.3f, %.3f, %.3f) in base_link", kTag,
            o.localizer.reflectors.size(), o.localizer.mount.x_m, o.localizer.mount.y_m,
            o.localizer.mount.yaw_rad);

@@ -116,8 +116,8 @@ ObstacleDetectorRos::ObstacleDetectorRos(const ros::NodeHandle& nh,
   }
   diagnostics_.setHardwareID("nav_tangent");
   diagnostics_.add("obstacle detection", this, &ObstacleDetectorRos::diagnose);
-  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
-                                       [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  diagnostics_timer_ = nh_.createTimer(
+      ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.force_update(); });
   // Nothing found yet is news too: the planner starts from an empty list, stamped zero
   // (no reading yet: a planner that waits for detection keeps waiting).
   nav_stack_msgs::CircleObstacleArray none = toMsg(std::vector<Circle>{}, options_.map_frame);

@@ -105,8 +105,8 @@ PlannerRos::PlannerRos(const ros::NodeHandle& nh, const ros::NodeHandle& private
   subs_.push_back(nh_.subscribe("obstacles", 10, &PlannerRos::onObstacles, this));
   diagnostics_.setHardwareID("nav_tangent");
   diagnostics_.add("planner", this, &PlannerRos::diagnose);
-  diagnostics_timer_ = nh_.createTimer(ros::Duration(1.0),
-                                       [this](const ros::TimerEvent&) { diagnostics_.update(); });
+  diagnostics_timer_ = nh_.createTimer(
+      ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_.force_update(); });
   ROS_INFO("%s: planner up (%s method, robot radius %.3f m, %zu known obstacles)", kTag,
            options_.planner.method == Method::kExact ? "exact" : "paper",
            options_.planner.robot_radius_m, options_.known_obstacles.size());

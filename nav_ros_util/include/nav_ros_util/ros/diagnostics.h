@@ -30,6 +30,13 @@ struct DiagnosticsPublication {
 /// The stack's diagnostic_updater::Updater: the same interface, the same /diagnostics
 /// topic, a queue of kDiagnosticsQueueSize. (If a nodelet from another stack in the same
 /// manager advertised /diagnostics first, its queue size stays.)
+///
+/// The nodelets call force_update() from a timer of their own, which sets the rate.
+/// update() would skip a tick whenever the timer fired sooner after its tick than the time
+/// before: it publishes only once `now` has reached the last update's `now` + 1 s.
+///
+/// Held by value: diagnostic_updater::Updater has no virtual destructor, so a
+/// DiagnosticUpdater must not be deleted through a pointer to it (hence `final`).
 class DiagnosticUpdater final : private detail::DiagnosticsPublication,
                                 public diagnostic_updater::Updater {
  public:
