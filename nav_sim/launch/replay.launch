@@ -34,10 +34,12 @@
          planner's /plan is compared with the recorded plans. -->
     <arg name="controller_plan" value="/recorded/plan"/>
   </include>
-  <!-- The sensor frames, from the URDF, as in the live run. -->
+  <!-- The sensor frames, from the URDF, as in the live run (scenario.launch: no wheel
+       frames). -->
   <include file="$(find nav_description)/launch/description.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="robot_state_publisher" value="true"/>
+    <arg name="wheel_tf" value="false"/>
   </include>
 
   <!-- odom -> base_link, which the simulator (or the LCM bridge) broadcast live. -->

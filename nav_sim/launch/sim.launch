@@ -18,7 +18,8 @@
   <arg name="start_subscribers" default="1" doc="the clock starts when this many listen to the sensors"/>
   <arg name="start_truth_subscribers" default="0" doc="... and this many to /ground_truth (a monitor)"/>
   <arg name="clock_publish_period_s" default="0.01" doc="/clock at most this often (sim s)"/>
-  <arg name="robot_state_publisher" default="true" doc="sensor frames (tf) from the URDF"/>
+  <arg name="robot_state_publisher" default="true"
+       doc="the wheel frames (tf) from /joint_states; the sensor frames come whenever detection runs"/>
   <arg name="obstacles" default="detector"
        doc="detector: nav_tangent's detection on /scan and /sonar; oracle: the simulator publishes them from the world"/>
 
@@ -36,9 +37,10 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="publish_laser" value="$(arg publish_laser)"/>
     <param name="start_subscribers" value="$(arg start_subscribers)"/>
-    <!-- robot_state_publisher (below) listens to /joint_states as well. -->
+    <!-- robot_state_publisher (below) listens to /joint_states as well, for the wheel
+         frames (robot_state_publisher:=true). -->
     <param name="start_joint_state_subscribers"
-           value="$(eval arg('start_subscribers') + (1 if arg('robot_state_publisher') or arg('obstacles') == 'detector' else 0))"/>
+           value="$(eval arg('start_subscribers') + (1 if arg('robot_state_publisher') else 0))"/>
     <param name="start_truth_subscribers" value="$(arg start_truth_subscribers)"/>
     <!-- The detector too, when it runs: under load it can join after the clock started. -->
     <param name="start_detector_subscribers" value="$(eval 1 if arg('obstacles') == 'detector' else 0)"/>
@@ -62,5 +64,6 @@
   <include file="$(find nav_description)/launch/description.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="robot_state_publisher" value="$(eval arg('robot_state_publisher') or arg('obstacles') == 'detector')"/>
+    <arg name="wheel_tf" value="$(arg robot_state_publisher)"/>
   </include>
 </launch>

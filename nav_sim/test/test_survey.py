@@ -191,7 +191,7 @@ class Survey(unittest.TestCase):
     def test_the_recording_starts_at_the_start_and_a_late_one_is_refused(self):
         self.assertEqual(self.recorded.returncode, 0, self.recorded.stderr[-3000:])
         # The simulator's clock waited for the recorder on /joint_states as well (beside the
-        # localizer and robot_state_publisher): the wheel data begins with the drive.
+        # localizer): the wheel data begins with the drive.
         import rosbag
         with rosbag.Bag(self.bag) as b:
             first = {}

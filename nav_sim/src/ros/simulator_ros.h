@@ -62,7 +62,7 @@ class SimulatorRos {
   /// subscribers of /joint_states and the NAV200 to wait for (a recorder too)
   int start_subscribers_ = 1;
   /// subscribers of /joint_states to wait for (start_subscribers, and robot_state_publisher
-  /// when it runs)
+  /// when it publishes the wheel frames)
   int start_joint_state_subscribers_ = 1;
   /// subscribers of /ground_truth to wait for (a scenario or soak monitor, which measures
   /// from its first message: one that joins late misses the start)
