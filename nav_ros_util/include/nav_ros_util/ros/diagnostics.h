@@ -8,7 +8,8 @@
 namespace nav_ros_util {
 
 /// How many /diagnostics messages a slow subscriber may fall behind before the oldest is
-/// dropped. A manager running the whole stack has 4-7 updaters; 100 is a minute's worth.
+/// dropped. A manager running the whole stack has 4-7 updaters at 1 Hz: 100 is some 14 s
+/// of them on the robot, and half a wall second in a headless run at 25x real time.
 inline constexpr uint32_t kDiagnosticsQueueSize = 100;
 
 namespace detail {
