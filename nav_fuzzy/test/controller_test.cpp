@@ -29,28 +29,23 @@ DriveResult drive(Controller& controller, const std::vector<Vector2d>& path, Pos
   controller.setPath(path);
   DriveResult run;
   const double dt = 0.02;
-  double left = 0, right = 0, stopped_since = 0;
+  WheelLog wheels;
   for (double t = 0; t < limit_s; t += dt) {
     const Command c = controller.step(pose, dt);
-    run.max_wheel_step_mps = std::max(
-        {run.max_wheel_step_mps, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
-    if (c.left_mps != 0.0 || c.right_mps != 0.0 || left != 0.0 || right != 0.0) stopped_since = t;
-    left = c.left_mps;
-    right = c.right_mps;
-    run.max_wheel_mps = std::max({run.max_wheel_mps, std::abs(left), std::abs(right)});
-    if (c.goal_reached && c.left_mps == 0.0 && c.right_mps == 0.0) {
-      // The time is the robot's stop; the controller's goal test waits at rest after it.
+    if (wheels.apply(c, t)) {
       run.reached = true;
-      run.time_s = stopped_since;
+      run.time_s = wheels.stopped_since;
       break;
     }
     if (t > 1.0 && c.d_g_m > 0.25 && !c.goal_reached) {
-      run.min_speed_mps = std::min(run.min_speed_mps, 0.5 * (left + right));
+      run.min_speed_mps = std::min(run.min_speed_mps, 0.5 * (wheels.left + wheels.right));
       run.max_cross_track_m = std::max(run.max_cross_track_m, c.cross_track_m);
     }
-    integrate(&pose, left, right, dt);
+    integrate(&pose, wheels.left, wheels.right, dt);
   }
   run.final_error_m = (Vector2d(pose.x_m, pose.y_m) - path.back()).norm();
+  run.max_wheel_mps = wheels.max_wheel_mps;
+  run.max_wheel_step_mps = wheels.max_wheel_step_mps;
   return run;
 }
 

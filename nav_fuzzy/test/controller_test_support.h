@@ -86,6 +86,26 @@ inline double distanceTo(const std::vector<Vector2d>& pts, const Vector2d& p) {
   return best;
 }
 
+/// The wheels' side of a drive, shared by both drive loops: the commands applied, their
+/// largest speed and step between two steps, and when the robot last moved.
+struct WheelLog {
+  double left = 0.0, right = 0.0;  ///< the speeds applied now, m/s
+  double max_wheel_mps = 0.0, max_wheel_step_mps = 0.0;
+  double stopped_since = 0.0;  ///< the time of the last step with a wheel moving, s
+
+  /// Applies the command of the step at time t. True once the robot is at rest at the goal:
+  /// its time is stopped_since (the controller's goal test waits at rest after the stop).
+  bool apply(const Command& c, double t) {
+    max_wheel_step_mps =
+        std::max({max_wheel_step_mps, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
+    if (c.left_mps != 0.0 || c.right_mps != 0.0 || left != 0.0 || right != 0.0) stopped_since = t;
+    left = c.left_mps;
+    right = c.right_mps;
+    max_wheel_mps = std::max({max_wheel_mps, std::abs(left), std::abs(right)});
+    return c.goal_reached && left == 0.0 && right == 0.0;
+  }
+};
+
 struct TrackRun {
   bool reached = false;
   double time_s = 0.0, limit_s = 0.0;
@@ -119,29 +139,23 @@ inline TrackRun driveTrack(Controller& controller, const std::vector<Vector2d>& 
                       nav_world::wrapPi(std::atan2(first.y(), first.x()) - pose.yaw_rad), limits);
   }
   const double dt = 0.01;
-  double left = 0, right = 0, stopped_since = 0;
+  WheelLog wheels;
   for (double t = 0; t < limit_s; t += dt) {
     if (disturb) disturb(&pose);
-    const Pose2 seen = sees ? sees(pose, 0.5 * (left + right)) : pose;
-    const Command c = controller.step(seen, dt);
-    run.max_wheel_step_mps = std::max(
-        {run.max_wheel_step_mps, std::abs(c.left_mps - left), std::abs(c.right_mps - right)});
-    if (c.left_mps != 0.0 || c.right_mps != 0.0 || left != 0.0 || right != 0.0) stopped_since = t;
-    left = c.left_mps;
-    right = c.right_mps;
-    run.max_wheel_mps = std::max({run.max_wheel_mps, std::abs(left), std::abs(right)});
-    if (c.goal_reached && c.left_mps == 0.0 && c.right_mps == 0.0) {
-      // The time is the robot's stop; the controller's goal test waits at rest after it.
+    const Pose2 seen = sees ? sees(pose, 0.5 * (wheels.left + wheels.right)) : pose;
+    if (wheels.apply(controller.step(seen, dt), t)) {
       run.reached = true;
-      run.time_s = stopped_since;
+      run.time_s = wheels.stopped_since;
       break;
     }
-    integrate(&pose, left, right, dt);
+    integrate(&pose, wheels.left, wheels.right, dt);
     run.trail.emplace_back(pose.x_m, pose.y_m);
     run.cross_track_max_m =
         std::max(run.cross_track_max_m, distanceTo(path, Vector2d(pose.x_m, pose.y_m)));
   }
   run.final_error_m = (Vector2d(pose.x_m, pose.y_m) - path.back()).norm();
+  run.max_wheel_mps = wheels.max_wheel_mps;
+  run.max_wheel_step_mps = wheels.max_wheel_step_mps;
   return run;
 }
 
